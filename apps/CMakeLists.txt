@@ -1,0 +1,6 @@
+add_executable(glassbench
+  glassbench.cpp
+  app_common.cpp
+  cmd_env.cpp
+)
+target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -1,0 +1,13 @@
+// The subcommands of the glassbench front end; each registers itself on the root CLI11 app and
+// runs through the libraries when selected. Depends on CLI11.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace glassbench::app {
+
+void add_env_command(CLI::App& root);
+
+}  // namespace glassbench::app

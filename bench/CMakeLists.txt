@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+
+add_executable(scene_bench scene_bench.cpp)
+target_link_libraries(scene_bench PRIVATE glassbench::scene benchmark::benchmark glassbench_warnings)

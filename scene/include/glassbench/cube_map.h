@@ -1,0 +1,57 @@
+// Cube map: six square float RGB faces and the CPU sampler both renderers agree on. Face selection
+// follows the OpenGL 4.5 specification, Table 8.19 (section 8.13); bilinear filtering is seamless
+// across faces and reproduces what llvmpipe returns for GL_TEXTURE_CUBE_MAP_SEAMLESS (docs/conventions.md).
+// Depends on GLM.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace glassbench {
+
+// Face order of GL_TEXTURE_CUBE_MAP_POSITIVE_X + index.
+enum CubeFace : int { face_px = 0, face_nx = 1, face_py = 2, face_ny = 3, face_pz = 4, face_nz = 5 };
+
+// A direction's face and its (s, t) in [0, 1] on that face (OpenGL Table 8.19: s = (sc/|ma|+1)/2).
+struct FaceCoord {
+    int face = 0;
+    float s = 0.0f;
+    float t = 0.0f;
+};
+
+// Face selection by the major axis; ties resolve to X over Y over Z (as llvmpipe does).
+FaceCoord select_face(const glm::vec3& direction);
+
+// The (unnormalised) direction through the point (s, t) of a face: the inverse of select_face.
+glm::dvec3 face_direction(int face, double s, double t);
+
+class CubeMap {
+public:
+    CubeMap() = default;
+    explicit CubeMap(int size);
+
+    int size() const { return m_size; }
+    // Texel (i, j) of a face: column i along s, row j along t; row 0 is t = 0, the first row
+    // uploaded to OpenGL and the top row of a face image.
+    glm::vec3 texel(int face, int i, int j) const;
+    void set_texel(int face, int i, int j, const glm::vec3& rgb);
+    const std::vector<float>& face_data(int face) const { return m_faces[face]; }  // RGB, row-major
+    std::vector<float>& face_data(int face) { return m_faces[face]; }
+    // Direction through the centre of texel (i, j).
+    glm::dvec3 texel_direction(int face, int i, int j) const;
+
+    // Bilinear, seamless lookup (no mipmaps), as GL_LINEAR with GL_TEXTURE_CUBE_MAP_SEAMLESS.
+    glm::vec3 sample(const glm::vec3& direction) const;
+    // Nearest-texel lookup (GL_NEAREST), used by tests.
+    glm::vec3 sample_nearest(const glm::vec3& direction) const;
+
+private:
+    glm::vec3 fetch_seamless(int face, int i, int j, bool& exists) const;
+
+    int m_size = 0;
+    std::array<std::vector<float>, 6> m_faces;
+};
+
+}  // namespace glassbench

@@ -1,0 +1,52 @@
+// Errors: the exception types every glassbench library throws, and the exit codes apps map them to.
+// Library code never prints or exits; it throws one of these with the input and the problem named.
+// Depends on the standard library only.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace glassbench {
+
+// Process exit codes, documented in docs/cli.md. Distinct so scripts and CI can tell them apart.
+enum class ExitCode : int {
+    ok = 0,          // success, or `check` passed
+    check_fail = 1,  // `check`: a fail bound was crossed
+    check_warn = 2,  // `check`: a warn bound was crossed (a warning is not a pass)
+    usage = 3,       // bad command line
+    bad_input = 4,   // an input file or value is missing, unreadable, malformed or out of range
+    output = 5,      // an output could not be written
+    backend = 6,     // a renderer backend (OSMesa context, Embree device) is unavailable
+    internal = 70,   // a bug: an invariant was broken
+};
+
+// Base of every glassbench exception; carries the exit code an app should return.
+class Error : public std::runtime_error {
+public:
+    explicit Error(const std::string& message, ExitCode code = ExitCode::internal)
+        : std::runtime_error(message), m_code(code) {}
+    ExitCode code() const noexcept { return m_code; }
+
+private:
+    ExitCode m_code;
+};
+
+// Bad input: the message names the file and/or field ("scene.json: material.ior: must be > 0, got -1").
+class InputError : public Error {
+public:
+    explicit InputError(const std::string& message) : Error(message, ExitCode::bad_input) {}
+};
+
+// An output file or directory could not be written.
+class OutputError : public Error {
+public:
+    explicit OutputError(const std::string& message) : Error(message, ExitCode::output) {}
+};
+
+// A rendering backend could not be initialised (no OSMesa context, no Embree device, ...).
+class BackendError : public Error {
+public:
+    explicit BackendError(const std::string& message) : Error(message, ExitCode::backend) {}
+};
+
+}  // namespace glassbench

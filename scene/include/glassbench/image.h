@@ -1,0 +1,71 @@
+// Image: a float image with named channels, and reading/writing it through OpenImageIO.
+// Files are read as linear float (8/16-bit PNG/JPEG decoded from sRGB unless asked for raw values);
+// every write is atomic (temp file in the same directory, then rename). Depends on OIIO (hidden).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace glassbench {
+
+// Interleaved float pixels; row 0 is the top row of the written file.
+struct Image {
+    int width = 0;                      // pixels
+    int height = 0;                     // pixels
+    std::vector<std::string> channels;  // channel names, e.g. {"R","G","B"} or {"R","G","B","A","coverage"}
+    std::vector<float> pixels;          // width*height*channels.size() values, row-major from the top
+
+    Image() = default;
+    Image(int w, int h, std::vector<std::string> names);
+
+    int num_channels() const { return static_cast<int>(channels.size()); }
+    std::size_t index(int x, int y, int c) const {
+        return (static_cast<std::size_t>(y) * width + x) * channels.size() + c;
+    }
+    float& at(int x, int y, int c) { return pixels[index(x, y, c)]; }
+    float at(int x, int y, int c) const { return pixels[index(x, y, c)]; }
+    // Index of the named channel, or -1.
+    int channel_index(const std::string& name) const;
+    // A new image holding only the named channels, in that order; throws InputError if one is missing.
+    Image select(const std::vector<std::string>& names) const;
+};
+
+// How integer-valued files (PNG, JPEG, 8/16-bit TIFF) are turned into floats.
+enum class Decode {
+    srgb_to_linear,  // colour images: the sRGB transfer curve is undone (float files are kept linear)
+    raw,             // data images such as normal maps: value/max, no curve
+};
+
+struct ReadOptions {
+    Decode decode = Decode::srgb_to_linear;  // see Decode
+    long long max_pixels = 1LL << 28;        // larger images are rejected as bad input (memory guard)
+};
+
+// Reads any image OIIO can read. Throws InputError naming the path for a missing, unreadable,
+// truncated, corrupt or oversized file.
+Image read_image(const std::string& path, const ReadOptions& options = {});
+
+// Counts NaN and infinite values in the image.
+std::size_t count_nonfinite(const Image& image);
+
+// Writes a linear float OpenEXR with the image's channel names (ZIP compression).
+void write_exr(const std::string& path, const Image& image);
+
+struct PngOptions {
+    float exposure = 0.0f;  // stops: pixel values are multiplied by 2^exposure before encoding
+    bool srgb = true;       // encode with the sRGB transfer curve (false: linear values are clamped as is)
+};
+
+// Writes an 8-bit RGB(A) PNG of the first three channels (plus "A" if present), tone-mapped by
+// exposure and encoded to sRGB.
+void write_png(const std::string& path, const Image& image, const PngOptions& options = {});
+
+// Chooses write_exr or write_png by extension (.exr, .png); the .hdr writer takes RGB only.
+void write_image(const std::string& path, const Image& image, const PngOptions& png = {});
+
+// sRGB transfer functions (IEC 61966-2-1), exact piecewise form.
+float srgb_to_linear(float v);
+float linear_to_srgb(float v);
+
+}  // namespace glassbench

@@ -1,0 +1,109 @@
+// Scene model: the one sphere, one distant environment and one pinhole camera that both renderers
+// see, plus the per-renderer settings a scene file may carry. Plain data with documented defaults;
+// validation lives in scene_file.h. Depends on GLM.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace glassbench {
+
+struct CameraSettings {
+    glm::dvec3 eye{0.0, 0.0, 4.0};     // world position (scene units)
+    glm::dvec3 target{0.0, 0.0, 0.0};  // point the camera looks at
+    glm::dvec3 up{0.0, 1.0, 0.0};      // up hint; must not be parallel to target - eye
+    double fov_y = 40.0;               // vertical field of view, degrees, in (0, 180)
+    int width = 512;                   // image width, pixels, [1, 16384]
+    int height = 512;                  // image height, pixels, [1, 16384]
+    double orbit_deg = 0.0;            // rotates the eye about the up axis through the target, degrees
+};
+
+struct SphereSettings {
+    glm::dvec3 center{0.0, 0.0, 0.0};  // world position
+    double radius = 1.0;               // scene units, > 0
+    int segments = 128;                // raster mesh: longitudinal segments, [3, 4096]
+    int rings = 64;                    // raster mesh: latitudinal rings, [2, 4096]
+};
+
+enum class EnvironmentKind { equirect, faces, procedural, constant };
+enum class ProceduralEnv { sky, direction };
+
+struct EnvironmentSettings {
+    EnvironmentKind kind = EnvironmentKind::procedural;  // exactly one source in the file
+    std::string equirect;                      // path of an EXR/HDR lat-long image (kind equirect)
+    std::array<std::string, 6> faces;          // +X -X +Y -Y +Z -Z image paths (kind faces)
+    ProceduralEnv procedural = ProceduralEnv::sky;  // built-in environment (kind procedural)
+    glm::dvec3 constant{1.0, 1.0, 1.0};        // linear RGB radiance (kind constant), >= 0
+    int face_size = 512;                       // cube-map face size when converting, texels, [1, 4096]
+    double rotation_deg = 0.0;                 // rotation of the environment about +Y, degrees
+};
+
+enum class MaterialKind { mirror, glass };
+enum class Polarization { exact, average };
+
+struct NormalMapSettings {
+    std::string builtin;   // name of a built-in map (normal_map.h), or empty
+    std::string image;     // path of a tangent-space normal-map image, or empty
+    double strength = 1.0; // scales the tangent-space perturbation (x, y), [0, 16]
+    bool enabled() const { return !builtin.empty() || !image.empty(); }
+};
+
+struct FresnelApprox {
+    double bias = 0.0;   // seed: reflectionCoefficient = clamp(bias + scale*(1+I.N)^power, 0, 1)
+    double scale = 1.0;  // seed default 1
+    double power = 5.0;  // seed default 5, >= 0
+};
+
+struct MaterialSettings {
+    MaterialKind kind = MaterialKind::glass;
+    double ior = 1.52;            // index of refraction of the sphere (crown glass), > 0
+    double ior_outside = 1.0003;  // index of the surrounding medium (air), > 0
+    std::optional<glm::dvec3> dispersion;  // per-channel indices (R, G, B) when dispersion is on
+    std::string dispersion_glass;          // the named glass they came from, or empty if given directly
+    glm::dvec3 wavelengths_nm{700.0, 546.1, 435.8};  // R, G, B wavelengths used for a named glass
+    glm::dvec3 absorption{0.0, 0.0, 0.0};  // Beer-Lambert coefficient per channel, 1/scene unit, >= 0
+    NormalMapSettings normal_map;
+    FresnelApprox fresnel_approx;
+    Polarization polarization = Polarization::exact;  // reference: exact s/p or per-interface average
+};
+
+enum class GeometryMode { analytic, mesh };
+enum class TransportMode { split, path };
+
+// Settings of the reference renderer (raytrace/); the CLI may override them.
+struct ReferenceSettings {
+    int spp = 16;                  // samples per pixel, a perfect square n*n (stratified); 1 = pixel centre
+    int max_depth = 32;            // maximum number of interfaces along a path, [1, 1024]
+    double min_weight = 1e-6;      // split branches below this throughput are cut, (0, 1)
+    GeometryMode geometry = GeometryMode::analytic;  // exact sphere, or the raster's triangle mesh
+    TransportMode mode = TransportMode::split;       // deterministic ray tree, or stochastic paths
+    unsigned long long seed = 0;   // RNG key for jitter and path sampling
+};
+
+// Settings of the raster approximation (raster/); the CLI may override them.
+struct RasterSettings {
+    std::string method = "fresnel";  // program name, see docs/raster.md
+    int msaa = 1;                    // samples per pixel: 1, 2 or 4
+    GeometryMode geometry = GeometryMode::mesh;  // UV-sphere mesh, or analytic silhouette
+    bool guard_tir = false;          // false: seed-faithful (refract() may return 0); true: guarded
+    int bounces = 0;                 // sphere-exact: internal bounces followed, [0, 16]
+};
+
+struct Scene {
+    std::string source;      // the file it was read from (for messages), or "<json>"
+    std::string base_dir;    // relative paths in the file are resolved against this directory
+    CameraSettings camera;
+    SphereSettings sphere;
+    EnvironmentSettings environment;
+    MaterialSettings material;
+    ReferenceSettings reference;
+    RasterSettings raster;
+
+    // Index of refraction of each channel: the dispersion indices if set, otherwise ior thrice.
+    glm::dvec3 channel_ior() const { return material.dispersion ? *material.dispersion : glm::dvec3(material.ior); }
+};
+
+}  // namespace glassbench

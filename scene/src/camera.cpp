@@ -1,0 +1,56 @@
+#include "glassbench/camera.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "glassbench/error.h"
+
+namespace glassbench {
+
+glm::dvec3 orbited_eye(const CameraSettings& s) {
+    // Rodrigues' rotation of (eye - target) about the unit up axis.
+    const double a = glm::radians(s.orbit_deg);
+    const glm::dvec3 k = glm::normalize(s.up);
+    const glm::dvec3 v = s.eye - s.target;
+    const glm::dvec3 r = v * std::cos(a) + glm::cross(k, v) * std::sin(a) + k * glm::dot(k, v) * (1.0 - std::cos(a));
+    return s.target + r;
+}
+
+Camera::Camera(const CameraSettings& s)
+    : m_width(s.width), m_height(s.height), m_tan_half_fov(std::tan(glm::radians(s.fov_y) * 0.5)),
+      m_fov_y_rad(glm::radians(s.fov_y)), m_eye(orbited_eye(s)), m_target(s.target) {
+    if (s.width < 1 || s.height < 1) throw InputError("camera: width and height must be >= 1");
+    if (!(s.fov_y > 0.0 && s.fov_y < 180.0)) throw InputError("camera.fov_y: must be in (0, 180) degrees");
+    const glm::dvec3 f = m_target - m_eye;
+    if (glm::length(f) < 1e-9) throw InputError("camera.target: must differ from camera.eye");
+    m_forward = glm::normalize(f);
+    const glm::dvec3 r = glm::cross(m_forward, s.up);
+    if (glm::length(r) < 1e-6 * glm::length(s.up)) throw InputError("camera.up: must not be parallel to the view direction");
+    m_right = glm::normalize(r);
+    m_up = glm::cross(m_right, m_forward);
+}
+
+Ray Camera::ray(double x, double y) const {
+    const double aspect = static_cast<double>(m_width) / m_height;
+    const double ndc_x = 2.0 * x / m_width - 1.0;
+    const double ndc_y = 1.0 - 2.0 * y / m_height;
+    const glm::dvec3 d = m_forward + (ndc_x * m_tan_half_fov * aspect) * m_right + (ndc_y * m_tan_half_fov) * m_up;
+    return Ray{m_eye, glm::normalize(d)};
+}
+
+glm::dmat4 Camera::view() const { return glm::lookAt(m_eye, m_target, m_up); }
+
+glm::dmat4 Camera::projection(double near_plane, double far_plane) const {
+    return glm::perspective(m_fov_y_rad, static_cast<double>(m_width) / m_height, near_plane, far_plane);
+}
+
+glm::dvec2 Camera::project(const glm::dvec3& world, double near_plane, double far_plane) const {
+    const glm::dvec4 clip = projection(near_plane, far_plane) * view() * glm::dvec4(world, 1.0);
+    const double ndc_x = clip.x / clip.w;
+    const double ndc_y = clip.y / clip.w;
+    return {(ndc_x + 1.0) * 0.5 * m_width, (1.0 - ndc_y) * 0.5 * m_height};
+}
+
+}  // namespace glassbench

@@ -1,0 +1,126 @@
+#include "glassbench/cube_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "glassbench/error.h"
+
+namespace glassbench {
+
+namespace {
+
+// OpenGL 4.5 Table 8.19: for each face, (sc, tc) in terms of the direction and the major axis.
+void face_sc_tc(int face, const glm::vec3& r, float& sc, float& tc, float& ma) {
+    switch (face) {
+    case face_px: sc = -r.z; tc = -r.y; ma = r.x; break;
+    case face_nx: sc = r.z; tc = -r.y; ma = r.x; break;
+    case face_py: sc = r.x; tc = r.z; ma = r.y; break;
+    case face_ny: sc = r.x; tc = -r.z; ma = r.y; break;
+    case face_pz: sc = r.x; tc = -r.y; ma = r.z; break;
+    default: sc = -r.x; tc = -r.y; ma = r.z; break;
+    }
+}
+
+int face_of_axis(int axis, float component) { return 2 * axis + (component < 0.0f ? 1 : 0); }
+
+}  // namespace
+
+FaceCoord select_face(const glm::vec3& r) {
+    const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+    int face;
+    if (ax >= ay && ax >= az) face = face_of_axis(0, r.x);
+    else if (ay >= az) face = face_of_axis(1, r.y);
+    else face = face_of_axis(2, r.z);
+    float sc, tc, ma;
+    face_sc_tc(face, r, sc, tc, ma);
+    const float inv = 1.0f / std::abs(ma);
+    return FaceCoord{face, 0.5f * (sc * inv + 1.0f), 0.5f * (tc * inv + 1.0f)};
+}
+
+glm::dvec3 face_direction(int face, double s, double t) {
+    const double sc = 2.0 * s - 1.0, tc = 2.0 * t - 1.0;
+    switch (face) {
+    case face_px: return {1.0, -tc, -sc};
+    case face_nx: return {-1.0, -tc, sc};
+    case face_py: return {sc, 1.0, tc};
+    case face_ny: return {sc, -1.0, -tc};
+    case face_pz: return {sc, -tc, 1.0};
+    default: return {-sc, -tc, -1.0};
+    }
+}
+
+CubeMap::CubeMap(int size) : m_size(size) {
+    if (size < 1) throw Error("cube map: face size must be >= 1");
+    for (auto& f : m_faces) f.assign(static_cast<std::size_t>(size) * size * 3, 0.0f);
+}
+
+glm::vec3 CubeMap::texel(int face, int i, int j) const {
+    const float* p = &m_faces[face][(static_cast<std::size_t>(j) * m_size + i) * 3];
+    return {p[0], p[1], p[2]};
+}
+
+void CubeMap::set_texel(int face, int i, int j, const glm::vec3& rgb) {
+    float* p = &m_faces[face][(static_cast<std::size_t>(j) * m_size + i) * 3];
+    p[0] = rgb.x; p[1] = rgb.y; p[2] = rgb.z;
+}
+
+glm::dvec3 CubeMap::texel_direction(int face, int i, int j) const {
+    return face_direction(face, (i + 0.5) / m_size, (j + 0.5) / m_size);
+}
+
+// A texel index just outside a face maps to the edge texel of the neighbouring face that shares
+// that edge (seamless filtering, OpenGL 4.5 section 8.13.1). The texel beyond a corner does not
+// exist; `exists` reports it so the caller can substitute it.
+glm::vec3 CubeMap::fetch_seamless(int face, int i, int j, bool& exists) const {
+    const int n = m_size;
+    const bool out_i = i < 0 || i >= n, out_j = j < 0 || j >= n;
+    exists = !(out_i && out_j);
+    if (!exists) return glm::vec3(0.0f);
+    if (!out_i && !out_j) return texel(face, i, j);
+    // The point on the shared edge, at the centre of the texel along the edge.
+    const double s = out_i ? (i < 0 ? 0.0 : 1.0) : (i + 0.5) / n;
+    const double t = out_j ? (j < 0 ? 0.0 : 1.0) : (j + 0.5) / n;
+    const glm::vec3 d(face_direction(face, s, t));
+    const int own_axis = face / 2;
+    int axis = -1;
+    float best = -1.0f;
+    for (int a = 0; a < 3; ++a)
+        if (a != own_axis && std::abs(d[a]) > best) { best = std::abs(d[a]); axis = a; }
+    const int neighbour = face_of_axis(axis, d[axis]);
+    float sc, tc, ma;
+    face_sc_tc(neighbour, d, sc, tc, ma);
+    const float inv = 1.0f / std::abs(ma);
+    const int ni = std::clamp(static_cast<int>(std::floor(0.5f * (sc * inv + 1.0f) * n)), 0, n - 1);
+    const int nj = std::clamp(static_cast<int>(std::floor(0.5f * (tc * inv + 1.0f) * n)), 0, n - 1);
+    return texel(neighbour, ni, nj);
+}
+
+glm::vec3 CubeMap::sample(const glm::vec3& direction) const {
+    const FaceCoord fc = select_face(direction);
+    const float u = fc.s * m_size - 0.5f, v = fc.t * m_size - 0.5f;
+    const float fu = std::floor(u), fv = std::floor(v);
+    const int i0 = static_cast<int>(fu), j0 = static_cast<int>(fv);
+    const float a = u - fu, b = v - fv;
+    glm::vec3 t[4];
+    bool ok[4];
+    t[0] = fetch_seamless(fc.face, i0, j0, ok[0]);
+    t[1] = fetch_seamless(fc.face, i0 + 1, j0, ok[1]);
+    t[2] = fetch_seamless(fc.face, i0, j0 + 1, ok[2]);
+    t[3] = fetch_seamless(fc.face, i0 + 1, j0 + 1, ok[3]);
+    // At a cube corner three faces meet and one of the four texels does not exist: it is replaced
+    // by the mean of the other three.
+    for (int k = 0; k < 4; ++k)
+        if (!ok[k]) t[k] = (t[(k + 1) % 4] + t[(k + 2) % 4] + t[(k + 3) % 4]) / 3.0f;
+    const glm::vec3 top = t[0] + a * (t[1] - t[0]);
+    const glm::vec3 bottom = t[2] + a * (t[3] - t[2]);
+    return top + b * (bottom - top);
+}
+
+glm::vec3 CubeMap::sample_nearest(const glm::vec3& direction) const {
+    const FaceCoord fc = select_face(direction);
+    const int i = std::clamp(static_cast<int>(std::floor(fc.s * m_size)), 0, m_size - 1);
+    const int j = std::clamp(static_cast<int>(std::floor(fc.t * m_size)), 0, m_size - 1);
+    return texel(fc.face, i, j);
+}
+
+}  // namespace glassbench

@@ -1,0 +1,179 @@
+#include "glassbench/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <OpenImageIO/imageio.h>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/error.h"
+
+namespace OIIO = OIIO_NAMESPACE;
+namespace fs = std::filesystem;
+
+namespace glassbench {
+
+Image::Image(int w, int h, std::vector<std::string> names)
+    : width(w), height(h), channels(std::move(names)),
+      pixels(static_cast<std::size_t>(w) * h * channels.size(), 0.0f) {}
+
+int Image::channel_index(const std::string& name) const {
+    const auto it = std::find(channels.begin(), channels.end(), name);
+    return it == channels.end() ? -1 : static_cast<int>(it - channels.begin());
+}
+
+Image Image::select(const std::vector<std::string>& names) const {
+    std::vector<int> src;
+    for (const auto& n : names) {
+        const int c = channel_index(n);
+        if (c < 0) throw InputError("image has no channel '" + n + "'");
+        src.push_back(c);
+    }
+    Image out(width, height, names);
+    const std::size_t count = static_cast<std::size_t>(width) * height;
+    for (std::size_t p = 0; p < count; ++p)
+        for (std::size_t k = 0; k < src.size(); ++k)
+            out.pixels[p * names.size() + k] = pixels[p * channels.size() + src[k]];
+    return out;
+}
+
+float srgb_to_linear(float v) {
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+float linear_to_srgb(float v) {
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+namespace {
+
+std::vector<std::string> channel_names(const OIIO::ImageSpec& spec) {
+    std::vector<std::string> names;
+    for (int c = 0; c < spec.nchannels; ++c) {
+        std::string n = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
+        if (n.empty()) n = "C" + std::to_string(c);
+        names.push_back(n);
+    }
+    return names;
+}
+
+void check_readable(const std::string& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": file does not exist");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not an image");
+    if (fs::file_size(path, ec) == 0) throw InputError(path + ": file is empty");
+}
+
+}  // namespace
+
+Image read_image(const std::string& path, const ReadOptions& options) {
+    check_readable(path);
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        std::string why = OIIO::geterror();
+        if (why.empty()) why = "not a readable image";
+        std::replace(why.begin(), why.end(), '\n', ' ');
+        throw InputError(path + ": " + why);
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(path + ": image has no pixels");
+    if (static_cast<long long>(spec.width) * spec.height > options.max_pixels)
+        throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " pixels exceeds the limit of " + std::to_string(options.max_pixels) + " pixels");
+    Image image(spec.width, spec.height, channel_names(spec));
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+        std::string why = in->geterror();
+        std::replace(why.begin(), why.end(), '\n', ' ');
+        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
+    }
+    const bool integer_format = !spec.format.is_floating_point();
+    if (integer_format && options.decode == Decode::srgb_to_linear) {
+        const int alpha = spec.alpha_channel;
+        const int nc = spec.nchannels;
+        for (std::size_t i = 0; i < image.pixels.size(); ++i)
+            if (static_cast<int>(i % nc) != alpha) image.pixels[i] = srgb_to_linear(image.pixels[i]);
+    }
+    return image;
+}
+
+std::size_t count_nonfinite(const Image& image) {
+    return static_cast<std::size_t>(std::count_if(image.pixels.begin(), image.pixels.end(),
+                                                  [](float v) { return !std::isfinite(v); }));
+}
+
+namespace {
+
+void write_with_oiio(const std::string& path, const std::string& tmp, const OIIO::ImageSpec& spec,
+                     OIIO::TypeDesc format, const void* data) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw OutputError(path + ": no image writer for this file extension");
+    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
+    if (!out->write_image(format, data)) throw OutputError(path + ": " + out->geterror());
+    if (!out->close()) throw OutputError(path + ": " + out->geterror());
+}
+
+void check_image(const std::string& path, const Image& image) {
+    if (image.width <= 0 || image.height <= 0 || image.channels.empty() ||
+        image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels.size())
+        throw Error(path + ": image to write is empty or inconsistent");
+}
+
+}  // namespace
+
+void write_exr(const std::string& path, const Image& image) {
+    check_image(path, image);
+    OIIO::ImageSpec spec(image.width, image.height, image.num_channels(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channels;
+    spec.alpha_channel = image.channel_index("A");
+    spec.attribute("compression", "zip");
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
+    });
+}
+
+void write_png(const std::string& path, const Image& image, const PngOptions& options) {
+    check_image(path, image);
+    if (image.num_channels() < 3) throw Error(path + ": PNG output needs at least three channels");
+    const int alpha = image.channel_index("A");
+    const int nc = alpha >= 0 ? 4 : 3;
+    const float gain = std::exp2(options.exposure);
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(image.width) * image.height * nc);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            for (int c = 0; c < nc; ++c) {
+                float v = image.at(x, y, c == 3 ? alpha : c);
+                if (c < 3) {
+                    v = std::isfinite(v) ? std::clamp(v * gain, 0.0f, 1.0f) : 0.0f;
+                    if (options.srgb) v = linear_to_srgb(v);
+                }
+                v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+                bytes[(static_cast<std::size_t>(y) * image.width + x) * nc + c] =
+                    static_cast<unsigned char>(std::lround(v * 255.0f));
+            }
+    OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
+    if (alpha >= 0) spec.alpha_channel = 3;
+    spec.attribute("oiio:ColorSpace", options.srgb ? "sRGB" : "Linear");
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::UINT8, bytes.data());
+    });
+}
+
+void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".exr") return write_exr(path, image);
+    if (ext == ".png") return write_png(path, image, png);
+    if (ext == ".hdr") {
+        if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
+        const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
+        OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
+        return write_atomically(path, [&](const std::string& tmp) {
+            write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+        });
+    }
+    throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png or .hdr)");
+}
+
+}  // namespace glassbench

@@ -1,0 +1,265 @@
+#include "glassbench/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glassbench/camera.h"
+#include "glassbench/error.h"
+#include "glassbench/glass.h"
+#include "glassbench/json_file.h"
+#include "glassbench/normal_map.h"
+
+namespace fs = std::filesystem;
+
+namespace glassbench {
+
+namespace {
+
+const auto positive = [](double v) { return v > 0.0; };
+const auto non_negative = [](double v) { return v >= 0.0; };
+
+bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void parse_camera(const JsonReader& r, CameraSettings& c) {
+    c.eye = r.vec3("eye", c.eye);
+    c.target = r.vec3("target", c.target);
+    c.up = r.vec3("up", c.up);
+    c.fov_y = r.number("fov_y", c.fov_y, [](double v) { return v > 0.0 && v < 180.0; }, "must be in (0, 180) degrees");
+    c.width = static_cast<int>(r.integer("width", c.width, 1, 16384));
+    c.height = static_cast<int>(r.integer("height", c.height, 1, 16384));
+    c.orbit_deg = r.number("orbit_deg", c.orbit_deg);
+    r.finish();
+}
+
+void parse_sphere(const JsonReader& r, SphereSettings& s) {
+    s.center = r.vec3("center", s.center);
+    s.radius = r.number("radius", s.radius, positive, "must be > 0");
+    const JsonReader t = r.object("tessellation");
+    s.segments = static_cast<int>(t.integer("segments", s.segments, 3, 4096));
+    s.rings = static_cast<int>(t.integer("rings", s.rings, 2, 4096));
+    t.finish();
+    r.finish();
+}
+
+void parse_faces(const JsonReader& r, EnvironmentSettings& e) {
+    const auto& v = r.raw("faces");
+    if (!v.is_array() || v.size() != 6)
+        r.fail("faces", "expected an array of 6 image paths (+X -X +Y -Y +Z -Z), got " + describe_json(v));
+    for (int i = 0; i < 6; ++i) {
+        if (!v[i].is_string() || v[i].get<std::string>().empty())
+            r.fail("faces", fmt::format("element {}: expected an image path, got {}", i, describe_json(v[i])));
+        e.faces[i] = v[i].get<std::string>();
+    }
+}
+
+void parse_environment(const JsonReader& r, EnvironmentSettings& e) {
+    const std::vector<std::string> sources = {"equirect", "faces", "procedural", "constant"};
+    int count = 0;
+    for (const auto& s : sources) count += r.has(s) ? 1 : 0;
+    if (count > 1) r.fail("", "give exactly one of equirect, faces, procedural, constant");
+    if (r.has("equirect")) {
+        e.kind = EnvironmentKind::equirect;
+        e.equirect = r.string("equirect", "");
+        if (e.equirect.empty()) r.fail("equirect", "must be an image path");
+    } else if (r.has("faces")) {
+        e.kind = EnvironmentKind::faces;
+        parse_faces(r, e);
+    } else if (r.has("constant")) {
+        e.kind = EnvironmentKind::constant;
+        e.constant = r.vec3("constant", e.constant);
+        if (!finite3(e.constant) || e.constant.x < 0 || e.constant.y < 0 || e.constant.z < 0)
+            r.fail("constant", "must be finite and >= 0");
+    } else {
+        e.kind = EnvironmentKind::procedural;
+        e.procedural = r.choice("procedural", "sky", {"sky", "direction"}) == "sky" ? ProceduralEnv::sky
+                                                                                   : ProceduralEnv::direction;
+    }
+    if (r.has("face_size") && e.kind == EnvironmentKind::faces)
+        r.fail("face_size", "not allowed with faces: the faces' own size is used");
+    e.face_size = static_cast<int>(r.integer("face_size", e.face_size, 1, 4096));
+    e.rotation_deg = r.number("rotation_deg", e.rotation_deg);
+    r.finish();
+}
+
+void parse_dispersion(const JsonReader& r, MaterialSettings& m) {
+    if (r.has("glass") == r.has("ior")) r.fail("", "give exactly one of glass (a name) or ior ([r, g, b])");
+    if (r.has("ior")) {
+        const glm::dvec3 n = r.vec3("ior", glm::dvec3(1.0));
+        if (!finite3(n) || n.x <= 0 || n.y <= 0 || n.z <= 0) r.fail("ior", "every index must be > 0");
+        m.dispersion = n;
+    } else {
+        m.dispersion_glass = r.choice("glass", "", glass_names());
+        m.wavelengths_nm = r.vec3("wavelengths_nm", m.wavelengths_nm);
+        for (int i = 0; i < 3; ++i)
+            if (!(m.wavelengths_nm[i] >= 300.0 && m.wavelengths_nm[i] <= 2500.0))
+                r.fail("wavelengths_nm", "must lie in [300, 2500] nm");
+        m.dispersion = sellmeier_indices(m.dispersion_glass, m.wavelengths_nm);
+    }
+    r.finish();
+}
+
+void parse_normal_map(const JsonReader& r, NormalMapSettings& n) {
+    if (r.has("name") == r.has("image")) r.fail("", "give exactly one of name (a built-in map) or image (a path)");
+    n.builtin = r.has("name") ? r.choice("name", "", NormalMap::builtin_names()) : "";
+    n.image = r.string("image", "");
+    if (r.has("image") && n.image.empty()) r.fail("image", "must be an image path");
+    n.strength = r.number("strength", n.strength, [](double v) { return v >= 0.0 && v <= 16.0; }, "must be in [0, 16]");
+    r.finish();
+}
+
+void parse_material(const JsonReader& r, MaterialSettings& m) {
+    m.kind = r.choice("kind", "glass", {"mirror", "glass"}) == "glass" ? MaterialKind::glass : MaterialKind::mirror;
+    m.ior = r.number("ior", m.ior, positive, "must be > 0");
+    m.ior_outside = r.number("ior_outside", m.ior_outside, positive, "must be > 0");
+    if (r.has("dispersion") && !r.raw("dispersion").is_null()) parse_dispersion(r.object("dispersion"), m);
+    m.absorption = r.vec3("absorption", m.absorption);
+    if (!finite3(m.absorption) || m.absorption.x < 0 || m.absorption.y < 0 || m.absorption.z < 0)
+        r.fail("absorption", "every coefficient must be finite and >= 0");
+    if (r.has("normal_map") && !r.raw("normal_map").is_null()) parse_normal_map(r.object("normal_map"), m.normal_map);
+    const JsonReader f = r.object("fresnel_approx");
+    m.fresnel_approx.bias = f.number("bias", m.fresnel_approx.bias);
+    m.fresnel_approx.scale = f.number("scale", m.fresnel_approx.scale);
+    m.fresnel_approx.power = f.number("power", m.fresnel_approx.power, non_negative, "must be >= 0");
+    f.finish();
+    m.polarization = r.choice("polarization", "exact", {"exact", "average"}) == "exact" ? Polarization::exact
+                                                                                       : Polarization::average;
+    r.finish();
+}
+
+GeometryMode parse_geometry(const JsonReader& r, GeometryMode fallback) {
+    const std::string g = r.choice("geometry", fallback == GeometryMode::mesh ? "mesh" : "analytic", {"analytic", "mesh"});
+    return g == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
+}
+
+void parse_reference(const JsonReader& r, ReferenceSettings& s) {
+    s.spp = static_cast<int>(r.integer("spp", s.spp, 1, 1 << 16));
+    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(s.spp))));
+    if (n * n != s.spp) r.fail("spp", fmt::format("must be a perfect square (n*n stratified samples), got {}", s.spp));
+    s.max_depth = static_cast<int>(r.integer("max_depth", s.max_depth, 1, 1024));
+    s.min_weight = r.number("min_weight", s.min_weight, [](double v) { return v > 0.0 && v < 1.0; }, "must be in (0, 1)");
+    s.geometry = parse_geometry(r, s.geometry);
+    s.mode = r.choice("mode", "split", {"split", "path"}) == "split" ? TransportMode::split : TransportMode::path;
+    s.seed = static_cast<unsigned long long>(r.integer("seed", 0, 0, (1LL << 53)));
+    r.finish();
+}
+
+void parse_raster(const JsonReader& r, RasterSettings& s) {
+    s.method = r.string("method", s.method);
+    s.msaa = static_cast<int>(r.integer("msaa", s.msaa, 1, 4));
+    if (s.msaa == 3) r.fail("msaa", "must be 1, 2 or 4, got 3");
+    s.geometry = parse_geometry(r, s.geometry);
+    s.guard_tir = r.boolean("guard_tir", s.guard_tir);
+    s.bounces = static_cast<int>(r.integer("bounces", s.bounces, 0, 16));
+    r.finish();
+}
+
+// Checks that need several sections at once.
+void validate_scene(const Scene& s) {
+    const auto& c = s.camera;
+    const auto fail = [&](const std::string& what) { throw InputError(s.source + ": " + what); };
+    if (!finite3(c.eye) || !finite3(c.target) || !finite3(c.up) || !finite3(s.sphere.center))
+        fail("camera/sphere: positions must be finite");
+    if (glm::length(c.target - c.eye) < 1e-9) fail("camera.target: must differ from camera.eye");
+    if (glm::length(c.up) < 1e-12) fail("camera.up: must not be the zero vector");
+    const glm::dvec3 view = glm::normalize(c.target - c.eye);
+    if (glm::length(glm::cross(view, glm::normalize(c.up))) < 1e-6)
+        fail("camera.up: must not be parallel to the view direction (target - eye)");
+    const glm::dvec3 eye = orbited_eye(c);
+    const double d = glm::length(eye - s.sphere.center);
+    if (d <= s.sphere.radius * (1.0 + 1e-9))
+        fail(fmt::format("camera.eye: is inside the sphere (distance {} <= radius {})", d, s.sphere.radius));
+}
+
+}  // namespace
+
+Scene parse_scene(const nlohmann::json& document, const std::string& source, const std::string& base_dir) {
+    Scene scene;
+    scene.source = source;
+    scene.base_dir = base_dir;
+    const JsonReader top(document, source, "");
+    parse_camera(top.object("camera"), scene.camera);
+    parse_sphere(top.object("sphere"), scene.sphere);
+    parse_environment(top.object("environment"), scene.environment);
+    parse_material(top.object("material"), scene.material);
+    parse_reference(top.object("reference"), scene.reference);
+    parse_raster(top.object("raster"), scene.raster);
+    top.finish();
+    validate_scene(scene);
+    return scene;
+}
+
+Scene load_scene(const std::string& path) {
+    const nlohmann::json doc = read_json_file(path, JsonLimits{1u << 20, 32});
+    std::string dir = fs::path(path).parent_path().string();
+    return parse_scene(doc, path, dir.empty() ? "." : dir);
+}
+
+std::string resolve_path(const Scene& scene, const std::string& path) {
+    const fs::path p(path);
+    if (p.is_absolute() || scene.base_dir.empty()) return path;
+    return (fs::path(scene.base_dir) / p).lexically_normal().string();
+}
+
+namespace {
+
+nlohmann::json vec(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+nlohmann::json environment_json(const EnvironmentSettings& e) {
+    nlohmann::json j;
+    switch (e.kind) {
+    case EnvironmentKind::equirect: j["equirect"] = e.equirect; break;
+    case EnvironmentKind::faces: j["faces"] = e.faces; break;
+    case EnvironmentKind::procedural: j["procedural"] = e.procedural == ProceduralEnv::sky ? "sky" : "direction"; break;
+    case EnvironmentKind::constant: j["constant"] = vec(e.constant); break;
+    }
+    if (e.kind != EnvironmentKind::faces) j["face_size"] = e.face_size;
+    j["rotation_deg"] = e.rotation_deg;
+    return j;
+}
+
+nlohmann::json material_json(const MaterialSettings& m) {
+    nlohmann::json j = {{"kind", m.kind == MaterialKind::glass ? "glass" : "mirror"},
+                        {"ior", m.ior},
+                        {"ior_outside", m.ior_outside},
+                        {"absorption", vec(m.absorption)},
+                        {"fresnel_approx", {{"bias", m.fresnel_approx.bias}, {"scale", m.fresnel_approx.scale},
+                                            {"power", m.fresnel_approx.power}}},
+                        {"polarization", m.polarization == Polarization::exact ? "exact" : "average"}};
+    if (m.dispersion) {
+        j["dispersion"] = m.dispersion_glass.empty()
+                              ? nlohmann::json{{"ior", vec(*m.dispersion)}}
+                              : nlohmann::json{{"glass", m.dispersion_glass}, {"wavelengths_nm", vec(m.wavelengths_nm)}};
+    }
+    if (m.normal_map.enabled()) {
+        j["normal_map"] = {{"strength", m.normal_map.strength}};
+        if (!m.normal_map.builtin.empty()) j["normal_map"]["name"] = m.normal_map.builtin;
+        else j["normal_map"]["image"] = m.normal_map.image;
+    }
+    return j;
+}
+
+}  // namespace
+
+nlohmann::json scene_to_json(const Scene& s) {
+    const auto& c = s.camera;
+    const auto geometry = [](GeometryMode g) { return g == GeometryMode::mesh ? "mesh" : "analytic"; };
+    return {
+        {"camera", {{"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)}, {"fov_y", c.fov_y},
+                    {"width", c.width}, {"height", c.height}, {"orbit_deg", c.orbit_deg}}},
+        {"sphere", {{"center", vec(s.sphere.center)}, {"radius", s.sphere.radius},
+                    {"tessellation", {{"segments", s.sphere.segments}, {"rings", s.sphere.rings}}}}},
+        {"environment", environment_json(s.environment)},
+        {"material", material_json(s.material)},
+        {"reference", {{"spp", s.reference.spp}, {"max_depth", s.reference.max_depth},
+                       {"min_weight", s.reference.min_weight}, {"geometry", geometry(s.reference.geometry)},
+                       {"mode", s.reference.mode == TransportMode::split ? "split" : "path"},
+                       {"seed", s.reference.seed}}},
+        {"raster", {{"method", s.raster.method}, {"msaa", s.raster.msaa}, {"geometry", geometry(s.raster.geometry)},
+                    {"guard_tir", s.raster.guard_tir}, {"bounces", s.raster.bounces}}},
+    };
+}
+
+}  // namespace glassbench

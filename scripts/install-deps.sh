@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages glassbench needs. Idempotent: a fast no-op when all are present.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libembree-dev libopenimageio-dev openimageio-tools libglm-dev libosmesa6-dev libtbb-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
+  gnuplot-nox fonts-dejavu-core
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  sudo_cmd=(sudo)
+fi
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
