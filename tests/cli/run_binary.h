@@ -1,0 +1,26 @@
+// Test helper: runs the real glassbench binary with arguments and captures its exit code, stdout
+// and stderr, so CLI tests check exactly what a user sees. Depends on POSIX.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace glassbench::test {
+
+struct RunResult {
+    int exit_code = -1;   // the process's exit status, or 128 + signal if it was killed
+    std::string out;      // everything written to stdout
+    std::string err;      // everything written to stderr
+};
+
+// Runs GLASSBENCH_BINARY (or `binary`) with `args`, in the current directory, no shell involved.
+RunResult run_glassbench(const std::vector<std::string>& args);
+RunResult run_program(const std::string& binary, const std::vector<std::string>& args);
+
+// A fresh empty directory under the system temp dir, removed by the caller (or left for debugging).
+std::string make_temp_dir(const std::string& tag);
+
+// Writes text to a file (creating it), for test inputs.
+void write_file(const std::string& path, const std::string& text);
+
+}  // namespace glassbench::test
