@@ -16,3 +16,6 @@ function(glassbench_add_test name)
     GLASSBENCH_BINARY="$<TARGET_FILE:glassbench>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
+
+add_subdirectory(scene)
+add_subdirectory(cli)

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "glassbench/image.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+using namespace glassbench::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string small_scene(const std::string& dir, const std::string& env) {
+    const std::string path = dir + "/scene.json";
+    write_file(path, R"({"environment": )" + env + "}");
+    return path;
+}
+
+}  // namespace
+
+TEST(EnvCli, WritesSixFacesAndAnEquirectAndNamesThemOnStdout) {
+    const std::string dir = make_temp_dir("envcli");
+    const std::string scene = small_scene(dir, R"({"procedural": "direction", "face_size": 16})");
+    const RunResult r = run_glassbench({"env", "--scene", scene, "--faces", dir + "/env.exr", "--equirect", dir + "/eq.exr", "--width", "64"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* s : {"px", "nx", "py", "ny", "pz", "nz"}) {
+        const std::string face = dir + "/env_" + s + ".exr";
+        EXPECT_TRUE(fs::exists(face)) << face;
+        EXPECT_NE(r.out.find(face), std::string::npos);
+        EXPECT_EQ(read_image(face).width, 16);
+    }
+    const Image eq = read_image(dir + "/eq.exr");
+    EXPECT_EQ(eq.width, 64);
+    EXPECT_EQ(eq.height, 32);
+    fs::remove_all(dir);
+}
+
+TEST(EnvCli, BadSceneIsOneLineWithExitCode4AndNoOutput) {
+    const std::string dir = make_temp_dir("envcli");
+    const std::string scene = small_scene(dir, R"({"procedural": "moon"})");
+    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr"});
+    EXPECT_EQ(r.exit_code, 4);
+    EXPECT_NE(r.err.find("environment.procedural: must be one of"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/eq.exr"));
+    fs::remove_all(dir);
+}
+
+TEST(EnvCli, MissingOutputDirectoryIsExitCode5BeforeAnyWork) {
+    const std::string dir = make_temp_dir("envcli");
+    const std::string scene = small_scene(dir, R"({"procedural": "sky", "face_size": 8})");
+    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/missing/eq.exr"});
+    EXPECT_EQ(r.exit_code, 5);
+    EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+    fs::remove_all(dir);
+}
+
+TEST(EnvCli, UnknownOptionIsAUsageErrorWithExitCode3) {
+    const RunResult r = run_glassbench({"env", "--bogus"});
+    EXPECT_EQ(r.exit_code, 3);
+    EXPECT_NE(r.err.find("usage error"), std::string::npos) << r.err;
+}
