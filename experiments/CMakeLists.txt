@@ -1,0 +1,8 @@
+add_library(glassbench_experiments STATIC
+  src/sweep_spec.cpp
+)
+add_library(glassbench::experiments ALIAS glassbench_experiments)
+target_include_directories(glassbench_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(glassbench_experiments
+  PUBLIC glassbench::scene
+  PRIVATE fmt::fmt glassbench_warnings)

@@ -1,0 +1,174 @@
+#include "glassbench/sweep_spec.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "glassbench/error.h"
+#include "glassbench/json_file.h"
+#include "glassbench/scene_file.h"
+
+namespace fs = std::filesystem;
+
+namespace glassbench {
+
+std::uint64_t fnv1a64(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+std::string hex64(std::uint64_t value) { return fmt::format("{:016x}", value); }
+
+void set_json_path(nlohmann::json& document, const std::string& path, const nlohmann::json& value) {
+    nlohmann::json* node = &document;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = path.find('.', start);
+        const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+        if (key.empty()) throw InputError(fmt::format("axis path \"{}\": empty component", path));
+        if (!node->is_object()) throw InputError(fmt::format("axis path \"{}\": \"{}\" is not inside an object", path, key));
+        if (dot == std::string::npos) {
+            (*node)[key] = value;
+            return;
+        }
+        if (!node->contains(key)) (*node)[key] = nlohmann::json::object();
+        node = &(*node)[key];
+        start = dot + 1;
+    }
+}
+
+namespace {
+
+nlohmann::json base_scene_document(const JsonReader& top, const std::string& base_dir, std::string& scene_dir) {
+    const auto& v = top.raw("scene");
+    if (v.is_object()) {
+        scene_dir = base_dir;
+        return v;
+    }
+    if (!v.is_string()) top.fail("scene", "expected a scene file path or an inline scene object, got " + describe_json(v));
+    const std::string path = (fs::path(base_dir) / v.get<std::string>()).lexically_normal().string();
+    const std::string dir = fs::path(path).parent_path().string();
+    scene_dir = dir.empty() ? "." : dir;
+    return read_json_file(path, JsonLimits{1u << 20, 32});
+}
+
+void parse_axes(const JsonReader& top, SweepSpec& spec) {
+    const auto& axes = top.raw("axes");
+    if (!axes.is_array() || axes.empty()) top.fail("axes", "expected a non-empty array of {\"path\", \"values\"}");
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        const JsonReader a(axes[k], spec.source, fmt::format("axes[{}]", k));
+        SweepAxis axis;
+        axis.path = a.string("path", "");
+        if (axis.path.empty()) a.fail("path", "must be a dotted scene path such as \"material.ior\"");
+        if (!a.has("values") || !a.raw("values").is_array() || a.raw("values").empty())
+            a.fail("values", "expected a non-empty array");
+        for (const auto& v : a.raw("values")) axis.values.push_back(v);
+        a.finish();
+        spec.axes.push_back(std::move(axis));
+    }
+}
+
+}  // namespace
+
+SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir) {
+    SweepSpec spec;
+    spec.source = source;
+    const JsonReader top(document, source, "");
+    if (!top.has("scene")) top.fail("scene", "missing: a scene file path or an inline scene object");
+    spec.base_scene = base_scene_document(top, base_dir, spec.base_dir);
+    parse_axes(top, spec);
+    spec.raster_frames = static_cast<int>(top.integer("raster_frames", spec.raster_frames, 1, 1000));
+    spec.reference_repeats = static_cast<int>(top.integer("reference_repeats", spec.reference_repeats, 1, 100));
+    if (top.has("thresholds")) {
+        const auto& t = top.raw("thresholds");
+        if (!t.is_array()) top.fail("thresholds", "expected an array of numbers > 0");
+        spec.thresholds.clear();
+        for (const auto& v : t) {
+            if (!v.is_number() || v.get<double>() <= 0.0) top.fail("thresholds", "expected an array of numbers > 0");
+            spec.thresholds.push_back(v.get<double>());
+        }
+    }
+    const std::size_t max_points = 100000;
+    std::size_t count = 1;
+    for (const auto& a : spec.axes) {
+        count *= a.values.size();
+        if (count > max_points) top.fail("axes", fmt::format("the sweep has more than {} points", max_points));
+    }
+    top.finish();
+    spec.hash = fnv1a64(document.dump() + spec.base_scene.dump());
+    sweep_points(spec);  // validates every point's scene up front
+    return spec;
+}
+
+SweepSpec load_sweep_spec(const std::string& path) {
+    const std::string dir = fs::path(path).parent_path().string();
+    return parse_sweep_spec(read_json_file(path), path, dir.empty() ? "." : dir);
+}
+
+std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
+    std::size_t count = 1;
+    for (const auto& a : spec.axes) count *= a.values.size();
+    std::vector<SweepPoint> points;
+    points.reserve(count);
+    for (std::size_t index = 0; index < count; ++index) {
+        SweepPoint p;
+        p.index = index;
+        p.params = nlohmann::json::object();
+        nlohmann::json doc = spec.base_scene;
+        std::size_t rest = index;
+        std::vector<std::size_t> pick(spec.axes.size());
+        for (std::size_t k = spec.axes.size(); k-- > 0;) {
+            pick[k] = rest % spec.axes[k].values.size();
+            rest /= spec.axes[k].values.size();
+        }
+        for (std::size_t k = 0; k < spec.axes.size(); ++k) {
+            const auto& value = spec.axes[k].values[pick[k]];
+            try {
+                set_json_path(doc, spec.axes[k].path, value);
+            } catch (const InputError& e) {
+                throw InputError(fmt::format("{}: axes[{}]: {}", spec.source, k, e.what()));
+            }
+            p.params[spec.axes[k].path] = value;
+        }
+        const std::string where = fmt::format("{} (point {}: {})", spec.source, index, p.params.dump());
+        p.scene = parse_scene(doc, where, spec.base_dir);
+        points.push_back(std::move(p));
+    }
+    return points;
+}
+
+void parse_shard(const std::string& text, int& i, int& n) {
+    const auto slash = text.find('/');
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        std::size_t used = 0;
+        i = std::stoi(text.substr(0, slash), &used);
+        if (used != slash) throw std::invalid_argument("junk");
+        n = std::stoi(text.substr(slash + 1), &used);
+        if (used != text.size() - slash - 1) throw std::invalid_argument("junk");
+    } catch (const std::exception&) {
+        throw InputError(fmt::format("--shard: expected i/N such as 0/4, got \"{}\"", text));
+    }
+    if (n < 1 || i < 0 || i >= n) throw InputError(fmt::format("--shard: need 0 <= i < N, got {}/{}", i, n));
+}
+
+std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n) {
+    std::vector<SweepPoint> out;
+    for (const auto& p : points)
+        if (static_cast<int>(p.index % static_cast<std::size_t>(n)) == i) out.push_back(p);
+    return out;
+}
+
+std::string reference_cache_key(const Scene& scene) {
+    nlohmann::json j = scene_to_json(scene);
+    j.erase("raster");
+    j["material"].erase("fresnel_approx");
+    j["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
+    return hex64(fnv1a64(j.dump()));
+}
+
+}  // namespace glassbench

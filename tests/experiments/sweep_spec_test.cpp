@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "glassbench/error.h"
+#include "glassbench/sweep_spec.h"
+
+using namespace glassbench;
+using nlohmann::json;
+
+namespace {
+
+SweepSpec spec_of(const std::string& text) { return parse_sweep_spec(json::parse(text), "sweep.json", "."); }
+
+const char* kTwoAxes = R"({
+  "scene": {"camera": {"width": 16, "height": 16}},
+  "axes": [{"path": "raster.method", "values": ["reflect", "refract", "fresnel"]},
+           {"path": "material.ior", "values": [0.8, 1.33]}]
+})";
+
+}  // namespace
+
+TEST(SweepSpec, PointsAreTheCartesianProductWithTheFirstAxisSlowest) {
+    const auto points = sweep_points(spec_of(kTwoAxes));
+    ASSERT_EQ(points.size(), 6u);
+    EXPECT_EQ(points[0].params["raster.method"], "reflect");
+    EXPECT_EQ(points[0].params["material.ior"], 0.8);
+    EXPECT_EQ(points[1].params["material.ior"], 1.33);
+    EXPECT_EQ(points[5].params["raster.method"], "fresnel");
+    EXPECT_EQ(points[5].scene.material.ior, 1.33);
+    EXPECT_EQ(points[5].scene.raster.method, "fresnel");
+    EXPECT_EQ(points[5].scene.camera.width, 16);  // the base scene is kept under the axes
+    for (std::size_t k = 0; k < points.size(); ++k) EXPECT_EQ(points[k].index, k);
+}
+
+TEST(SweepSpec, ShardsPartitionThePointsWhateverTheirCount) {
+    const auto points = sweep_points(spec_of(kTwoAxes));
+    for (int n = 1; n <= 7; ++n) {
+        std::multiset<std::size_t> seen;
+        for (int i = 0; i < n; ++i)
+            for (const auto& p : shard_points(points, i, n)) seen.insert(p.index);
+        EXPECT_EQ(seen.size(), points.size());
+        EXPECT_EQ(std::set<std::size_t>(seen.begin(), seen.end()).size(), points.size());  // no duplicates
+    }
+}
+
+TEST(SweepSpec, ShardArgumentIsParsedStrictly) {
+    int i = -1, n = -1;
+    parse_shard("2/5", i, n);
+    EXPECT_EQ(i, 2);
+    EXPECT_EQ(n, 5);
+    for (const char* bad : {"5/5", "-1/3", "1", "a/b", "1/0", "1/3x", ""}) EXPECT_THROW(parse_shard(bad, i, n), InputError) << bad;
+}
+
+TEST(SweepSpec, AnInvalidAxisValueNamesTheSpecThePointAndTheField) {
+    try {
+        spec_of(R"({"scene": {}, "axes": [{"path": "material.ior", "values": [1.5, -2]}]})");
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("sweep.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("point 1"), std::string::npos) << m;
+        EXPECT_NE(m.find("material.ior: must be > 0"), std::string::npos) << m;
+    }
+    EXPECT_THROW(spec_of(R"({"scene": {}, "axes": []})"), InputError);
+    EXPECT_THROW(spec_of(R"({"scene": {}, "axes": [{"path": "a", "values": [1]}], "extra": 1})"), InputError);
+}
+
+TEST(SweepSpec, ReferenceCacheKeyIgnoresWhatOnlyTheRasterUses) {
+    const auto points = sweep_points(spec_of(kTwoAxes));
+    // Same IOR, different raster method: same reference. Different IOR: different reference.
+    EXPECT_EQ(reference_cache_key(points[0].scene), reference_cache_key(points[2].scene));
+    EXPECT_NE(reference_cache_key(points[0].scene), reference_cache_key(points[1].scene));
+    Scene a = points[0].scene, b = points[0].scene;
+    b.material.fresnel_approx.scale = 4.0;
+    EXPECT_EQ(reference_cache_key(a), reference_cache_key(b));
+    b.reference.spp = 64;
+    EXPECT_NE(reference_cache_key(a), reference_cache_key(b));
+}
+
+TEST(SweepSpec, SetJsonPathCreatesIntermediateObjects) {
+    json doc = json::object();
+    set_json_path(doc, "material.normal_map.strength", 2.0);
+    EXPECT_EQ(doc["material"]["normal_map"]["strength"], 2.0);
+    json leaf = {{"material", 3}};
+    EXPECT_THROW(set_json_path(leaf, "material.ior", 1.0), InputError);
+}
