@@ -1,0 +1,69 @@
+// `glassbench raster`: draws the scene with one of the raster programs through OSMesa and writes
+// the float image with its coverage and failure-flag channels (docs/raster.md).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app_common.h"
+#include "commands.h"
+#include "glassbench/atomic_file.h"
+#include "glassbench/raster.h"
+#include "glassbench/scene_file.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct RasterOptions {
+    std::string scene;
+    std::string output;
+    std::optional<std::string> method;
+    std::optional<int> msaa;
+    std::optional<std::string> geometry;
+    bool guard_tir = false;
+    std::optional<int> bounces;
+};
+
+void apply_overrides(const RasterOptions& o, RasterSettings& s) {
+    if (o.method) s.method = *o.method;
+    if (o.msaa) s.msaa = *o.msaa;
+    if (o.geometry) s.geometry = *o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
+    if (o.guard_tir) s.guard_tir = true;
+    if (o.bounces) s.bounces = *o.bounces;
+}
+
+void run_raster(const RasterOptions& o) {
+    check_output_path(o.output);
+    Scene scene = load_scene(o.scene);
+    apply_overrides(o, scene.raster);
+    RasterRenderer renderer(scene);  // checks the method and the GL limits before any real work
+    renderer.set_environment(load_environment_noted(scene));
+    const Image image = renderer.render();
+    write_image(o.output, image);
+    const RasterStats s = raster_stats(image);
+    note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",
+                     scene.raster.method, s.object_pixels, s.undefined_pixels, s.tir_pixels, s.fresnel_clamped_pixels));
+    fmt::print("{}\n", o.output);
+}
+
+}  // namespace
+
+void add_raster_command(CLI::App& root) {
+    auto o = std::make_shared<RasterOptions>();
+    CLI::App* cmd = root.add_subcommand("raster", "Draw the scene with a raster environment-mapping program (OSMesa)");
+    cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
+    cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
+    cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")
+        ->check(CLI::IsMember(raster_methods()));
+    cmd->add_option("--msaa", o->msaa, "Samples per pixel: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}));
+    cmd->add_option("--geometry", o->geometry, "mesh (UV sphere) or analytic (exact silhouette)")
+        ->check(CLI::IsMember({"mesh", "analytic"}));
+    cmd->add_flag("--guard-tir", o->guard_tir, "Replace refract()'s zero vector at total internal reflection");
+    cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed")->check(CLI::Range(0, 16));
+    cmd->callback([o] { run_raster(*o); });
+}
+
+}  // namespace glassbench::app

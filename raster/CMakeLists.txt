@@ -1,0 +1,51 @@
+# glassbench_raster: the seed's environment-mapping programs and exact variants, drawn by OpenGL 4.5
+# core through OSMesa (llvmpipe). GL entry points come from libOSMesa itself: libGL is not linked.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# The shader files, embedded into the library as text at build time (cmake/embed_shaders.cmake).
+set(GLASSBENCH_SHADERS
+  prelude_gl45.glsl
+  prelude_es300.glsl
+  background.vert
+  background.frag
+  sphere.vert
+  sphere_common.glsl
+  normal_map.glsl
+  fresnel.glsl
+  surface.glsl
+  sphere_main.glsl
+  method_normal.glsl
+  method_reflect.glsl
+  method_refract.glsl
+  method_fresnel.glsl
+  method_dispersion.glsl
+  method_fresnel_exact.glsl
+  method_sphere_exact.glsl
+)
+list(TRANSFORM GLASSBENCH_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE _shader_paths)
+set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} "-DSHADERS=${_shader_paths}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${_shader_paths} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding raster shaders"
+  VERBATIM)
+
+add_library(glassbench_raster STATIC
+  src/gl_context.cpp
+  src/gl_program.cpp
+  src/render_target.cpp
+  src/sphere_geometry.cpp
+  src/programs.cpp
+  src/raster_renderer.cpp
+  ${_embedded}
+)
+add_library(glassbench::raster ALIAS glassbench_raster)
+target_include_directories(glassbench_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(glassbench_raster PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(glassbench_raster
+  PUBLIC glassbench::scene
+  PRIVATE PkgConfig::OSMESA fmt::fmt glassbench_warnings)

@@ -1,0 +1,46 @@
+// Shared by every sphere program: the environment lookup, the per-pixel flags and the two
+// operations of the seed whose result GLSL leaves undefined.
+uniform samplerCube u_env;
+uniform mat3 u_world_to_env;
+uniform vec3 u_eye;
+uniform vec3 u_center;
+uniform float u_radius;
+uniform mat4 u_view_projection;
+
+// Written to the second colour attachment: x = undefined (the program did something GLSL leaves
+// undefined), y = tir (refract() met total internal reflection), z = fresnel_clamped.
+vec4 g_flags = vec4(0.0);
+
+// Radiance arriving from world direction d (as Environment::radiance on the CPU).
+vec3 env(vec3 d) {
+    return texture(u_env, u_world_to_env * d).rgb;
+}
+
+// Seed section 2.5.1: refract() returns vec3(0) at total internal reflection (GLSL ES 3.00
+// section 8.4) and a cube lookup with a zero direction is undefined. Seed-faithful builds keep the
+// zero vector and flag the pixel undefined; GB_GUARD_TIR substitutes the mirror direction, where
+// physically all the light goes at total internal reflection.
+vec3 refract_checked(vec3 incident, vec3 normal, float eta) {
+    vec3 t = refract(incident, normal, eta);
+    if (t == vec3(0.0)) {
+        g_flags.y = 1.0;
+#ifdef GB_GUARD_TIR
+        t = reflect(incident, normal);
+#else
+        g_flags.x = 1.0;
+#endif
+    }
+    return t;
+}
+
+// Seed section 2.5.2: the empirical reflection coefficient
+// clamp(bias + scale * pow(1 + dot(I, N), power), 0, 1). The clamp is part of the method; pixels
+// where it bites are flagged. pow() of a negative base (1 + dot < 0 by rounding) is undefined.
+uniform vec3 u_fresnel_approx;  // bias, scale, power
+float empirical_fresnel(vec3 incident, vec3 normal) {
+    float base = 1.0 + dot(incident, normal);
+    if (base < 0.0) g_flags.x = 1.0;
+    float raw = u_fresnel_approx.x + u_fresnel_approx.y * pow(base, u_fresnel_approx.z);
+    if (raw < 0.0 || raw > 1.0) g_flags.z = 1.0;
+    return max(0.0, min(1.0, raw));
+}

@@ -1,0 +1,296 @@
+#include <optional>
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <fmt/format.h>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "gl_context.h"
+#include "gl_program.h"
+#include "glassbench/camera.h"
+#include "glassbench/error.h"
+#include "glassbench/normal_map.h"
+#include "glassbench/raster.h"
+#include "glassbench/scene_file.h"
+#include "programs.h"
+#include "render_target.h"
+#include "sphere_geometry.h"
+
+namespace glassbench {
+
+using namespace raster_detail;
+
+namespace {
+
+// Texture units: the environment cube map and the normal map.
+constexpr int kEnvUnit = 0;
+constexpr int kNormalMapUnit = 1;
+
+void check_limits(const Scene& s, const GlLimits& l) {
+    const int max_size = std::min({l.max_renderbuffer_size, l.max_viewport[0], l.max_viewport[1]});
+    if (s.camera.width > max_size || s.camera.height > max_size)
+        throw InputError(fmt::format("{}: camera.width/height: {}x{} exceeds the GL limit of {} pixels per side", s.source,
+                                     s.camera.width, s.camera.height, max_size));
+    if (s.raster.msaa != 1 && s.raster.msaa != 2 && s.raster.msaa != 4)
+        throw InputError(fmt::format("{}: raster.msaa: must be 1, 2 or 4, got {}", s.source, s.raster.msaa));
+    if (s.raster.msaa > l.max_samples)
+        throw InputError(fmt::format("{}: raster.msaa: {} exceeds GL_MAX_SAMPLES = {}", s.source, s.raster.msaa, l.max_samples));
+    if (s.raster.bounces < 0 || s.raster.bounces > 16)
+        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 16], got {}", s.source, s.raster.bounces));
+    check_raster_method(s.raster.method, s.source + ": raster.method");
+}
+
+std::optional<NormalMap> load_normal_map(const Scene& s) {
+    const auto& n = s.material.normal_map;
+    if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
+    if (!n.image.empty()) return NormalMap::from_image(resolve_path(s, n.image));
+    return std::nullopt;
+}
+
+// Uploads interleaved position/normal vertices and indices into a new vertex array.
+void upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(2, buffers);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned)), mesh.indices.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glBindVertexArray(0);
+}
+
+// The background quad in clip coordinates at the far plane (z = w), drawn as a triangle strip.
+void upload_background_quad(unsigned& vao, unsigned& vbo) {
+    const float quad[16] = {-1, -1, 1, 1, 1, -1, 1, 1, -1, 1, 1, 1, 1, 1, 1, 1};
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(0);
+    glBindVertexArray(0);
+}
+
+void set_texture_filtering(GLenum target) {
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
+}
+
+}  // namespace
+
+struct RasterRenderer::Impl {
+    Scene scene;
+    Camera camera;
+    GlContext context;
+    std::optional<NormalMap> normal_map;
+    std::unique_ptr<RenderTarget> target;
+    std::unique_ptr<GlProgram> background, sphere;
+    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_buffers[2] = {0, 0};
+    unsigned env_texture = 0, normal_texture = 0;
+    int sphere_indices = 0;
+    glm::mat3 world_to_env{1.0f};
+    bool has_environment = false;
+
+    explicit Impl(const Scene& s) : scene(s), camera(s.camera) {}
+    ~Impl();
+    void upload_geometry();
+    void upload_normal_map();
+    void build_programs();
+    void set_uniforms();
+    void draw_sphere();
+};
+
+RasterRenderer::Impl::~Impl() {
+    context.make_current();
+    background.reset();
+    sphere.reset();
+    target.reset();
+    glDeleteVertexArrays(1, &bg_vao);
+    glDeleteBuffers(1, &bg_vbo);
+    glDeleteVertexArrays(1, &sphere_vao);
+    glDeleteBuffers(2, sphere_buffers);
+    glDeleteTextures(1, &env_texture);
+    glDeleteTextures(1, &normal_texture);
+}
+
+void RasterRenderer::Impl::upload_geometry() {
+    upload_background_quad(bg_vao, bg_vbo);
+    const TriangleMesh mesh = scene.raster.geometry == GeometryMode::mesh ? uv_sphere_mesh(scene.sphere)
+                                                                           : silhouette_proxy(scene.sphere, camera.eye());
+    upload_mesh(mesh, sphere_vao, sphere_buffers);
+    sphere_indices = static_cast<int>(mesh.indices.size());
+    check_gl("geometry upload");
+}
+
+void RasterRenderer::Impl::upload_normal_map() {
+    if (!normal_map) return;
+    const auto& l = context.limits();
+    if (normal_map->width() > l.max_texture_size || normal_map->height() > l.max_texture_size)
+        throw InputError(fmt::format("{}: material.normal_map: {}x{} exceeds GL_MAX_TEXTURE_SIZE = {}", scene.source,
+                                     normal_map->width(), normal_map->height(), l.max_texture_size));
+    glGenTextures(1, &normal_texture);
+    glActiveTexture(GL_TEXTURE0 + kNormalMapUnit);
+    glBindTexture(GL_TEXTURE_2D, normal_texture);
+    // Row 0 of the map (v near 0) is the first row uploaded, so texture t = v.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, normal_map->width(), normal_map->height(), 0, GL_RGB, GL_FLOAT,
+                 normal_map->data().data());
+    set_texture_filtering(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    check_gl("normal-map upload");
+}
+
+void RasterRenderer::Impl::build_programs() {
+    background = std::make_unique<GlProgram>("background", background_vertex(ShaderTarget::gl45),
+                                             background_fragment(ShaderTarget::gl45));
+    if (scene.raster.method != "background")
+        sphere = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
+                                             sphere_fragment(scene, ShaderTarget::gl45));
+}
+
+void RasterRenderer::Impl::set_uniforms() {
+    const DepthRange depth = depth_range(scene.sphere, camera.eye());
+    const glm::dmat4 view = camera.view();
+    const glm::dmat4 projection = camera.projection(depth.near_plane, depth.far_plane);
+    // Seed section 2.2: M_tex = inverse(view rotation) * inverse(projection).
+    const glm::dmat4 m_tex = glm::dmat4(glm::transpose(glm::dmat3(view))) * glm::inverse(projection);
+    background->set("u_tex", glm::mat4(m_tex));
+    background->set("u_world_to_env", world_to_env);
+    background->set("u_env", kEnvUnit);
+    if (!sphere) return;
+    const auto& m = scene.material;
+    const glm::dvec3 ior = scene.channel_ior();
+    sphere->set("u_view_projection", glm::mat4(projection * view));
+    sphere->set("u_eye", glm::vec3(camera.eye()));
+    sphere->set("u_center", glm::vec3(scene.sphere.center));
+    sphere->set("u_radius", static_cast<float>(scene.sphere.radius));
+    sphere->set("u_world_to_env", world_to_env);
+    sphere->set("u_env", kEnvUnit);
+    sphere->set("u_normal_map", kNormalMapUnit);
+    sphere->set("u_normal_strength", static_cast<float>(m.normal_map.strength));
+    sphere->set("u_fresnel_approx", glm::vec3(m.fresnel_approx.bias, m.fresnel_approx.scale, m.fresnel_approx.power));
+    sphere->set("u_eta_ratio", static_cast<float>(m.ior_outside / m.ior));
+    sphere->set("u_eta_ratios", glm::vec3(m.ior_outside / ior));
+    sphere->set("u_channel_ior", glm::vec3(ior));
+    sphere->set("u_ior_outside", static_cast<float>(m.ior_outside));
+    sphere->set("u_absorption", glm::vec3(m.absorption));
+    sphere->set("u_bounces", scene.raster.bounces);
+    sphere->set("u_mirror", m.kind == MaterialKind::mirror ? 1 : 0);
+}
+
+void RasterRenderer::Impl::draw_sphere() {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    // The analytic silhouette decides coverage in the fragment shader, so with MSAA it must run
+    // per sample to give a fractional coverage.
+    const bool per_sample = scene.raster.geometry == GeometryMode::analytic && scene.raster.msaa > 1;
+    if (per_sample) {
+        glEnable(GL_SAMPLE_SHADING);
+        glMinSampleShading(1.0f);
+    }
+    sphere->use();
+    glBindVertexArray(sphere_vao);
+    glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
+    if (per_sample) glDisable(GL_SAMPLE_SHADING);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    check_gl(("sphere pass (" + scene.raster.method + ")").c_str());
+}
+
+RasterRenderer::RasterRenderer(const Scene& scene) : m_impl(std::make_unique<Impl>(scene)) {
+    check_limits(scene, m_impl->context.limits());
+    m_impl->normal_map = load_normal_map(scene);
+    m_impl->upload_geometry();
+    m_impl->upload_normal_map();
+    m_impl->target = std::make_unique<RenderTarget>(scene.camera.width, scene.camera.height, scene.raster.msaa);
+}
+
+RasterRenderer::~RasterRenderer() = default;
+
+std::string RasterRenderer::gl_renderer() const { return m_impl->context.renderer(); }
+
+void RasterRenderer::set_environment(const Environment& environment) {
+    auto& impl = *m_impl;
+    impl.context.make_current();
+    const CubeMap& cube = environment.cube();
+    if (cube.size() > impl.context.limits().max_cube_map_size)
+        throw InputError(fmt::format("{}: environment: cube face size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE = {}",
+                                     impl.scene.source, cube.size(), impl.context.limits().max_cube_map_size));
+    if (!impl.env_texture) glGenTextures(1, &impl.env_texture);
+    glActiveTexture(GL_TEXTURE0 + kEnvUnit);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, impl.env_texture);
+    // Texel row 0 of a face is t = 0 (cube_map.h), the first row GL reads.
+    for (int f = 0; f < 6; ++f)
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, cube.size(), cube.size(), 0, GL_RGB, GL_FLOAT,
+                     cube.face_data(f).data());
+    set_texture_filtering(GL_TEXTURE_CUBE_MAP);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    impl.world_to_env = environment.world_to_env();
+    impl.has_environment = true;
+    check_gl("environment upload");
+}
+
+Image RasterRenderer::render() {
+    auto& impl = *m_impl;
+    if (!impl.has_environment) throw Error("raster: render() called before set_environment()");
+    impl.context.make_current();
+    if (!impl.background) impl.build_programs();
+    impl.set_uniforms();
+    impl.target->begin();
+    glDisable(GL_DEPTH_TEST);
+    impl.background->use();
+    glBindVertexArray(impl.bg_vao);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    check_gl("background pass");
+    if (impl.sphere) impl.draw_sphere();
+    std::vector<float> colour, flags;
+    impl.target->resolve_and_read(colour, flags);
+    const int w = impl.scene.camera.width, h = impl.scene.camera.height;
+    Image image(w, h, raster_channels());
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // GL row 0 is the bottom row; the image's row 0 is the top.
+            const std::size_t src = (static_cast<std::size_t>(h - 1 - y) * w + x) * 4;
+            for (int c = 0; c < 4; ++c) image.at(x, y, c) = colour[src + c];
+            for (int c = 0; c < 3; ++c) image.at(x, y, 4 + c) = flags[src + c];
+        }
+    return image;
+}
+
+const std::vector<std::string>& raster_channels() {
+    static const std::vector<std::string> names = {"R", "G", "B", "coverage", "undefined", "tir", "fresnel_clamped"};
+    return names;
+}
+
+RasterStats raster_stats(const Image& image) {
+    RasterStats s;
+    const int cov = image.channel_index("coverage"), und = image.channel_index("undefined");
+    const int tir = image.channel_index("tir"), clamped = image.channel_index("fresnel_clamped");
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            s.object_pixels += cov >= 0 && image.at(x, y, cov) > 0.0f;
+            s.undefined_pixels += und >= 0 && image.at(x, y, und) > 0.0f;
+            s.tir_pixels += tir >= 0 && image.at(x, y, tir) > 0.0f;
+            s.fresnel_clamped_pixels += clamped >= 0 && image.at(x, y, clamped) > 0.0f;
+        }
+    return s;
+}
+
+Image render_raster(const Scene& scene, const Environment& environment) {
+    RasterRenderer renderer(scene);
+    renderer.set_environment(environment);
+    return renderer.render();
+}
+
+}  // namespace glassbench

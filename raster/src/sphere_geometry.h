@@ -1,0 +1,39 @@
+// The geometry the raster draws: the UV-sphere mesh with the scene's tessellation, the bounding
+// proxy of the analytic silhouette, and the near/far planes chosen from the sphere. Private to the
+// raster library. Depends on the scene library and GLM.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "glassbench/camera.h"
+#include "glassbench/scene.h"
+
+namespace glassbench::raster_detail {
+
+// Interleaved float vertices: world position (3) then unit outward normal (3).
+struct TriangleMesh {
+    std::vector<float> vertices;
+    std::vector<unsigned> indices;  // counter-clockwise seen from outside
+};
+
+// Vertex (i, j), i in [0, segments], j in [0, rings], sits at u = i/segments, v = j/rings of the
+// sphere's UV convention (normal_map.h): n = (sin(pi v) cos(phi), cos(pi v), sin(pi v) sin(phi)),
+// phi = 2 pi (u - 0.5), position = center + radius n. Pole rows keep one triangle per segment.
+TriangleMesh uv_sphere_mesh(const SphereSettings& sphere);
+
+// A camera-facing quad that covers the sphere's whole silhouette: it lies in the plane
+// perpendicular to eye->centre through the sphere point nearest the eye, and spans the cone of
+// rays tangent to the sphere (half-angle asin(r/d)), enlarged by 1%.
+TriangleMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
+
+struct DepthRange {
+    double near_plane;
+    double far_plane;
+};
+// near = (d - r)/2 and far = 2 (d + r), with d the eye-centre distance: the whole sphere lies well
+// inside the depth range whatever the camera distance.
+DepthRange depth_range(const SphereSettings& sphere, const glm::dvec3& eye);
+
+}  // namespace glassbench::raster_detail
