@@ -18,6 +18,7 @@ include(GlassbenchWarnings)
 
 add_subdirectory(scene)
 add_subdirectory(experiments)
+add_subdirectory(raster)
 add_subdirectory(apps)
 
 if(GLASSBENCH_BUILD_TESTS)
