@@ -92,6 +92,10 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
             spec.thresholds.push_back(v.get<double>());
         }
     }
+    if (top.has("truth")) {
+        spec.truth = top.raw("truth");
+        if (!spec.truth.is_object()) top.fail("truth", "expected an object of reference settings, e.g. {\"spp\": 64}");
+    }
     const std::size_t max_points = 100000;
     std::size_t count = 1;
     for (const auto& a : spec.axes) {
@@ -136,6 +140,8 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
         }
         const std::string where = fmt::format("{} (point {}: {})", spec.source, index, p.params.dump());
         p.scene = parse_scene(doc, where, spec.base_dir);
+        for (const auto& item : spec.truth.items()) set_json_path(doc, "reference." + item.key(), item.value());
+        p.truth = parse_scene(doc, where + " truth", spec.base_dir);
         points.push_back(std::move(p));
     }
     return points;

@@ -85,3 +85,11 @@ TEST(SweepSpec, SetJsonPathCreatesIntermediateObjects) {
     json leaf = {{"material", 3}};
     EXPECT_THROW(set_json_path(leaf, "material.ior", 1.0), InputError);
 }
+
+TEST(SweepSpec, TruthSettingsApplyToTheGroundTruthOnly) {
+    const auto points = sweep_points(spec_of(R"({"scene": {}, "truth": {"spp": 64},
+        "axes": [{"path": "reference.spp", "values": [1, 4]}]})"));
+    EXPECT_EQ(points[1].scene.reference.spp, 4);
+    EXPECT_EQ(points[1].truth.reference.spp, 64);
+    EXPECT_THROW(spec_of(R"({"scene": {}, "truth": {"spp": 3}, "axes": [{"path": "material.ior", "values": [1.5]}]})"), InputError);
+}

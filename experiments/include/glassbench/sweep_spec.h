@@ -27,6 +27,7 @@ struct SweepSpec {
     int raster_frames = 5;              // frames timed per raster point (median reported), [1, 1000]
     int reference_repeats = 1;          // timed reference renders per distinct scene, [1, 100]
     std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
+    nlohmann::json truth = nlohmann::json::object();  // reference settings of the ground truth, over the scene's
     std::uint64_t hash = 0;             // hash of the whole spec: shards of one sweep share it
 };
 
@@ -34,6 +35,7 @@ struct SweepPoint {
     std::size_t index = 0;              // position in the full product, stable across shards
     nlohmann::json params;              // {"material.ior": 1.33, ...} the axes' values
     Scene scene;                        // the validated scene of this point
+    Scene truth;                        // the same scene with the spec's truth reference settings
 };
 
 // Reads and validates a sweep spec; every axis value must yield a valid scene (errors name the
