@@ -1,4 +1,5 @@
 add_library(glassbench_experiments STATIC
+  src/minimize.cpp
   src/sweep_spec.cpp
 )
 add_library(glassbench::experiments ALIAS glassbench_experiments)
