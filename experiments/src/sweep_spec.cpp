@@ -62,11 +62,19 @@ void parse_axes(const JsonReader& top, SweepSpec& spec) {
     for (std::size_t k = 0; k < axes.size(); ++k) {
         const JsonReader a(axes[k], spec.source, fmt::format("axes[{}]", k));
         SweepAxis axis;
-        axis.path = a.string("path", "");
-        if (axis.path.empty()) a.fail("path", "must be a dotted scene path such as \"material.ior\"");
-        if (!a.has("values") || !a.raw("values").is_array() || a.raw("values").empty())
-            a.fail("values", "expected a non-empty array");
-        for (const auto& v : a.raw("values")) axis.values.push_back(v);
+        axis.variants = a.has("variants");
+        const std::string list = axis.variants ? "variants" : "values";
+        if (axis.variants == a.has("values")) a.fail("", "give either path and values, or variants");
+        if (!axis.variants) {
+            axis.path = a.string("path", "");
+            if (axis.path.empty()) a.fail("path", "must be a dotted scene path such as \"material.ior\"");
+        }
+        if (!a.raw(list).is_array() || a.raw(list).empty()) a.fail(list, "expected a non-empty array");
+        for (const auto& v : a.raw(list)) {
+            if (axis.variants && (!v.is_object() || v.empty()))
+                a.fail(list, "every variant must be a non-empty object {\"path\": value, ...}");
+            axis.values.push_back(v);
+        }
         a.finish();
         spec.axes.push_back(std::move(axis));
     }
@@ -131,12 +139,15 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
         }
         for (std::size_t k = 0; k < spec.axes.size(); ++k) {
             const auto& value = spec.axes[k].values[pick[k]];
-            try {
-                set_json_path(doc, spec.axes[k].path, value);
-            } catch (const InputError& e) {
-                throw InputError(fmt::format("{}: axes[{}]: {}", spec.source, k, e.what()));
+            const nlohmann::json settings = spec.axes[k].variants ? value : nlohmann::json{{spec.axes[k].path, value}};
+            for (const auto& item : settings.items()) {
+                try {
+                    set_json_path(doc, item.key(), item.value());
+                } catch (const InputError& e) {
+                    throw InputError(fmt::format("{}: axes[{}]: {}", spec.source, k, e.what()));
+                }
+                p.params[item.key()] = item.value();
             }
-            p.params[spec.axes[k].path] = value;
         }
         const std::string where = fmt::format("{} (point {}: {})", spec.source, index, p.params.dump());
         p.scene = parse_scene(doc, where, spec.base_dir);

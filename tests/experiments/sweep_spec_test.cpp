@@ -93,3 +93,16 @@ TEST(SweepSpec, TruthSettingsApplyToTheGroundTruthOnly) {
     EXPECT_EQ(points[1].truth.reference.spp, 64);
     EXPECT_THROW(spec_of(R"({"scene": {}, "truth": {"spp": 3}, "axes": [{"path": "material.ior", "values": [1.5]}]})"), InputError);
 }
+
+TEST(SweepSpec, VariantAxesSetSeveralPathsTogether) {
+    const auto points = sweep_points(spec_of(R"({"scene": {}, "axes": [
+        {"variants": [{"raster.method": "fresnel"}, {"raster.method": "reference", "reference.spp": 4}]},
+        {"path": "material.ior", "values": [1.2, 1.5]}]})"));
+    ASSERT_EQ(points.size(), 4u);
+    EXPECT_EQ(points[0].scene.reference.spp, 16);  // the default where a variant does not set it
+    EXPECT_EQ(points[2].scene.raster.method, "reference");
+    EXPECT_EQ(points[2].scene.reference.spp, 4);
+    EXPECT_EQ(points[3].params["reference.spp"], 4);
+    EXPECT_THROW(spec_of(R"({"scene": {}, "axes": [{"variants": [3]}]})"), InputError);
+    EXPECT_THROW(spec_of(R"({"scene": {}, "axes": [{"variants": [{"a": 1}], "path": "b", "values": [1]}]})"), InputError);
+}

@@ -14,9 +14,12 @@
 
 namespace glassbench {
 
+// One axis: either one path and its values, or "variants", each an object {path: value, ...}
+// setting several paths together (e.g. a method with its own settings).
 struct SweepAxis {
     std::string path;                   // dotted JSON path into the scene, e.g. "material.ior"
-    std::vector<nlohmann::json> values;  // the values it takes, in order
+    std::vector<nlohmann::json> values;  // the values it takes, in order (variants: the objects)
+    bool variants = false;              // values are {path: value} objects
 };
 
 struct SweepSpec {
