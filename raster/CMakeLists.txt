@@ -9,6 +9,7 @@ set(GLASSBENCH_SHADERS
   prelude_es300.glsl
   background.vert
   background.frag
+  cube_probe.frag
   sphere.vert
   sphere_common.glsl
   normal_map.glsl
@@ -36,6 +37,8 @@ add_custom_command(
 add_library(glassbench_raster STATIC
   src/gl_context.cpp
   src/gl_program.cpp
+  src/gl_resources.cpp
+  src/cube_probe.cpp
   src/render_target.cpp
   src/sphere_geometry.cpp
   src/programs.cpp

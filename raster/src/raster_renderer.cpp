@@ -7,6 +7,7 @@
 
 #include "gl_context.h"
 #include "gl_program.h"
+#include "gl_resources.h"
 #include "glassbench/camera.h"
 #include "glassbench/error.h"
 #include "glassbench/normal_map.h"
@@ -45,42 +46,6 @@ std::optional<NormalMap> load_normal_map(const Scene& s) {
     if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
     if (!n.image.empty()) return NormalMap::from_image(resolve_path(s, n.image));
     return std::nullopt;
-}
-
-// Uploads interleaved position/normal vertices and indices into a new vertex array.
-void upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(2, buffers);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned)), mesh.indices.data(), GL_STATIC_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(0);
-    glEnableVertexAttribArray(1);
-    glBindVertexArray(0);
-}
-
-// The background quad in clip coordinates at the far plane (z = w), drawn as a triangle strip.
-void upload_background_quad(unsigned& vao, unsigned& vbo) {
-    const float quad[16] = {-1, -1, 1, 1, 1, -1, 1, 1, -1, 1, 1, 1, 1, 1, 1, 1};
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(1, &vbo);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(0);
-    glBindVertexArray(0);
-}
-
-void set_texture_filtering(GLenum target) {
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
 }
 
 }  // namespace
@@ -135,15 +100,8 @@ void RasterRenderer::Impl::upload_normal_map() {
     if (normal_map->width() > l.max_texture_size || normal_map->height() > l.max_texture_size)
         throw InputError(fmt::format("{}: material.normal_map: {}x{} exceeds GL_MAX_TEXTURE_SIZE = {}", scene.source,
                                      normal_map->width(), normal_map->height(), l.max_texture_size));
-    glGenTextures(1, &normal_texture);
-    glActiveTexture(GL_TEXTURE0 + kNormalMapUnit);
-    glBindTexture(GL_TEXTURE_2D, normal_texture);
-    // Row 0 of the map (v near 0) is the first row uploaded, so texture t = v.
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, normal_map->width(), normal_map->height(), 0, GL_RGB, GL_FLOAT,
-                 normal_map->data().data());
-    set_texture_filtering(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    normal_texture = upload_texture_2d(normal_map->width(), normal_map->height(), normal_map->data().data(),
+                                       Filter::linear, true, kNormalMapUnit);
     check_gl("normal-map upload");
 }
 
@@ -225,17 +183,7 @@ void RasterRenderer::set_environment(const Environment& environment) {
     if (cube.size() > impl.context.limits().max_cube_map_size)
         throw InputError(fmt::format("{}: environment: cube face size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE = {}",
                                      impl.scene.source, cube.size(), impl.context.limits().max_cube_map_size));
-    if (!impl.env_texture) glGenTextures(1, &impl.env_texture);
-    glActiveTexture(GL_TEXTURE0 + kEnvUnit);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, impl.env_texture);
-    // Texel row 0 of a face is t = 0 (cube_map.h), the first row GL reads.
-    for (int f = 0; f < 6; ++f)
-        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, cube.size(), cube.size(), 0, GL_RGB, GL_FLOAT,
-                     cube.face_data(f).data());
-    set_texture_filtering(GL_TEXTURE_CUBE_MAP);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    impl.env_texture = upload_cube_map(cube, impl.env_texture, kEnvUnit);
     impl.world_to_env = environment.world_to_env();
     impl.has_environment = true;
     check_gl("environment upload");

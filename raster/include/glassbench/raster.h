@@ -66,4 +66,11 @@ private:
 // RasterRenderer(scene), set_environment(environment), render().
 Image render_raster(const Scene& scene, const Environment& environment);
 
+// Looks each direction up in `cube` through llvmpipe with the raster's texture set-up (RGBA32F,
+// seamless, no mipmaps, no rotation): the GPU side of the CPU sampler's fidelity tests. The
+// renderer always filters linearly; nearest exposes which face and texel GL selects.
+enum class CubeFilter { linear, nearest };
+std::vector<glm::vec3> gl_cube_lookup(const CubeMap& cube, const std::vector<glm::vec3>& directions,
+                                      CubeFilter filter = CubeFilter::linear);
+
 }  // namespace glassbench

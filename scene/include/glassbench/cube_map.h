@@ -21,7 +21,8 @@ struct FaceCoord {
     float t = 0.0f;
 };
 
-// Face selection by the major axis; ties resolve to X over Y over Z (as llvmpipe does).
+// Face selection by the major axis; ties resolve to Z over Y over X (as llvmpipe does). The zero
+// vector maps to the centre of the +Z face (-Z for a negative zero z), as llvmpipe reads it.
 FaceCoord select_face(const glm::vec3& direction);
 
 // The (unnormalised) direction through the point (s, t) of a face: the inverse of select_face.

@@ -1,0 +1,30 @@
+// GL resources shared by the renderer and the cube probe: float textures (the environment cube
+// map and 2D maps, all RGBA32F without mipmaps) and vertex arrays. Private to the raster library.
+// Depends on GL (hidden in the .cpp).
+#pragma once
+
+#include "glassbench/cube_map.h"
+#include "sphere_geometry.h"
+
+namespace glassbench::raster_detail {
+
+// Uploads the six faces as RGBA32F (alpha 1), GL_LINEAR, clamp to edge, no mipmaps, and enables
+// GL_TEXTURE_CUBE_MAP_SEAMLESS. Texel row 0 of a face (t = 0, cube_map.h) is the first row GL
+// reads. Returns `texture`, or a new texture name if it is 0; binds it to texture unit `unit`.
+unsigned upload_cube_map(const CubeMap& cube, unsigned texture, int unit);
+
+enum class Filter { linear, nearest };
+
+// Uploads width x height RGB floats (row 0 first, so texture t = 0 is row 0) as a new RGBA32F 2D
+// texture bound to `unit`: s repeats when repeat_s (else clamps), t clamps to edge.
+unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filter, bool repeat_s, int unit);
+
+// Uploads interleaved position/normal vertices (attributes 0 and 1) and indices into a new
+// vertex array; buffers receives the vertex and index buffer names.
+void upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
+
+// The background quad in clip coordinates at the far plane (z = w = 1), attribute 0, drawn as a
+// 4-vertex triangle strip.
+void upload_background_quad(unsigned& vao, unsigned& vbo);
+
+}  // namespace glassbench::raster_detail
