@@ -2,5 +2,7 @@ add_executable(glassbench
   glassbench.cpp
   app_common.cpp
   cmd_env.cpp
+  cmd_compare.cpp
+  compare_options.cpp
 )
-target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)

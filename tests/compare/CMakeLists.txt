@@ -1,0 +1,8 @@
+glassbench_add_test(compare_tests
+  compare_cli_test.cpp
+  metrics_test.cpp
+  regions_test.cpp
+  statistics_test.cpp
+  test_images.cpp
+)
+target_link_libraries(compare_tests PRIVATE glassbench::compare)
