@@ -240,11 +240,12 @@ std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, c
 
 float flip_tone_map(float x) {
     // Narkowicz's ACES fit (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) of 0.6 x, as in HDR-FLIP.
-    constexpr float k0 = 0.6f * 0.6f * 2.51f, k1 = 0.6f * 0.03f, k3 = 0.6f * 0.6f * 2.43f, k4 = 0.6f * 0.59f,
-                    k5 = 0.14f;
-    x = std::max(x, 0.0f);
+    // Evaluated in double so that x^2 cannot overflow for any finite float x.
+    constexpr double k0 = 0.6 * 0.6 * 2.51, k1 = 0.6 * 0.03, k3 = 0.6 * 0.6 * 2.43, k4 = 0.6 * 0.59, k5 = 0.14;
+    if (!(x > 0)) return 0.0f;
     if (!std::isfinite(x)) return 1.0f;
-    return std::clamp((k0 * x * x + k1 * x) / (k3 * x * x + k4 * x + k5), 0.0f, 1.0f);
+    const double d = x;
+    return static_cast<float>(std::clamp((k0 * d * d + k1 * d) / (k3 * d * d + k4 * d + k5), 0.0, 1.0));
 }
 
 FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<unsigned char>& valid) {

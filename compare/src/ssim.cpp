@@ -10,14 +10,21 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
                             const SsimOptions& options) {
     const detail::Kernel k = detail::gaussian_kernel(options.sigma, options.radius);
     const std::size_t n = ref.size();
-    std::vector<float> xx(n), yy(n), xy(n);
+    // (Co)variances are shift-invariant: computing them on values minus the reference's mean keeps
+    // E[x^2] - E[x]^2 from cancelling catastrophically in float where the image is bright and flat.
+    double offset = 0;
+    for (float v : ref) offset += v;
+    const float c = static_cast<float>(offset / static_cast<double>(n));
+    std::vector<float> xs(n), ys(n), xx(n), yy(n), xy(n);
     for (std::size_t i = 0; i < n; ++i) {
-        xx[i] = ref[i] * ref[i];
-        yy[i] = test[i] * test[i];
-        xy[i] = ref[i] * test[i];
+        xs[i] = ref[i] - c;
+        ys[i] = test[i] - c;
+        xx[i] = xs[i] * xs[i];
+        yy[i] = ys[i] * ys[i];
+        xy[i] = xs[i] * ys[i];
     }
-    const auto mx = detail::filter_separable(ref, width, height, k, k);
-    const auto my = detail::filter_separable(test, width, height, k, k);
+    const auto mx = detail::filter_separable(xs, width, height, k, k);
+    const auto my = detail::filter_separable(ys, width, height, k, k);
     const auto sxx = detail::filter_separable(xx, width, height, k, k);
     const auto syy = detail::filter_separable(yy, width, height, k, k);
     const auto sxy = detail::filter_separable(xy, width, height, k, k);
@@ -26,8 +33,8 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
     std::vector<float> out(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         // Local (co)variances as E[xy] - E[x]E[y] (Wang et al., Eq. 14-16 with a Gaussian window).
-        const double ux = mx[i], uy = my[i];
-        const double vx = sxx[i] - ux * ux, vy = syy[i] - uy * uy, cxy = sxy[i] - ux * uy;
+        const double sx = mx[i], sy = my[i], ux = sx + c, uy = sy + c;
+        const double vx = sxx[i] - sx * sx, vy = syy[i] - sy * sy, cxy = sxy[i] - sx * sy;
         out[i] = static_cast<float>((2 * ux * uy + c1) * (2 * cxy + c2) / ((ux * ux + uy * uy + c1) * (vx + vy + c2)));
     });
     return out;

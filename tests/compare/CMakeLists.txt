@@ -1,7 +1,9 @@
 glassbench_add_test(compare_tests
   compare_cli_test.cpp
+  flip_test.cpp
   metrics_test.cpp
   regions_test.cpp
+  ssim_test.cpp
   statistics_test.cpp
   test_images.cpp
 )
