@@ -19,6 +19,7 @@ include(GlassbenchWarnings)
 add_subdirectory(scene)
 add_subdirectory(experiments)
 add_subdirectory(raster)
+add_subdirectory(compare)
 add_subdirectory(apps)
 
 if(GLASSBENCH_BUILD_TESTS)

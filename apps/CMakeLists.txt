@@ -3,5 +3,9 @@ add_executable(glassbench
   app_common.cpp
   cmd_env.cpp
   cmd_raster.cpp
+  cmd_compare.cpp
+  compare_options.cpp
 )
-target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::raster CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::raster)
+target_link_libraries(glassbench PRIVATE glassbench::compare)
