@@ -8,9 +8,9 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/atomic_file.h"
 #include "glassbench/environment.h"
 #include "glassbench/error.h"
+#include "glassbench/image.h"
 #include "glassbench/scene_file.h"
 
 namespace glassbench::app {
@@ -36,8 +36,8 @@ void run_env(const EnvOptions& o) {
     if (o.faces.empty() && o.equirect.empty()) throw InputError("env: give --faces and/or --equirect");
     if (o.width < 2 || o.width > 32768) throw InputError(fmt::format("--width: must be in [2, 32768], got {}", o.width));
     if (!o.faces.empty())
-        for (const char* s : face_suffixes()) check_output_path(face_path(o.faces, s));
-    if (!o.equirect.empty()) check_output_path(o.equirect);
+        for (const char* s : face_suffixes()) check_image_output_path(face_path(o.faces, s));
+    if (!o.equirect.empty()) check_image_output_path(o.equirect);
     const Scene scene = load_scene(o.scene);
     const Environment env = load_environment_noted(scene);
     if (!o.faces.empty()) {

@@ -19,3 +19,4 @@ endfunction()
 
 add_subdirectory(scene)
 add_subdirectory(cli)
+add_subdirectory(bad_inputs)

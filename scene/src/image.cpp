@@ -160,20 +160,35 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
     });
 }
 
-void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+namespace {
+
+// The lower-case extension of an image output path; throws OutputError if write_image cannot write it.
+std::string output_extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".exr" && ext != ".png" && ext != ".hdr")
+        throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png or .hdr)");
+    return ext;
+}
+
+}  // namespace
+
+void check_image_output_path(const std::string& path) {
+    output_extension(path);
+    check_output_path(path);
+}
+
+void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+    const std::string ext = output_extension(path);
     if (ext == ".exr") return write_exr(path, image);
     if (ext == ".png") return write_png(path, image, png);
-    if (ext == ".hdr") {
-        if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
-        const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
-        OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
-        return write_atomically(path, [&](const std::string& tmp) {
-            write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
-        });
-    }
-    throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png or .hdr)");
+    // .hdr, the only other extension output_extension accepts.
+    if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
+    const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
+    OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+    });
 }
 
 }  // namespace glassbench

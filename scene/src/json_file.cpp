@@ -66,6 +66,10 @@ nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits)
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(fmt::format("{}: malformed JSON at {}", path, line_column(text, e.byte > 0 ? e.byte - 1 : 0)));
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number literal beyond the double range (1e400) is a bad file, not an internal error.
+        const std::string what = e.what();
+        throw InputError(path + ": malformed JSON: " + what.substr(what.find(']') + 2));
     }
 }
 

@@ -64,6 +64,10 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
 // Chooses write_exr or write_png by extension (.exr, .png); the .hdr writer takes RGB only.
 void write_image(const std::string& path, const Image& image, const PngOptions& png = {});
 
+// Throws OutputError unless write_image could write `path`: a supported extension and
+// check_output_path(). Call for every output before any work, so no run writes some outputs and fails.
+void check_image_output_path(const std::string& path);
+
 // sRGB transfer functions (IEC 61966-2-1), exact piecewise form.
 float srgb_to_linear(float v);
 float linear_to_srgb(float v);
