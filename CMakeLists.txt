@@ -17,6 +17,7 @@ include(GlassbenchDependencies)
 include(GlassbenchWarnings)
 
 add_subdirectory(scene)
+add_subdirectory(raytrace)
 add_subdirectory(apps)
 
 if(GLASSBENCH_BUILD_TESTS)

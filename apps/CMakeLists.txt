@@ -2,5 +2,6 @@ add_executable(glassbench
   glassbench.cpp
   app_common.cpp
   cmd_env.cpp
+  cmd_reference.cpp
 )
-target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::raytrace CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -2,6 +2,7 @@
 // environment loading did, and printing diagnostics. Depends on the scene library and CLI11.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "glassbench/environment.h"
@@ -11,6 +12,10 @@ namespace glassbench::app {
 
 // Prints "glassbench: note: <text>" on stderr.
 void note(const std::string& text);
+
+// A progress bar "label [####    ] 42%" on stderr, redrawn in place, if stderr is a terminal;
+// otherwise an empty function (no progress output in logs and pipes).
+std::function<void(int done, int total)> progress_bar(const std::string& label);
 
 // Loads the environment of a scene and notes on stderr anything it clamped.
 Environment load_environment_noted(const Scene& scene);

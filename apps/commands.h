@@ -9,5 +9,6 @@ class App;
 namespace glassbench::app {
 
 void add_env_command(CLI::App& root);
+void add_reference_command(CLI::App& root);
 
 }  // namespace glassbench::app

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + "\n"; });
     glassbench::app::add_env_command(app);
+    glassbench::app::add_reference_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,91 @@
+// `glassbench reference`: renders a scene's ground truth (raytrace/) into a multi-layer OpenEXR:
+// total RGB, coverage, rays, cut tail and the per-order layers (docs/reference.md).
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app_common.h"
+#include "commands.h"
+#include "glassbench/atomic_file.h"
+#include "glassbench/error.h"
+#include "glassbench/reference.h"
+#include "glassbench/scene_file.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct ReferenceOptions {
+    std::string scene;
+    std::string output;
+    ReferenceSettings overrides;  // fields given on the command line replace the scene's
+    std::string geometry, mode;
+    int threads = 0;
+    bool stats = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void apply_overrides(const CLI::App& cmd, const ReferenceOptions& o, ReferenceSettings& s) {
+    if (cmd.count("--spp")) s.spp = o.overrides.spp;
+    if (cmd.count("--max-depth")) s.max_depth = o.overrides.max_depth;
+    if (cmd.count("--min-weight")) s.min_weight = o.overrides.min_weight;
+    if (cmd.count("--seed")) s.seed = o.overrides.seed;
+    if (cmd.count("--geometry")) s.geometry = o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
+    if (cmd.count("--mode")) s.mode = o.mode == "path" ? TransportMode::path : TransportMode::split;
+}
+
+void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
+    const auto ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : std::string();
+    if (ext != ".exr") throw InputError("-o " + o.output + ": the reference writes multi-layer OpenEXR, use a .exr path");
+    check_output_path(o.output);
+    const auto t_load = std::chrono::steady_clock::now();
+    Scene scene = load_scene(o.scene);
+    apply_overrides(cmd, o, scene.reference);
+    validate_reference_settings(scene.reference);
+    const Environment env = load_environment_noted(scene);
+    const double load_s = seconds_since(t_load);
+    const ReferenceRenderer renderer(scene, env);
+    RenderOptions options;
+    options.threads = o.threads;
+    options.progress = progress_bar("reference");
+    const ReferenceImage result = renderer.render(options);
+    const auto t_write = std::chrono::steady_clock::now();
+    write_exr(o.output, result.image);
+    const double write_s = seconds_since(t_write);
+    fmt::print("{}\n", o.output);
+    if (!o.stats) return;
+    const RenderStats& s = result.stats;
+    fmt::print(stderr, "reference: {}x{}, {} spp, {} rays ({:.2f} per sample), {:.1f} M rays/s\n", result.image.width,
+               result.image.height, scene.reference.spp, s.rays, double(s.rays) / double(s.samples),
+               s.rays / s.render_seconds * 1e-6);
+    fmt::print(stderr, "reference: time load {:.3f} s, build {:.3f} s, render {:.3f} s, write {:.3f} s\n", load_s,
+               renderer.build_seconds(), s.render_seconds, write_s);
+    fmt::print(stderr, "reference: cut tail <= {:.3g} of the incident weight per pixel, radiance <= {:.3g}\n", s.max_tail,
+               s.tail_radiance_bound);
+}
+
+}  // namespace
+
+void add_reference_command(CLI::App& root) {
+    auto o = std::make_shared<ReferenceOptions>();
+    CLI::App* cmd = root.add_subcommand("reference", "Render the ground truth (Embree, exact Fresnel, every internal bounce)");
+    cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
+    cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
+    cmd->add_option("--spp", o->overrides.spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
+    cmd->add_option("--max-depth", o->overrides.max_depth, "Maximum interfaces along a path, [1, 1024]");
+    cmd->add_option("--min-weight", o->overrides.min_weight, "Cut branches below this throughput, (0, 1)");
+    cmd->add_option("--geometry", o->geometry, "analytic sphere or the raster's mesh")->check(CLI::IsMember({"analytic", "mesh"}));
+    cmd->add_option("--mode", o->mode, "split (deterministic ray tree) or path (stochastic)")->check(CLI::IsMember({"split", "path"}));
+    cmd->add_option("--seed", o->overrides.seed, "RNG key for jitter and path sampling");
+    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
+    cmd->callback([o, cmd] { run_reference(*cmd, *o); });
+}
+
+}  // namespace glassbench::app

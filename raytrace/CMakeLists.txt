@@ -1,0 +1,14 @@
+find_package(embree 3 REQUIRED)  # target: embree (no namespace); header <embree3/rtcore.h>
+
+add_library(glassbench_raytrace STATIC
+  src/fresnel.cpp
+  src/sphere_mesh.cpp
+  src/ray_caster.cpp
+  src/transport.cpp
+  src/reference.cpp
+)
+add_library(glassbench::raytrace ALIAS glassbench_raytrace)
+target_include_directories(glassbench_raytrace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(glassbench_raytrace
+  PUBLIC glassbench::scene
+  PRIVATE embree TBB::tbb glassbench_warnings)

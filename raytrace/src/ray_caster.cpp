@@ -1,0 +1,257 @@
+#include "glassbench/ray_caster.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glassbench/error.h"
+#include "glassbench/sphere_mesh.h"
+
+namespace glassbench {
+
+namespace {
+
+// Embree hands the context pointer back to the geometry callbacks, so extending it carries the
+// double-precision ray to them (rtcIntersect1 only). `embree` must stay the first member.
+struct CastContext {
+    RTCIntersectContext embree;
+    const CastRay* ray = nullptr;
+    double t = std::numeric_limits<double>::infinity();  // double-precision distance of the accepted hit
+};
+
+struct AnalyticSphere {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+};
+
+// Nearest positive root of |o + t d - c|^2 = r^2 in double precision. The discriminant is formed as
+// r^2 - |f - (f.d) d|^2 and the smaller root as c/q (Haines et al., "Precision Improvements for
+// Ray/Sphere Intersection", Ray Tracing Gems, 2019, ch. 7), which stays accurate for distant origins
+// and tangent rays. A ray leaving the sphere's surface can only meet it again at the far end of its
+// chord, t = -2 f.d, so the self-hit at t ~ 0 is excluded exactly.
+bool sphere_distance(const AnalyticSphere& s, const CastRay& ray, double& t) {
+    const glm::dvec3 f = ray.origin - s.center;
+    const double b = glm::dot(f, ray.direction);
+    if (ray.leaving == 0) {
+        t = -2.0 * b;
+        return b < 0.0;
+    }
+    const glm::dvec3 l = f - b * ray.direction;
+    const double disc = s.radius * s.radius - glm::dot(l, l);
+    if (disc < 0.0) return false;
+    const double q = -b - std::copysign(std::sqrt(disc), b);
+    if (q == 0.0) return false;
+    const double c = glm::dot(f, f) - s.radius * s.radius;
+    double t0 = c / q, t1 = q;
+    if (t0 > t1) std::swap(t0, t1);
+    t = t0 > 0.0 ? t0 : t1;
+    return t > 0.0;
+}
+
+void sphere_bounds(const RTCBoundsFunctionArguments* args) {
+    const auto* s = static_cast<const AnalyticSphere*>(args->geometryUserPtr);
+    // Padded by a relative 1e-6 so that float rounding never cuts the sphere off.
+    const glm::dvec3 lo = s->center - s->radius * (1.0 + 1e-6), hi = s->center + s->radius * (1.0 + 1e-6);
+    *args->bounds_o = RTCBounds{float(lo.x), float(lo.y), float(lo.z), 0.0f, float(hi.x), float(hi.y), float(hi.z), 0.0f};
+}
+
+void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
+    if (args->N != 1 || !args->valid[0]) return;  // only rtcIntersect1 is used: the double ray is in the context
+    auto* ctx = reinterpret_cast<CastContext*>(args->context);
+    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    double t = 0.0;
+    if (!sphere_distance(*static_cast<const AnalyticSphere*>(args->geometryUserPtr), *ctx->ray, t)) return;
+    if (t < rh->ray.tnear || t > rh->ray.tfar) return;
+    ctx->t = t;
+    rh->ray.tfar = static_cast<float>(t);
+    rh->hit.u = rh->hit.v = 0.0f;
+    rh->hit.primID = args->primID;
+    rh->hit.geomID = args->geomID;
+    rh->hit.instID[0] = args->context->instID[0];
+}
+
+// Mesh mode: a ray leaving a triangle never hits that triangle again (it is planar).
+void reject_leaving_triangle(const RTCFilterFunctionNArguments* args) {
+    const auto* ctx = reinterpret_cast<const CastContext*>(args->context);
+    for (unsigned i = 0; i < args->N; ++i)
+        if (args->valid[i] && static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ctx->ray->leaving)
+            args->valid[i] = 0;
+}
+
+}  // namespace
+
+struct RayCaster::Impl {
+    GeometryMode mode = GeometryMode::analytic;
+    AnalyticSphere sphere;
+    std::vector<glm::dvec3> positions;  // the mesh as Embree holds it (float-rounded), in double
+    std::vector<glm::dvec3> normals;
+    std::vector<std::array<unsigned, 3>> triangles;
+    std::vector<glm::dvec3> face_normals;  // unit, outward
+    double offset = 0.0;                   // origin offset off the leaving triangle, scene units
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    std::mutex error_mutex;
+    std::string error;  // first error Embree reported
+
+    ~Impl() {
+        if (scene) rtcReleaseScene(scene);
+        if (device) rtcReleaseDevice(device);
+    }
+    // Embree's error callback only records; check() turns the record into an exception.
+    static void record_error(void* user, RTCError code, const char* message) {
+        auto* impl = static_cast<Impl*>(user);
+        const std::lock_guard<std::mutex> lock(impl->error_mutex);
+        if (impl->error.empty()) impl->error = fmt::format("{} (error code {})", message ? message : "unknown error", int(code));
+    }
+    void check(const char* step) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error.empty()) throw BackendError(fmt::format("embree: {}: {}", step, error));
+    }
+    void add_analytic();
+    void add_mesh(const SphereSettings& settings);
+    SurfaceHit mesh_hit(const CastRay& ray, const RTCRayHit& rh) const;
+    CastRay offset_from_leaving(const CastRay& ray) const;
+};
+
+void RayCaster::Impl::add_analytic() {
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    check("creating the sphere geometry");
+    rtcSetGeometryUserPrimitiveCount(geom, 1);
+    rtcSetGeometryUserData(geom, &sphere);
+    rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(geom, sphere_intersect);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    check("setting up the sphere geometry");
+}
+
+void RayCaster::Impl::add_mesh(const SphereSettings& settings) {
+    const SphereMesh mesh = make_sphere_mesh(settings);
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    check("creating the mesh geometry");
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), mesh.positions.size()));
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned), mesh.triangles.size()));
+    check("allocating the mesh buffers");
+    for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+        const glm::vec3 p(mesh.positions[k]);
+        v[3 * k] = p.x; v[3 * k + 1] = p.y; v[3 * k + 2] = p.z;
+        positions.emplace_back(p);  // refinement uses exactly the triangles Embree traverses
+    }
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
+        for (int c = 0; c < 3; ++c) idx[3 * k + c] = mesh.triangles[k][c];
+    normals = mesh.normals;
+    triangles = mesh.triangles;
+    for (const auto& t : triangles)
+        face_normals.push_back(glm::normalize(glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]])));
+    // About 8 float ulps of the largest coordinate: more than the rounding of the origin to float.
+    offset = 1e-6 * (std::max({std::abs(settings.center.x), std::abs(settings.center.y), std::abs(settings.center.z)}) +
+                     settings.radius);
+    rtcSetGeometryIntersectFilterFunction(geom, reject_leaving_triangle);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    check("setting up the mesh geometry");
+}
+
+// Embree finds the triangle in float; the distance and barycentrics are recomputed in double
+// (Moller & Trumbore 1997) on the same float-rounded vertices, falling back to Embree's values for a
+// ray in the triangle's plane.
+SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RTCRayHit& rh) const {
+    const auto& tri = triangles[rh.hit.primID];
+    const glm::dvec3 &p0 = positions[tri[0]], &p1 = positions[tri[1]], &p2 = positions[tri[2]];
+    const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+    const glm::dvec3 pv = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, pv);
+    double t = rh.ray.tfar, u = rh.hit.u, v = rh.hit.v;
+    if (std::abs(det) > 1e-300) {
+        const glm::dvec3 tv = ray.origin - p0, qv = glm::cross(tv, e1);
+        u = glm::dot(tv, pv) / det;
+        v = glm::dot(ray.direction, qv) / det;
+        t = glm::dot(e2, qv) / det;
+    }
+    u = std::clamp(u, 0.0, 1.0);
+    v = std::clamp(v, 0.0, 1.0 - u);
+    SurfaceHit h;
+    h.t = std::max(t, 0.0);
+    h.position = ray.origin + h.t * ray.direction;
+    h.geometric_normal = glm::normalize(glm::cross(e1, e2));
+    h.shading_normal = glm::normalize((1.0 - u - v) * normals[tri[0]] + u * normals[tri[1]] + v * normals[tri[2]]);
+    h.primitive = static_cast<int>(rh.hit.primID);
+    return h;
+}
+
+// Float traversal cannot tell on which side of a triangle a float-rounded origin lies, so a ray
+// leaving the mesh starts a few ulps off its triangle, on the side it heads to (Woop-style
+// offsetting; cf. Wachter & Binder, Ray Tracing Gems ch. 6). With the convex mesh this leaves no
+// self-hit of the neighbouring triangles and no missed exit (measured in tests/raytrace).
+CastRay RayCaster::Impl::offset_from_leaving(const CastRay& ray) const {
+    if (ray.leaving < 0) return ray;
+    const glm::dvec3& n = face_normals[static_cast<std::size_t>(ray.leaving)];
+    CastRay r = ray;
+    r.origin += (glm::dot(ray.direction, n) < 0.0 ? -offset : offset) * n;
+    return r;
+}
+
+RayCaster::RayCaster(const SphereSettings& sphere, GeometryMode mode) : m_impl(std::make_unique<Impl>()) {
+    if (!(sphere.radius > 0.0)) throw InputError(fmt::format("sphere.radius: must be > 0, got {}", sphere.radius));
+    Impl& m = *m_impl;
+    m.mode = mode;
+    m.sphere = AnalyticSphere{sphere.center, sphere.radius};
+    m.device = rtcNewDevice(nullptr);
+    if (!m.device)
+        throw BackendError(fmt::format("embree: cannot create a device (error code {})", int(rtcGetDeviceError(nullptr))));
+    rtcSetDeviceErrorFunction(m.device, Impl::record_error, &m);
+    m.scene = rtcNewScene(m.device);
+    m.check("creating the scene");
+    rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);  // watertight traversal: no ray slips between triangles
+    rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+    if (mode == GeometryMode::analytic) m.add_analytic();
+    else m.add_mesh(sphere);
+    rtcCommitScene(m.scene);
+    m.check("building the scene");
+}
+
+RayCaster::~RayCaster() = default;
+RayCaster::RayCaster(RayCaster&&) noexcept = default;
+RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
+
+GeometryMode RayCaster::mode() const { return m_impl->mode; }
+
+std::optional<SurfaceHit> RayCaster::cast(const CastRay& cast_ray) const {
+    const CastRay ray = m_impl->mode == GeometryMode::mesh ? m_impl->offset_from_leaving(cast_ray) : cast_ray;
+    CastContext ctx;
+    rtcInitIntersectContext(&ctx.embree);
+    ctx.ray = &ray;
+    RTCRayHit rh{};
+    rh.ray.org_x = float(ray.origin.x); rh.ray.org_y = float(ray.origin.y); rh.ray.org_z = float(ray.origin.z);
+    rh.ray.dir_x = float(ray.direction.x); rh.ray.dir_y = float(ray.direction.y); rh.ray.dir_z = float(ray.direction.z);
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(m_impl->scene, &ctx.embree, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    if (m_impl->mode == GeometryMode::mesh) return m_impl->mesh_hit(ray, rh);
+    const AnalyticSphere& s = m_impl->sphere;
+    SurfaceHit h;
+    h.t = ctx.t;
+    const glm::dvec3 n = glm::normalize(ray.origin + ctx.t * ray.direction - s.center);
+    h.position = s.center + s.radius * n;  // on the sphere to double precision, so no error accumulates over bounces
+    h.geometric_normal = h.shading_normal = n;
+    h.primitive = 0;
+    return h;
+}
+
+}  // namespace glassbench

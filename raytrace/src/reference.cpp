@@ -1,0 +1,229 @@
+#include "glassbench/reference.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "float_mode.h"
+#include "glassbench/error.h"
+#include "transport.h"
+
+namespace glassbench {
+
+using detail::Branch;
+using detail::CounterRng;
+using detail::TraceCounters;
+
+namespace {
+
+constexpr int kTile = 16;      // tile edge, pixels
+constexpr int kOrderBase = 6;  // index of order0.R in reference_channels()
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void validate_material(const MaterialSettings& m) {
+    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+    if (!positive(m.ior)) throw InputError(fmt::format("material.ior: must be > 0, got {}", m.ior));
+    if (!positive(m.ior_outside)) throw InputError(fmt::format("material.ior_outside: must be > 0, got {}", m.ior_outside));
+    if (m.dispersion)
+        for (int c = 0; c < 3; ++c)
+            if (!positive((*m.dispersion)[c]))
+                throw InputError(fmt::format("material.dispersion.ior: every index must be > 0, got {}", (*m.dispersion)[c]));
+    for (int c = 0; c < 3; ++c)
+        if (!(std::isfinite(m.absorption[c]) && m.absorption[c] >= 0.0))
+            throw InputError(fmt::format("material.absorption: every coefficient must be finite and >= 0, got {}", m.absorption[c]));
+}
+
+const ReferenceSettings& validated(const Scene& scene) {
+    validate_reference_settings(scene.reference);
+    validate_material(scene.material);
+    return scene.reference;
+}
+
+float brightest_texel(const CubeMap& cube) {
+    float m = 0.0f;
+    for (int f = 0; f < 6; ++f)
+        for (float v : cube.face_data(f)) m = std::max(m, v);
+    return m;
+}
+
+// Sums the leaves of one pixel's samples: the total and the per-order layers.
+class PixelSink final : public detail::LeafSink {
+public:
+    explicit PixelSink(const Environment& env) : m_env(env) {}
+    void leaf(const PathLeaf& l) override {
+        const glm::dvec3 radiance = l.weight() * glm::dvec3(m_env.radiance(glm::vec3(l.direction)));
+        total += radiance;
+        if (l.order >= 0) orders[std::min(l.order, 3)] += radiance;
+    }
+    glm::dvec3 total{0.0};
+    glm::dvec3 orders[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+
+private:
+    const Environment& m_env;
+};
+
+class CollectSink final : public detail::LeafSink {
+public:
+    explicit CollectSink(std::vector<PathLeaf>& leaves) : m_leaves(leaves) {}
+    void leaf(const PathLeaf& l) override { m_leaves.push_back(l); }
+
+private:
+    std::vector<PathLeaf>& m_leaves;
+};
+
+}  // namespace
+
+const std::vector<std::string>& reference_channels() {
+    static const std::vector<std::string> names = {
+        "R", "G", "B", "coverage", "rays", "tail",
+        "order0.R", "order0.G", "order0.B", "order1.R", "order1.G", "order1.B",
+        "order2.R", "order2.G", "order2.B", "order3plus.R", "order3plus.G", "order3plus.B"};
+    return names;
+}
+
+void validate_reference_settings(const ReferenceSettings& s) {
+    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(std::max(s.spp, 0)))));
+    if (s.spp < 1 || s.spp > (1 << 16) || n * n != s.spp)
+        throw InputError(fmt::format("reference.spp: must be a perfect square n*n in [1, 65536], got {}", s.spp));
+    if (s.max_depth < 1 || s.max_depth > 1024)
+        throw InputError(fmt::format("reference.max_depth: must be in [1, 1024], got {}", s.max_depth));
+    if (!(s.min_weight > 0.0 && s.min_weight < 1.0))
+        throw InputError(fmt::format("reference.min_weight: must be in (0, 1), got {}", s.min_weight));
+}
+
+std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample) {
+    const std::uint64_t pixel = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(width) + static_cast<std::uint64_t>(x);
+    return CounterRng::mix(CounterRng::mix(CounterRng::mix(seed) ^ pixel) ^ static_cast<std::uint64_t>(sample));
+}
+
+struct ReferenceRenderer::Impl {
+    Impl(const Scene& scene, const Environment& env)
+        : settings(validated(scene)),
+          camera(scene.camera), environment(env), transport(scene, scene.reference),
+          brightest(brightest_texel(env.cube())) {}
+
+    void render_tile(int tile, int tiles_x, Image& image, std::vector<Branch>& stack, long long& rays) const;
+
+    ReferenceSettings settings;
+    Camera camera;
+    const Environment& environment;
+    detail::Transport transport;
+    float brightest;
+    double build_seconds = 0.0;
+};
+
+// One pixel = the mean of spp = n*n stratified samples, jittered within their cells by the
+// sample's counter-based RNG; spp = 1 is the pixel centre exactly.
+void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, std::vector<Branch>& stack,
+                                          long long& rays) const {
+    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(settings.spp))));
+    const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
+    for (int y = y0; y < std::min(y0 + kTile, image.height); ++y)
+        for (int x = x0; x < std::min(x0 + kTile, image.width); ++x) {
+            PixelSink sink(environment);
+            TraceCounters c;
+            long long hits = 0;
+            for (int s = 0; s < settings.spp; ++s) {
+                CounterRng rng(sample_key(settings.seed, x, y, image.width, s));
+                double px = x + 0.5, py = y + 0.5;
+                if (settings.spp > 1) {
+                    px = x + (s % n + rng.next()) / n;
+                    py = y + (s / n + rng.next()) / n;
+                }
+                c.hit = false;
+                transport.trace(camera.ray(px, py), rng, sink, c, stack);
+                hits += c.hit ? 1 : 0;
+            }
+            const double inv = 1.0 / settings.spp;
+            const glm::dvec3 tail = c.tail * inv;
+            const double values[6] = {sink.total.x * inv, sink.total.y * inv, sink.total.z * inv, hits * inv,
+                                      static_cast<double>(c.segments), std::max(tail.x, std::max(tail.y, tail.z))};
+            for (int k = 0; k < 6; ++k) image.at(x, y, k) = static_cast<float>(values[k]);
+            for (int o = 0; o < 4; ++o)
+                for (int k = 0; k < 3; ++k) image.at(x, y, kOrderBase + 3 * o + k) = static_cast<float>(sink.orders[o][k] * inv);
+            rays += c.segments;
+        }
+}
+
+ReferenceRenderer::ReferenceRenderer(const Scene& scene, const Environment& environment) {
+    const auto start = std::chrono::steady_clock::now();
+    m_impl = std::make_unique<Impl>(scene, environment);
+    m_impl->build_seconds = seconds_since(start);
+}
+
+ReferenceRenderer::~ReferenceRenderer() = default;
+ReferenceRenderer::ReferenceRenderer(ReferenceRenderer&&) noexcept = default;
+
+const ReferenceSettings& ReferenceRenderer::settings() const { return m_impl->settings; }
+const Camera& ReferenceRenderer::camera() const { return m_impl->camera; }
+const RayCaster& ReferenceRenderer::caster() const { return m_impl->transport.caster(); }
+double ReferenceRenderer::build_seconds() const { return m_impl->build_seconds; }
+
+RayTree ReferenceRenderer::trace(const Ray& ray, std::uint64_t path_key) const {
+    RayTree tree;
+    CollectSink sink(tree.leaves);
+    CounterRng rng(path_key);
+    TraceCounters c;
+    std::vector<Branch> stack;
+    const detail::FlushDenormalsScope ftz;
+    m_impl->transport.trace(ray, rng, sink, c, stack);
+    tree.tail = c.tail;
+    tree.segments = c.segments;
+    tree.hit = c.hit;
+    return tree;
+}
+
+glm::dvec3 ReferenceRenderer::radiance(const RayTree& tree) const {
+    glm::dvec3 sum(0.0);
+    for (const PathLeaf& l : tree.leaves) sum += l.weight() * glm::dvec3(m_impl->environment.radiance(glm::vec3(l.direction)));
+    return sum;
+}
+
+ReferenceImage ReferenceRenderer::render(const RenderOptions& options) const {
+    const Impl& m = *m_impl;
+    ReferenceImage out;
+    out.image = Image(m.camera.width(), m.camera.height(), reference_channels());
+    const int tiles_x = (out.image.width + kTile - 1) / kTile, tiles_y = (out.image.height + kTile - 1) / kTile;
+    const int tiles = tiles_x * tiles_y;
+    std::atomic<long long> rays{0};
+    std::mutex progress_mutex;
+    int done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const auto body = [&](const tbb::blocked_range<int>& range) {
+        const detail::FlushDenormalsScope ftz;
+        std::vector<Branch> stack;
+        stack.reserve(static_cast<std::size_t>(m.settings.max_depth) + 2);
+        long long local = 0;
+        for (int t = range.begin(); t != range.end(); ++t) {
+            m.render_tile(t, tiles_x, out.image, stack, local);
+            if (options.progress) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                options.progress(++done, tiles);
+            }
+        }
+        rays += local;
+    };
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body); });
+    out.stats.render_seconds = seconds_since(start);
+    out.stats.rays = rays.load();
+    out.stats.samples = static_cast<long long>(out.image.width) * out.image.height * m.settings.spp;
+    const int tail_channel = out.image.channel_index("tail");
+    for (int y = 0; y < out.image.height; ++y)
+        for (int x = 0; x < out.image.width; ++x)
+            out.stats.max_tail = std::max(out.stats.max_tail, static_cast<double>(out.image.at(x, y, tail_channel)));
+    out.stats.tail_radiance_bound = out.stats.max_tail * m.brightest;
+    return out;
+}
+
+}  // namespace glassbench

@@ -1,0 +1,10 @@
+glassbench_add_test(raytrace_tests
+  fresnel_test.cpp
+  closed_form_test.cpp
+  energy_test.cpp
+  robustness_test.cpp
+  sampling_test.cpp
+  mesh_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(raytrace_tests PRIVATE glassbench::raytrace glassbench::scene TBB::tbb)
