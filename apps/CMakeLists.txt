@@ -9,3 +9,6 @@ add_executable(glassbench
 target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
 target_link_libraries(glassbench PRIVATE glassbench::raster)
 target_link_libraries(glassbench PRIVATE glassbench::compare)
+  cmd_reference.cpp
+)
+target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::raytrace CLI11::CLI11 fmt::fmt glassbench_warnings)
