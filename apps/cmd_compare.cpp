@@ -12,6 +12,7 @@
 #include "glassbench/atomic_file.h"
 #include "glassbench/comparison.h"
 #include "glassbench/error.h"
+#include "glassbench/heatmap.h"
 #include "glassbench/report.h"
 
 namespace glassbench::app {
@@ -20,8 +21,9 @@ namespace {
 
 struct CompareArgs {
     std::string reference, test;
-    std::string out_dir, json, csv, maps;
-    std::string metric = "flip";
+    std::string out_dir, json, csv, maps, heatmap, sheet;
+    std::string metric = "flip", exposure = "auto";
+    HeatmapCli heat;
     CompareCli common;
 };
 
@@ -31,27 +33,29 @@ void apply_out_dir(CompareArgs& a) {
     std::error_code ec;
     std::filesystem::create_directories(a.out_dir, ec);
     if (ec) throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
-    if (a.json.empty()) a.json = a.out_dir + "/compare.json";
-    if (a.maps.empty()) a.maps = a.out_dir + "/maps.exr";
-}
-
-Image maps_image(const Comparison& c) {
-    std::vector<std::string> names;
-    for (const auto& m : c.maps.maps) names.push_back(m.name);
-    Image img(c.maps.width, c.maps.height, names);
-    for (std::size_t i = 0; i < c.maps.maps[0].values.size(); ++i)
-        for (std::size_t m = 0; m < names.size(); ++m) img.pixels[i * names.size() + m] = c.maps.maps[m].values[i];
-    return img;
+    for (auto [path, name] : {std::pair{&a.json, "compare.json"}, {&a.maps, "maps.exr"}, {&a.heatmap, "heatmap.png"},
+                              {&a.sheet, "sheet.png"}})
+        if (path->empty()) *path = a.out_dir + "/" + name;
 }
 
 void run_compare(CompareArgs a) {
     map_index(a.metric);
+    heatmap_options(a.heat, a.metric, false);
+    const double exposure = a.exposure == "auto" ? 0 : parse_number("--exposure", a.exposure);
     apply_out_dir(a);
-    for (const auto* path : {&a.json, &a.csv, &a.maps})
+    for (const auto* path : {&a.json, &a.csv, &a.maps, &a.heatmap, &a.sheet})
         if (!path->empty()) check_output_path(*path);
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
+    // Render everything before writing anything, so a failure leaves no partial set of outputs.
+    const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
+    const auto& values = c.maps.get(a.metric).values;
+    const Image heat = render_heatmap(values, c.maps.width, c.maps.height, c.valid,
+                                      heatmap_range(values, c.valid, a.metric, ho), ho);
+    const double ev = a.exposure == "auto" ? automatic_exposure(c.reference_colour) : exposure;
     if (!a.json.empty()) write_text_file(a.json, comparison_json(c).dump(2) + "\n");
-    if (!a.maps.empty()) write_exr(a.maps, maps_image(c));
+    if (!a.maps.empty()) write_exr(a.maps, maps_image(c.maps));
+    if (!a.heatmap.empty()) write_image(a.heatmap, heat);
+    if (!a.sheet.empty()) write_image(a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho));
     if (!a.csv.empty()) append_csv(a.csv, c);
     fmt::print("{}", comparison_table(c, a.metric));
 }
@@ -63,11 +67,15 @@ void add_compare_command(CLI::App& root) {
     CLI::App* cmd = root.add_subcommand("compare", "Error maps, statistics per region, heatmaps of TEST against REF");
     cmd->add_option("REF", a->reference, "Reference image (EXR, HDR, PNG, JPEG, TIFF)")->required();
     cmd->add_option("TEST", a->test, "Test image: same size and channels as REF")->required();
-    cmd->add_option("-o,--out", a->out_dir, "Output directory: compare.json and maps.exr unless named otherwise");
+    cmd->add_option("-o,--out", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");
     cmd->add_option("--json", a->json, "Write every statistic, input and option as JSON");
     cmd->add_option("--csv", a->csv, "Append one row per region to this CSV file");
     cmd->add_option("--maps", a->maps, "Write every per-pixel map as a channel of an EXR");
-    cmd->add_option("--metric", a->metric, "Map for the table's distribution columns (abs, abs.Y, rel, flip, ssim, ...)");
+    cmd->add_option("--heatmap", a->heatmap, "Write the colour-mapped --metric map with a colour bar (.png or .exr)");
+    cmd->add_option("--sheet", a->sheet, "Write reference | test | heatmap side by side (.png or .exr)");
+    cmd->add_option("--metric", a->metric, "Map for the heatmap and the table (flip, abs, abs.Y, rel, ssim, ...)");
+    cmd->add_option("--exposure", a->exposure, "Sheet exposure in stops, or auto (0 for LDR, p99 to 1 for HDR)");
+    add_heatmap_options(cmd, a->heat);
     add_compare_options(cmd, a->common);
     cmd->callback([a] { run_compare(*a); });
 }

@@ -1,6 +1,10 @@
 #include "compare_options.h"
 
+#include <cmath>
+
 #include <CLI/CLI.hpp>
+
+#include "glassbench/error.h"
 
 namespace glassbench::app {
 
@@ -28,6 +32,47 @@ CompareOptions compare_options(const CompareCli& o) {
     if (o.ppd > 0) c.flip.pixels_per_degree = o.ppd;
     c.regions.silhouette_radius = o.silhouette_radius;
     return c;
+}
+
+double parse_number(const std::string& option, const std::string& text) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(v)) throw InputError(option + ": expected a number, got '" + text + "'");
+    return v;
+}
+
+void add_heatmap_options(CLI::App* cmd, HeatmapCli& o) {
+    cmd->add_option("--colormap", o.colormap, "Heatmap colours")->check(CLI::IsMember(colormap_names()));
+    cmd->add_option_function<std::string>(
+        "--range",
+        [&o](const std::string& v) {
+            o.range.clear();
+            if (v == "auto") return;
+            const auto comma = v.find(',');
+            if (comma == std::string::npos) throw InputError("--range: expected lo,hi or auto, got '" + v + "'");
+            o.range = {parse_number("--range", v.substr(0, comma)), parse_number("--range", v.substr(comma + 1))};
+        },
+        "Heatmap range: lo,hi or auto (flip 0,1; ssim min,1; others 0,max)");
+    cmd->add_flag("--log", o.log, "Logarithmic heatmap scale (auto range: three decades below the maximum)");
+}
+
+HeatmapOptions heatmap_options(const HeatmapCli& o, const std::string& metric, bool hdr) {
+    HeatmapOptions h;
+    h.colormap = o.colormap;
+    h.scale = o.log ? HeatScale::log : HeatScale::linear;
+    h.automatic_range = o.range.empty();
+    if (!o.range.empty()) {
+        h.lo = o.range[0];
+        h.hi = o.range[1];
+    }
+    h.title = metric == "flip" ? (hdr ? "HDR-FLIP" : "LDR-FLIP") : metric;
+    heatmap_range({}, {}, metric, h);
+    return h;
 }
 
 }  // namespace glassbench::app

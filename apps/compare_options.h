@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glassbench/comparison.h"
+#include "glassbench/heatmap.h"
 
 namespace CLI {
 class App;
@@ -28,5 +29,20 @@ void add_compare_options(CLI::App* cmd, CompareCli& o);
 
 // The library options the parsed values stand for.
 CompareOptions compare_options(const CompareCli& o);
+
+struct HeatmapCli {
+    std::string colormap = "magma";
+    std::vector<double> range;  // lo, hi; empty: automatic
+    bool log = false;
+};
+
+// Registers --colormap, --range lo,hi|auto and --log.
+void add_heatmap_options(CLI::App* cmd, HeatmapCli& o);
+
+// Heatmap options for `metric` (the title names HDR- or LDR-FLIP); validates the range.
+HeatmapOptions heatmap_options(const HeatmapCli& o, const std::string& metric, bool hdr);
+
+// A whole-string finite number; throws InputError naming the option otherwise.
+double parse_number(const std::string& option, const std::string& text);
 
 }  // namespace glassbench::app

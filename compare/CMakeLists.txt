@@ -1,6 +1,7 @@
 add_library(glassbench_compare STATIC
   src/comparison.cpp
   src/flip.cpp
+  src/heatmap.cpp
   src/metrics.cpp
   src/regions.cpp
   src/report.cpp

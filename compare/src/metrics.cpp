@@ -51,6 +51,16 @@ const ErrorMap& ErrorMaps::get(const std::string& name) const {
     return *m;
 }
 
+Image maps_image(const ErrorMaps& maps) {
+    std::vector<std::string> names;
+    for (const auto& m : maps.maps) names.push_back(m.name);
+    Image img(maps.width, maps.height, names);
+    const std::size_t n = static_cast<std::size_t>(maps.width) * maps.height;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t m = 0; m < names.size(); ++m) img.pixels[i * names.size() + m] = maps.maps[m].values[i];
+    return img;
+}
+
 const std::vector<std::string>& difference_kinds() {
     static const std::vector<std::string> kinds{"abs", "sq", "rel"};
     return kinds;

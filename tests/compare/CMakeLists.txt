@@ -1,6 +1,7 @@
 glassbench_add_test(compare_tests
   compare_cli_test.cpp
   flip_test.cpp
+  heatmap_test.cpp
   metrics_test.cpp
   regions_test.cpp
   ssim_test.cpp

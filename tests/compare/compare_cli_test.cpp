@@ -89,6 +89,10 @@ TEST_F(CompareCli, CoverageChannelGivesFourRegionsInJsonAndCsv) {
     for (const char* region : {"object", "background", "silhouette"}) total += j["regions"][region]["pixels"].get<std::size_t>();
     EXPECT_EQ(total, 64u * 64u);
     EXPECT_TRUE(fs::exists(path("out/maps.exr")));
+    const Image heat = read_image(path("out/heatmap.png")), sheet = read_image(path("out/sheet.png"));
+    EXPECT_GT(heat.width, 64);  // map plus colour bar
+    EXPECT_EQ(sheet.width, 2 * (64 + 8) + heat.width);
+    EXPECT_EQ(read_image(path("out/maps.exr")).channels.size(), 17u);
     std::ifstream csv(path("rows.csv"));
     const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 * 4);  // header, then 4 regions per run
@@ -113,6 +117,10 @@ TEST_F(CompareCli, BadInputsGiveOneLineErrorsExitFourAndNoOutput) {
     EXPECT_FALSE(fs::exists(json));
     expect_one_line_error(run_glassbench({"compare", a, a, "--json", path("no/such/dir/c.json")}), 5, "does not exist");
     expect_one_line_error(run_glassbench({"compare", a}), 3, "usage");
+    expect_one_line_error(run_glassbench({"compare", a, a, "--colormap", "jet"}), 3, "usage");
+    expect_one_line_error(run_glassbench({"compare", a, a, "--range", "0.5,0.1", "--heatmap", path("h.png")}), 4, "range");
+    expect_one_line_error(run_glassbench({"compare", a, a, "--range", "x,1"}), 4, "--range");
+    EXPECT_FALSE(fs::exists(path("h.png")));
 }
 
 TEST_F(CompareCli, NonFiniteExcludeReportsTheCount) {

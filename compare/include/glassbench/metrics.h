@@ -42,6 +42,9 @@ struct ErrorMaps {
     const ErrorMap& get(const std::string& name) const;   // throws InputError for unknown names
 };
 
+// Every map as one channel of an image, named after the map (an EXR shows "abs.R" as layer abs).
+Image maps_image(const ErrorMaps& maps);
+
 struct DifferenceOptions {
     float relative_epsilon = 0.01f;  // ε in |t - r| / (|r| + ε); linear units, 1 = display white
 };

@@ -1,0 +1,170 @@
+#include "glassbench/heatmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "glassbench/error.h"
+#include "glassbench/statistics.h"
+
+namespace OIIO = OIIO_NAMESPACE;
+namespace IBA = OIIO::ImageBufAlgo;
+
+namespace glassbench {
+
+namespace {
+
+constexpr float background = 0.03f;  // linear grey of the canvas (about 0.19 in sRGB)
+constexpr int margin = 8;
+constexpr int bar_width = 16;
+constexpr int min_body_height = 120;
+
+OIIO::ImageBuf rgb_canvas(int w, int h) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
+    const float bg[3] = {background, background, background};
+    IBA::fill(buf, bg);
+    return buf;
+}
+
+// Colour-maps a plane of positions in [0, 1] (linear output, as OIIO defines its maps).
+OIIO::ImageBuf colour_mapped(const std::vector<float>& t, int w, int h, const std::string& map) {
+    OIIO::ImageBuf src(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT));
+    src.set_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, t.data());
+    OIIO::ImageBuf out = IBA::color_map(src, 0, map);
+    if (out.has_error()) throw Error("colour map " + map + ": " + out.geterror());
+    return out;
+}
+
+void draw_text(OIIO::ImageBuf& buf, int x, int y, const std::string& text, const HeatmapOptions& o) {
+    const float white[3] = {1, 1, 1};
+    if (!IBA::render_text(buf, x, y, text, o.font_size, o.font, white))
+        throw Error("cannot draw text with font " + o.font + ": " + buf.geterror());
+}
+
+Image to_image(const OIIO::ImageBuf& buf) {
+    const auto& spec = buf.spec();
+    Image img(spec.width, spec.height, {"R", "G", "B"});
+    buf.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, img.pixels.data());
+    return img;
+}
+
+OIIO::ImageBuf to_buf(const Image& img) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(img.width, img.height, 3, OIIO::TypeDesc::FLOAT));
+    const Image rgb = img.num_channels() == 3 ? img : img.select({"R", "G", "B"});
+    buf.set_pixels(OIIO::ROI(0, img.width, 0, img.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+    return buf;
+}
+
+std::string tick_label(double v) { return fmt::format("{:.3g}", v); }
+
+// The colour bar at (x0, y0) of height h, ticks and labels to its right.
+void draw_colour_bar(OIIO::ImageBuf& canvas, int x0, int y0, int h, const HeatRange& range, const HeatmapOptions& o) {
+    std::vector<float> t(static_cast<std::size_t>(bar_width) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < bar_width; ++x) t[static_cast<std::size_t>(y) * bar_width + x] = 1.0f - (y + 0.5f) / h;
+    IBA::paste(canvas, x0, y0, 0, 0, colour_mapped(t, bar_width, h, o.colormap));
+    const int ticks = std::clamp(h / 40, 2, 6);
+    const float white[3] = {1, 1, 1};
+    for (int k = 0; k < ticks; ++k) {
+        const double f = static_cast<double>(k) / (ticks - 1);
+        const double v = o.scale == HeatScale::log
+                             ? std::pow(10.0, std::log10(range.lo) + f * (std::log10(range.hi) - std::log10(range.lo)))
+                             : range.lo + f * (range.hi - range.lo);
+        const int y = y0 + static_cast<int>(std::lround((1 - f) * (h - 1)));
+        IBA::fill(canvas, white, OIIO::ROI(x0 + bar_width, x0 + bar_width + 3, y, y + 1));
+        draw_text(canvas, x0 + bar_width + 5, y + o.font_size / 2 - 1, tick_label(v), o);
+    }
+}
+
+}  // namespace
+
+const std::vector<std::string>& colormap_names() {
+    static const std::vector<std::string> names{"magma", "inferno", "viridis", "plasma", "turbo"};
+    return names;
+}
+
+HeatRange heatmap_range(const std::vector<float>& values, const std::vector<unsigned char>& valid,
+                        const std::string& metric, const HeatmapOptions& o) {
+    if (!o.automatic_range) {
+        if (!(o.lo < o.hi)) throw InputError(fmt::format("heatmap range: lo must be < hi, got {},{}", o.lo, o.hi));
+        if (o.scale == HeatScale::log && o.lo <= 0)
+            throw InputError(fmt::format("heatmap range: log scale needs lo > 0, got {}", o.lo));
+        return {o.lo, o.hi};
+    }
+    float lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (valid.empty() || valid[i]) {
+            lo = std::min(lo, values[i]);
+            hi = std::max(hi, values[i]);
+        }
+    HeatRange r{0, hi > 0 ? hi : 1.0};
+    if (metric == "flip") r = {0, 1};
+    if (metric == "ssim") r = {lo < 1 ? lo : 0.0, 1};
+    if (o.scale == HeatScale::log) r = {r.hi / 1000, r.hi > 0 ? r.hi : 1.0};
+    return r;
+}
+
+float heat_position(double v, const HeatRange& r, HeatScale scale) {
+    if (!std::isfinite(v)) return 0;
+    const double t = scale == HeatScale::log
+                         ? (std::log10(std::max(v, r.lo)) - std::log10(r.lo)) / (std::log10(r.hi) - std::log10(r.lo))
+                         : (v - r.lo) / (r.hi - r.lo);
+    return static_cast<float>(std::clamp(t, 0.0, 1.0));
+}
+
+Image render_heatmap(const std::vector<float>& values, int width, int height, const std::vector<unsigned char>& valid,
+                     const HeatRange& range, const HeatmapOptions& o) {
+    const auto& maps = colormap_names();
+    if (std::find(maps.begin(), maps.end(), o.colormap) == maps.end())
+        throw InputError(fmt::format("colour map '{}': must be one of {}", o.colormap, fmt::join(maps, ", ")));
+    const int title_h = o.font_size + 8, body_h = std::max(height, min_body_height);
+    const int label_w = 7 * o.font_size / 2 + 8;  // room for "1.23e-05" at this font size
+    OIIO::ImageBuf canvas = rgb_canvas(width + 2 * margin + bar_width + label_w, title_h + body_h);
+    std::vector<float> t(values.size());
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = heat_position(values[i], range, o.scale);
+    OIIO::ImageBuf mapped = colour_mapped(t, width, height, o.colormap);
+    const float grey[3] = {0.2f, 0.2f, 0.2f};
+    for (std::size_t i = 0; i < valid.size(); ++i)
+        if (!valid[i]) mapped.setpixel(static_cast<int>(i % width), static_cast<int>(i / width), grey, 3);
+    IBA::paste(canvas, 0, title_h, 0, 0, mapped);
+    // Keep half a label's height free above and below the bar so the end labels are not clipped.
+    const int pad = o.font_size / 2 + 3;
+    draw_colour_bar(canvas, width + margin, title_h + pad, body_h - 2 * pad, range, o);
+    draw_text(canvas, width + margin, o.font_size + 2, o.title + (o.scale == HeatScale::log ? " (log)" : ""), o);
+    return to_image(canvas);
+}
+
+double automatic_exposure(const ColourPlanes& reference) {
+    std::vector<float> y = reference.luminance();
+    if (y.empty() || *std::max_element(y.begin(), y.end()) <= 1) return 0;
+    const double p99 = nearest_rank(y, 0.99);
+    return p99 > 0 ? -std::log2(p99) : 0;
+}
+
+Image render_sheet(const ColourPlanes& reference, const ColourPlanes& test, const Image& heatmap, double exposure,
+                   const HeatmapOptions& o) {
+    const int w = reference.width, h = reference.height, label_h = o.font_size + 8;
+    // The heatmap brings its own title row of label_h, so all three panels start at the same height.
+    OIIO::ImageBuf sheet = rgb_canvas(2 * (w + margin) + heatmap.width, std::max(label_h + h, heatmap.height));
+    const float gain = static_cast<float>(std::exp2(exposure));
+    const std::pair<const ColourPlanes*, const char*> panels[2] = {{&reference, "reference"}, {&test, "test"}};
+    for (int p = 0; p < 2; ++p) {
+        const ColourPlanes& c = *panels[p].first;
+        Image img(w, h, {"R", "G", "B"});
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            img.pixels[3 * i] = std::clamp(gain * c.r[i], 0.0f, 1.0f);
+            img.pixels[3 * i + 1] = std::clamp(gain * c.g[i], 0.0f, 1.0f);
+            img.pixels[3 * i + 2] = std::clamp(gain * c.b[i], 0.0f, 1.0f);
+        }
+        IBA::paste(sheet, p * (w + margin), label_h, 0, 0, to_buf(img));
+        const std::string ev = exposure != 0 ? fmt::format(" {:+.1f} EV", exposure) : "";
+        draw_text(sheet, p * (w + margin), o.font_size + 2, panels[p].second + ev, o);
+    }
+    IBA::paste(sheet, 2 * (w + margin), 0, 0, 0, to_buf(heatmap));
+    return to_image(sheet);
+}
+
+}  // namespace glassbench
