@@ -3,6 +3,7 @@ add_executable(glassbench
   app_common.cpp
   cmd_env.cpp
   cmd_compare.cpp
+  cmd_check.cpp
   compare_options.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -10,5 +10,6 @@ namespace glassbench::app {
 
 void add_env_command(CLI::App& root);
 void add_compare_command(CLI::App& root);
+void add_check_command(CLI::App& root);
 
 }  // namespace glassbench::app

@@ -1,4 +1,5 @@
 add_library(glassbench_compare STATIC
+  src/bounds.cpp
   src/comparison.cpp
   src/flip.cpp
   src/heatmap.cpp

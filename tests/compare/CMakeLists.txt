@@ -1,4 +1,6 @@
 glassbench_add_test(compare_tests
+  bounds_test.cpp
+  check_cli_test.cpp
   compare_cli_test.cpp
   flip_test.cpp
   heatmap_test.cpp
