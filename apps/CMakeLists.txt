@@ -4,6 +4,7 @@ add_executable(glassbench
   cmd_env.cpp
   cmd_raster.cpp
   cmd_compare.cpp
+  cmd_check.cpp
   compare_options.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -12,5 +12,6 @@ void add_env_command(CLI::App& root);
 void add_raster_command(CLI::App& root);
 void add_compare_command(CLI::App& root);
 void add_reference_command(CLI::App& root);
+void add_check_command(CLI::App& root);
 
 }  // namespace glassbench::app

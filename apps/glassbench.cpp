@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     glassbench::app::add_raster_command(app);
     glassbench::app::add_compare_command(app);
     glassbench::app::add_reference_command(app);
+    glassbench::app::add_check_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

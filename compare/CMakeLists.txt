@@ -1,6 +1,8 @@
 add_library(glassbench_compare STATIC
+  src/bounds.cpp
   src/comparison.cpp
   src/flip.cpp
+  src/heatmap.cpp
   src/metrics.cpp
   src/regions.cpp
   src/report.cpp
