@@ -10,5 +10,6 @@ namespace glassbench::app {
 
 void add_env_command(CLI::App& root);
 void add_raster_command(CLI::App& root);
+void add_report_command(CLI::App& root);
 
 }  // namespace glassbench::app

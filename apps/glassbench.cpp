@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + "\n"; });
     glassbench::app::add_env_command(app);
     glassbench::app::add_raster_command(app);
+    glassbench::app::add_report_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,5 +1,10 @@
 add_library(glassbench_experiments STATIC
   src/sweep_spec.cpp
+  src/charts.cpp
+  src/report.cpp
+  src/report_encoding.cpp
+  src/report_page.cpp
+  src/report_tables.cpp
 )
 add_library(glassbench::experiments ALIAS glassbench_experiments)
 target_include_directories(glassbench_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

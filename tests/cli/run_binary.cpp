@@ -64,6 +64,8 @@ RunResult run_program(const std::string& binary, const std::vector<std::string>&
     return r;
 }
 
+std::string read_file(const std::string& path) { return slurp(path); }
+
 RunResult run_glassbench(const std::vector<std::string>& args) { return run_program(GLASSBENCH_BINARY, args); }
 
 }  // namespace glassbench::test

@@ -23,4 +23,7 @@ std::string make_temp_dir(const std::string& tag);
 // Writes text to a file (creating it), for test inputs.
 void write_file(const std::string& path, const std::string& text);
 
+// The whole content of a file (empty if it cannot be read), for checking outputs.
+std::string read_file(const std::string& path);
+
 }  // namespace glassbench::test

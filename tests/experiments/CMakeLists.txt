@@ -1,4 +1,11 @@
 glassbench_add_test(experiments_tests
   sweep_spec_test.cpp
+  charts_test.cpp
+  report_test.cpp
+  report_fixture.cpp
 )
 target_link_libraries(experiments_tests PRIVATE glassbench::experiments)
+
+# The report in headless Chromium (scripts/install-deps.sh installs it; the test fails without it).
+glassbench_add_test(report_browser_tests report_browser_test.cpp report_fixture.cpp)
+target_link_libraries(report_browser_tests PRIVATE glassbench::experiments)

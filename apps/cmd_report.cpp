@@ -1,0 +1,42 @@
+// `glassbench report DIR`: writes the self-contained HTML report of a sweep directory.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "glassbench/report.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct ReportCommandOptions {
+    std::string dir;
+    std::string output;  // default DIR/report.html
+    ReportOptions report;
+};
+
+void run_report(const ReportCommandOptions& o) {
+    const std::string output = o.output.empty() ? (std::filesystem::path(o.dir) / "report.html").string() : o.output;
+    write_report(o.dir, output, o.report);
+    fmt::print("{}\n", output);
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& root) {
+    auto o = std::make_shared<ReportCommandOptions>();
+    CLI::App* cmd = root.add_subcommand("report", "Write the self-contained HTML report of a sweep directory");
+    cmd->add_option("dir", o->dir, "Sweep output directory (holds results.json)")->required();
+    cmd->add_option("-o,--output", o->output, "HTML file to write (default DIR/report.html)");
+    cmd->add_option("--max-image-size", o->report.max_image_size,
+                    "Embedded images are box-filtered down to at most this many pixels per side")
+        ->check(CLI::Range(16, 4096));
+    cmd->add_option("--title", o->report.title, "Page title");
+    cmd->callback([o] { run_report(*o); });
+}
+
+}  // namespace glassbench::app

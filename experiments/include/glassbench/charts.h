@@ -1,0 +1,109 @@
+// Charts: named series of (x, y) points, or labelled bars, drawn by gnuplot as SVG and PNG. The
+// data (.dat) and the gnuplot script (.gp) are kept beside the images so users can re-plot them
+// (`gnuplot NAME.gp` in that directory). Also the Pareto front of (time, error) points and presets
+// for the experiments' charts. Depends on gnuplot at run time (spawned, no shell) and the scene
+// library's atomic files and errors.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glassbench {
+
+struct ChartPoint {
+    double x = 0.0;
+    double y = 0.0;
+};
+
+struct ChartSeries {
+    std::string title;                // legend entry
+    std::vector<ChartPoint> points;   // drawn in this order; non-finite (or, on log axes, <= 0) skipped
+    bool lines = true;                // connect the points (false: markers only)
+};
+
+// A shaded x-range, e.g. where a method fails (NaN, undefined directions, error over a threshold).
+struct ShadedRange {
+    double x_min = 0.0;               // data units on the x axis
+    double x_max = 0.0;               // data units, > x_min
+    std::string label;                // written inside the range near the top
+};
+
+// A line y = y_at_x0 * (x / x0)^slope: the expected convergence rate on a log-log chart.
+struct ReferenceSlope {
+    double slope = -0.5;              // d log y / d log x; -1/2 for Monte Carlo noise
+    double x0 = 1.0;                  // anchor point (data units, > 0 on a log axis)
+    double y_at_x0 = 1.0;             // the line's value at x0
+    std::string label = "slope -1/2"; // legend entry
+};
+
+struct ChartOptions {
+    std::string title;                // drawn above the plot
+    std::string x_label;              // x axis label, with units
+    std::string y_label;              // y axis label, with units
+    bool log_x = false;               // logarithmic x axis (base 10)
+    bool log_y = false;               // logarithmic y axis (base 10)
+    std::vector<ShadedRange> shaded;  // drawn behind the series
+    bool pareto_front = false;        // draw the Pareto front (minimise x and y) of all series' points
+    std::optional<ReferenceSlope> reference_slope;  // drawn as a dashed line over the x range
+    int width = 800;                  // output size, pixels (SVG user units)
+    int height = 500;                 // output size, pixels
+};
+
+struct Chart {
+    ChartOptions options;
+    std::vector<ChartSeries> series;  // at least one
+};
+
+struct Bar {
+    std::string label;                // category name on the x axis
+    double value = 0.0;               // bar height
+};
+
+struct BarChart {
+    std::string title;                // drawn above the plot
+    std::string y_label;              // y axis label, with units
+    std::vector<Bar> bars;            // left to right, at least one
+    int width = 800;                  // output size, pixels
+    int height = 500;                 // output size, pixels
+};
+
+// Where gnuplot is found and what was written.
+struct ChartBackend {
+    std::string gnuplot = "gnuplot";  // program name (searched on PATH) or path
+};
+
+struct ChartFiles {
+    std::string svg;                  // STEM.svg
+    std::string png;                  // STEM.png
+    std::string data;                 // STEM.dat: one block per series (gnuplot `index`)
+    std::string script;               // STEM.gp: re-plots both images when run in their directory
+};
+
+// Writes STEM.svg, STEM.png, STEM.dat and STEM.gp atomically. Throws InputError for an empty or
+// malformed chart, OutputError if the directory is unwritable, BackendError naming gnuplot if it is
+// missing or fails (with its first error line).
+ChartFiles write_chart(const Chart& chart, const std::string& stem, const ChartBackend& backend = {});
+ChartFiles write_bar_chart(const BarChart& chart, const std::string& stem, const ChartBackend& backend = {});
+
+// The Pareto front of points minimising both x and y: indices of the points no other point
+// dominates (<= in both, < in one), sorted by increasing x; of identical points the first is kept.
+// Non-finite points are ignored.
+std::vector<std::size_t> pareto_front(const std::vector<ChartPoint>& points);
+
+// Presets for the experiments' charts: the series are given, the axes, scales and decorations set.
+// Speed vs accuracy: time per frame (ms, log) against error (log), Pareto front drawn.
+Chart speed_accuracy_chart(std::vector<ChartSeries> methods, const std::string& error_label);
+// Error against IOR per method, with the ranges where a method fails shaded.
+Chart error_vs_ior_chart(std::vector<ChartSeries> methods, std::vector<ShadedRange> failures,
+                         const std::string& error_label);
+// Reference convergence: error against samples per pixel, log-log, with the expected slope.
+Chart convergence_chart(std::vector<ChartSeries> series, const ReferenceSlope& expected,
+                        const std::string& error_label);
+// Error against triangle count (log x) for the mesh sphere, with the analytic silhouette's series.
+Chart tessellation_chart(std::vector<ChartSeries> series, const std::string& error_label);
+// The error budget: each step's share of the total error, in percent.
+BarChart error_budget_chart(std::vector<Bar> steps);
+
+}  // namespace glassbench

@@ -1,0 +1,43 @@
+// The HTML report of a sweep directory: one self-contained page (no external fetches, works from
+// file://) with the reference and approximation images as HDR data (RGBE in base64, tone-mapped
+// in a canvas by the page's own script: exposure slider, A/B flip, method and point pickers), the
+// heatmaps (PNG data URIs), the charts (inline SVG), and the statistics, budget and fit tables.
+// Input layout: docs/experiments.md. Depends on the scene library (images, JSON, atomic files).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glassbench {
+
+struct ReportOptions {
+    int max_image_size = 512;      // embedded images are box-filtered down so neither side exceeds this, pixels
+    std::string title = "glassbench report";  // page title and heading
+};
+
+// An image as the page embeds it: Radiance RGBE, 4 bytes per pixel, rows from the top.
+struct RgbeImage {
+    int width = 0;                 // pixels
+    int height = 0;                // pixels
+    std::vector<std::uint8_t> bytes;  // width*height*4: R, G, B mantissas and a shared exponent
+};
+
+// Encodes linear RGB (negative and non-finite values become 0: RGBE holds neither) after an
+// integer box filter that brings both sides to at most `max_size` (Ward, "Real Pixels", Graphics
+// Gems II, 1991).
+RgbeImage encode_rgbe(const std::vector<float>& rgb, int width, int height, int max_size);
+// The inverse of encode_rgbe for one pixel (the page's script does the same): linear RGB.
+void decode_rgbe(const std::uint8_t* rgbe, float rgb[3]);
+
+std::string base64_encode(const std::uint8_t* data, std::size_t size);
+
+// Builds the page for the sweep directory `dir`. Throws InputError naming the file and field for a
+// missing directory, a missing or malformed results.json, budget.json or fit.json, or a missing or
+// unreadable image it references.
+std::string build_report(const std::string& dir, const ReportOptions& options = {});
+
+// build_report, then writes the page atomically to `output` (OutputError if it cannot).
+void write_report(const std::string& dir, const std::string& output, const ReportOptions& options = {});
+
+}  // namespace glassbench

@@ -1,0 +1,255 @@
+#include "glassbench/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/error.h"
+#include "glassbench/image.h"
+#include "glassbench/json_file.h"
+#include "report_detail.h"
+
+namespace glassbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace report_detail;
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open for reading");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// What the page embeds: HDR images by id, heatmap data URIs by id, and one entry per row.
+struct PageData {
+    json images = json::object();
+    json heatmaps = json::object();
+    json rows = json::array();
+    std::map<std::string, std::string> ids;  // file path -> id, so a shared reference is embedded once
+};
+
+std::string embed_hdr(PageData& page, const std::string& path, const ReportOptions& options) {
+    if (auto it = page.ids.find(path); it != page.ids.end()) return it->second;
+    const Image image = read_image(path);
+    if (image.channel_index("R") < 0 || image.channel_index("G") < 0 || image.channel_index("B") < 0)
+        throw InputError(path + ": image has no R, G, B channels");
+    const RgbeImage rgbe = encode_rgbe(image.select({"R", "G", "B"}).pixels, image.width, image.height,
+                                       options.max_image_size);
+    const std::string id = "i" + std::to_string(page.images.size());
+    page.images[id] = {{"w", rgbe.width}, {"h", rgbe.height},
+                       {"rgbe", base64_encode(rgbe.bytes.data(), rgbe.bytes.size())}};
+    return page.ids[path] = id;
+}
+
+std::string embed_png(PageData& page, const std::string& path) {
+    const std::string bytes = read_bytes(path);
+    if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
+    const std::string id = "h" + std::to_string(page.heatmaps.size());
+    page.heatmaps[id] = "data:image/png;base64," +
+                        base64_encode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    return id;
+}
+
+// The results.json fields the report reads, checked before anything is embedded.
+void check_row(const json& row, const std::string& where) {
+    if (!row.is_object()) throw InputError(where + ": must be an object, got " + describe_json(row));
+    if (!row.contains("method") || !row["method"].is_string()) throw InputError(where + ".method: must be a string");
+    for (const char* key : {"params", "timings", "counts", "stats", "images"})
+        if (row.contains(key) && !row[key].is_object())
+            throw InputError(fmt::format("{}.{}: must be an object, got {}", where, key, describe_json(row[key])));
+    const json images = row.value("images", json::object());
+    for (const char* key : {"reference", "approx"})
+        if (!images.contains(key)) throw InputError(fmt::format("{}.images.{}: is missing", where, key));
+    for (const auto& [key, v] : images.items())
+        if (!v.is_string() || v.get<std::string>().empty())
+            throw InputError(fmt::format("{}.images.{}: must be a file name, got {}", where, key, describe_json(v)));
+}
+
+std::string row_label(const json& row, std::size_t position) {
+    std::string label;
+    const json params = row.value("params", json::object());
+    for (const auto& [key, v] : params.items())
+        if (key != "raster.method") label += (label.empty() ? "" : ", ") + key + " = " + cell_text(v);
+    const std::string index = std::to_string(row.value("index", static_cast<long long>(position)));
+    return label.empty() ? "point " + index : "#" + index + ": " + label;
+}
+
+void embed_row(PageData& page, const json& row, std::size_t position, const std::string& dir,
+               const std::string& where, const ReportOptions& options) {
+    const json& images = row["images"];
+    for (const auto& [key, v] : images.items()) {
+        const std::string path = (fs::path(dir) / v.get<std::string>()).string();
+        std::error_code ec;
+        if (!fs::is_regular_file(path, ec))
+            throw InputError(fmt::format("{}.images.{}: {}: image does not exist", where, key, path));
+    }
+    const auto path_of = [&](const char* key) { return (fs::path(dir) / images[key].get<std::string>()).string(); };
+    json entry = json::object();
+    entry["method"] = row["method"];
+    entry["label"] = row_label(row, position);
+    entry["reference"] = embed_hdr(page, path_of("reference"), options);
+    entry["approx"] = embed_hdr(page, path_of("approx"), options);
+    entry["heatmap"] = nullptr;
+    if (images.contains("heatmap")) entry["heatmap"] = embed_png(page, path_of("heatmap"));
+    page.rows.push_back(std::move(entry));
+}
+
+// The columns of the overview: every key of params, timings and counts over all rows.
+std::vector<std::pair<std::string, std::string>> overview_columns(const json& rows) {
+    std::vector<std::pair<std::string, std::string>> columns;
+    for (const char* group : {"params", "timings", "counts"})
+        for (const auto& row : rows) {
+            const json members = row.value(group, json::object());
+            for (const auto& [key, v] : members.items())
+                if (std::find(columns.begin(), columns.end(), std::make_pair(std::string(group), key)) == columns.end())
+                    columns.emplace_back(group, key);
+        }
+    return columns;
+}
+
+std::string overview_table(const json& rows) {
+    const auto columns = overview_columns(rows);
+    std::string html = "<table id=\"overview\"><thead><tr><th>#</th><th>method</th>";
+    for (const auto& c : columns) html += "<th>" + html_escape(c.second) + "</th>";
+    html += "</tr></thead><tbody>\n";
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const json& row = rows[k];
+        html += fmt::format("<tr data-row=\"{}\"><td>{}</td><td>{}</td>", k, row.value("index", static_cast<long long>(k)),
+                            html_escape(row["method"].get<std::string>()));
+        for (const auto& [group, key] : columns) {
+            const json g = row.value(group, json::object());
+            html += "<td>" + (g.contains(key) ? html_escape(cell_text(g[key])) : std::string()) + "</td>";
+        }
+        html += "</tr>\n";
+    }
+    return html + "</tbody></table>\n";
+}
+
+std::string row_details(const json& rows, const json& entries) {
+    std::string html;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        html += fmt::format("<section class=\"row-detail\" data-row=\"{}\" hidden>\n<h3>{}: {}</h3>\n", k,
+                            html_escape(rows[k]["method"].get<std::string>()),
+                            html_escape(entries[k]["label"].get<std::string>()));
+        for (const auto& [key, title] : {std::pair{"timings", "Timings (ms)"}, {"counts", "Pixel counts"}, {"stats", "Statistics"}})
+            if (rows[k].contains(key) && !rows[k][key].empty())
+                html += "<h4>" + std::string(title) + "</h4>\n" + json_tables(rows[k][key], 5);
+        html += "</section>\n";
+    }
+    return html;
+}
+
+std::string charts_section(const std::string& dir) {
+    const fs::path charts = fs::path(dir) / "charts";
+    std::error_code ec;
+    if (!fs::is_directory(charts, ec)) return "<p>No charts (no charts/ directory).</p>\n";
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(charts, ec))
+        if (entry.path().extension() == ".svg") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    std::string html;
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        const std::string svg = inline_svg(read_bytes(files[k].string()), fmt::format("c{}-", k));
+        if (svg.empty()) throw InputError(files[k].string() + ": not an SVG file (no <svg element)");
+        html += "<figure class=\"chart\">\n" + svg + "\n<figcaption>" + html_escape(files[k].stem().string()) +
+                "</figcaption></figure>\n";
+    }
+    return html.empty() ? "<p>No charts (charts/ holds no .svg file).</p>\n" : html;
+}
+
+std::string optional_tables(const std::string& dir, const char* file, const char* title) {
+    const std::string path = (fs::path(dir) / file).string();
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return {};
+    return fmt::format("<h2>{}</h2>\n", title) + json_tables(read_json_file(path), 3);
+}
+
+std::string controls(const json& rows) {
+    std::vector<std::string> methods;
+    for (const auto& row : rows)
+        if (std::find(methods.begin(), methods.end(), row["method"]) == methods.end()) methods.push_back(row["method"]);
+    std::string options;
+    for (const auto& m : methods) options += "<option>" + html_escape(m) + "</option>";
+    return "<div class=\"controls\">\n<label>Method <select id=\"method\">" + options + "</select></label>\n"
+           "<label>Point <select id=\"point\"></select></label>\n"
+           "<label>Exposure <input type=\"range\" id=\"exposure\" min=\"-10\" max=\"10\" step=\"0.1\" value=\"0\"> "
+           "<span id=\"exposure-value\"></span></label>\n"
+           "<button id=\"flip\" type=\"button\">A/B flip (f)</button>\n</div>\n"
+           "<div class=\"images\">\n"
+           "<figure><canvas id=\"ref\"></canvas><figcaption>Reference</figcaption></figure>\n"
+           "<figure><canvas id=\"approx\"></canvas><figcaption id=\"approx-caption\">Approximation</figcaption></figure>\n"
+           "<figure><canvas id=\"ab\"></canvas><figcaption id=\"ab-label\">A: reference</figcaption></figure>\n"
+           "<figure><img id=\"heatmap\" alt=\"error heatmap\"><figcaption>Error heatmap</figcaption></figure>\n</div>\n";
+}
+
+// JSON inside <script>: "</" would end the element, and "<\/" means the same inside a JSON string.
+std::string script_json(const json& value) {
+    std::string text = value.dump();
+    for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.replace(at, 2, "<\\/");
+    return text;
+}
+
+void check_sweep_dir(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(dir + ": is not a directory (give a sweep output directory)");
+}
+
+json load_results(const std::string& dir) {
+    check_sweep_dir(dir);
+    const std::string source = (fs::path(dir) / "results.json").string();
+    JsonLimits limits;
+    limits.max_bytes = 256u << 20;  // a large sweep's rows; the images are separate files
+    json results = read_json_file(source, limits);
+    if (!results.is_object()) throw InputError(source + ": must be a JSON object");
+    if (!results.contains("rows") || !results["rows"].is_array()) throw InputError(source + ": rows: must be an array");
+    if (results["rows"].empty()) throw InputError(source + ": rows: is empty, nothing to report");
+    for (std::size_t k = 0; k < results["rows"].size(); ++k)
+        check_row(results["rows"][k], fmt::format("{}: rows[{}]", source, k));
+    return results;
+}
+
+}  // namespace
+
+std::string build_report(const std::string& dir, const ReportOptions& options) {
+    if (options.max_image_size < 1) throw InputError("report: max image size must be >= 1");
+    const json results = load_results(dir);
+    const json& rows = results["rows"];
+    PageData page;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        embed_row(page, rows[k], k, dir, fmt::format("results.json: rows[{}]", k), options);
+    const std::string charts = charts_section(dir);
+    const std::string extra = optional_tables(dir, "budget.json", "Error budget") +
+                              optional_tables(dir, "fit.json", "Fresnel fit");
+    std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
+                       html_escape(options.title) + "</title>\n<style>" + std::string(report_style()) +
+                       "</style></head>\n<body>\n<h1>" + html_escape(options.title) + "</h1>\n";
+    html += fmt::format("<p>{} points from {}.</p>\n<h2>Images</h2>\n", rows.size(), html_escape(dir));
+    html += controls(rows) + row_details(rows, page.rows);
+    html += "<h2>All points</h2>\n" + overview_table(rows) + "<h2>Charts</h2>\n" + charts + extra;
+    if (results.contains("spec"))
+        html += "<h2>Sweep specification</h2>\n<details><summary>spec</summary><pre>" +
+                html_escape(results["spec"].dump(2)) + "</pre></details>\n";
+    const json data = {{"images", page.images}, {"heatmaps", page.heatmaps}, {"rows", page.rows}};
+    html += "<script type=\"application/json\" id=\"gb-data\">" + script_json(data) + "</script>\n<script>" +
+            std::string(report_script()) + "</script>\n</body></html>\n";
+    return html;
+}
+
+void write_report(const std::string& dir, const std::string& output, const ReportOptions& options) {
+    check_sweep_dir(dir);  // a missing input is reported as such, not as an unwritable DIR/report.html
+    check_output_path(output);
+    write_text_file(output, build_report(dir, options));
+}
+
+}  // namespace glassbench

@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+// pugixml as OpenImageIO ships it, compiled header-only into this test (OIIO does not export it).
+#define PUGIXML_HEADER_ONLY
+#include <OpenImageIO/detail/pugixml/pugixml.hpp>
+
+#include "glassbench/charts.h"
+#include "glassbench/error.h"
+#include "glassbench/image.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool dominates(const ChartPoint& a, const ChartPoint& b) {
+    return a.x <= b.x && a.y <= b.y && (a.x < b.x || a.y < b.y);
+}
+
+// Every <text> element's content under the SVG root, concatenated.
+std::string svg_text(const pugi::xml_node& node) {
+    std::string out;
+    for (const auto& child : node.children()) {
+        if (child.type() == pugi::node_pcdata) out += std::string(child.value()) + "\n";
+        out += svg_text(child);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(ParetoFront, KeepsExactlyTheNonDominatedPointsSortedByTime) {
+    const std::vector<ChartPoint> points = {{1, 5}, {2, 3}, {3, 4}, {4, 1}, {5, 1}, {2, 3}, {0.5, 9}, {NAN, 0}};
+    // {3,4} is dominated by {2,3}; {5,1} by {4,1}; the second {2,3} is a copy; NaN is ignored.
+    EXPECT_EQ(pareto_front(points), (std::vector<std::size_t>{6, 0, 1, 3}));
+}
+
+TEST(ParetoFront, MatchesABruteForceDominanceCheckOnRandomPoints) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> coord(0, 20);  // small integer range: many ties and copies
+    for (int trial = 0; trial < 50; ++trial) {
+        std::vector<ChartPoint> points(40);
+        for (auto& p : points) p = {static_cast<double>(coord(rng)), static_cast<double>(coord(rng))};
+        const auto front = pareto_front(points);
+        std::vector<std::size_t> expected;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            bool keep = true;
+            for (std::size_t j = 0; j < points.size() && keep; ++j)
+                keep = !dominates(points[j], points[i]) &&
+                       !(j < i && points[j].x == points[i].x && points[j].y == points[i].y);
+            if (keep) expected.push_back(i);
+        }
+        std::sort(expected.begin(), expected.end(), [&](auto a, auto b) { return points[a].x < points[b].x; });
+        EXPECT_EQ(front, expected) << "trial " << trial;
+    }
+}
+
+TEST(Charts, GnuplotWritesAnSvgWithEverySeriesTitleAndAPng) {
+    const std::string dir = test::make_temp_dir("charts");
+    Chart chart = speed_accuracy_chart({{"fresnel_exact", {{2, 0.01}, {4, 0.005}}, false},
+                                        {"reference", {{100, 0.002}, {400, 0.001}}, true}},
+                                       "mean abs error");
+    chart.options.shaded.push_back({1.5, 3, "fails here"});
+    const ChartFiles files = write_chart(chart, dir + "/speed");
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file(files.svg.c_str())) << "not well-formed XML: " << files.svg;
+    const pugi::xml_node root = doc.document_element();
+    EXPECT_STREQ(root.name(), "svg");
+    const std::string text = svg_text(root);
+    for (const char* title : {"fresnel_exact", "reference", "Pareto front", "Speed vs accuracy", "fails here", "mean abs error"})
+        EXPECT_NE(text.find(title), std::string::npos) << title;
+    const Image png = read_image(files.png);
+    EXPECT_EQ(png.width, chart.options.width);
+    EXPECT_EQ(png.height, chart.options.height);
+    // The script and data are kept for re-plotting, and nothing temporary is left behind.
+    EXPECT_NE(test::read_file(files.script).find("data_file = 'speed.dat'"), std::string::npos);
+    EXPECT_NE(test::read_file(files.data).find("0.005"), std::string::npos);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 4);
+    fs::remove_all(dir);
+}
+
+TEST(Charts, TheKeptScriptReplotsInItsDirectory) {
+    const std::string dir = test::make_temp_dir("replot");
+    const ChartFiles files = write_chart(convergence_chart({{"reference", {{1, 0.1}, {4, 0.05}, {16, 0.025}}, true}},
+                                                           ReferenceSlope{-0.5, 1, 0.1, "slope -1/2"}, "rmse"),
+                                         dir + "/conv");
+    fs::remove(files.svg);
+    fs::remove(files.png);
+    fs::current_path(dir);
+    const auto r = test::run_program("/usr/bin/gnuplot", {"conv.gp"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(files.svg));
+    EXPECT_TRUE(fs::exists(files.png));
+    EXPECT_NE(test::read_file(files.svg).find("slope -1/2"), std::string::npos);
+    fs::current_path(fs::temp_directory_path());
+    fs::remove_all(dir);
+}
+
+TEST(Charts, BarChartShowsEveryStepLabel) {
+    const std::string dir = test::make_temp_dir("bars");
+    const ChartFiles files =
+        write_bar_chart(error_budget_chart({{"seed Fresnel", 60}, {"second \"refraction\"", 25}, {"bounces", 15}}), dir + "/budget");
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file(files.svg.c_str()));
+    const std::string text = svg_text(doc.document_element());
+    for (const char* label : {"seed Fresnel", "second 'refraction'", "bounces", "Error budget"})
+        EXPECT_NE(text.find(label), std::string::npos) << label;
+    fs::remove_all(dir);
+}
+
+TEST(Charts, MissingGnuplotIsABackendErrorAndWritesNothing) {
+    const std::string dir = test::make_temp_dir("nognuplot");
+    const Chart chart = tessellation_chart({{"mesh", {{100, 0.1}, {1000, 0.01}}, true}}, "rmse");
+    try {
+        write_chart(chart, dir + "/tess", ChartBackend{dir + "/no-such-gnuplot"});
+        FAIL() << "expected BackendError";
+    } catch (const BackendError& e) {
+        EXPECT_NE(std::string(e.what()).find("gnuplot"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST(Charts, AFailingGnuplotIsABackendErrorAndWritesNothing) {
+    const std::string dir = test::make_temp_dir("badgnuplot");
+    const Chart chart = error_vs_ior_chart({{"fresnel", {{1.1, 0.1}, {1.5, 0.2}}, true}}, {}, "rmse");
+    EXPECT_THROW(write_chart(chart, dir + "/ior", ChartBackend{"false"}), BackendError);
+    EXPECT_TRUE(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST(Charts, MalformedChartsAreRejectedBeforeGnuplotRuns) {
+    const std::string dir = test::make_temp_dir("badchart");
+    EXPECT_THROW(write_chart(Chart{}, dir + "/empty"), InputError);
+    Chart log_only_negative = speed_accuracy_chart({{"m", {{-1, 0.1}, {2, -0.5}}, true}}, "e");
+    EXPECT_THROW(write_chart(log_only_negative, dir + "/neg"), InputError);
+    Chart bad_range = error_vs_ior_chart({{"m", {{1, 1}}, true}}, {{2, 1, "backwards"}}, "e");
+    EXPECT_THROW(write_chart(bad_range, dir + "/range"), InputError);
+    EXPECT_THROW(write_bar_chart(BarChart{}, dir + "/bars"), InputError);
+    EXPECT_TRUE(fs::is_empty(dir));
+    fs::remove_all(dir);
+}

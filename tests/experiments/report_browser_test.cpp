@@ -1,0 +1,110 @@
+// The report in a real browser: headless Chromium (Debian `chromium`, installed by
+// scripts/install-deps.sh) loads the page once from file://, dumps the DOM after the load event and
+// takes a screenshot. Flags from docs/platform notes: software GL, no network chatter.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "glassbench/image.h"
+#include "report_fixture.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string find_chromium() {
+    std::stringstream path(std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin");
+    for (std::string dir; std::getline(path, dir, ':');)
+        if (fs::exists(dir + "/chromium")) return dir + "/chromium";
+    return {};
+}
+
+// Loads `url` once; the DOM after load is returned in out, console lines are in err.
+test::RunResult load_page(const std::string& url, const std::string& screenshot) {
+    const std::string chromium = find_chromium();
+    if (chromium.empty()) throw std::runtime_error("chromium not found on PATH: run scripts/install-deps.sh");
+    const std::string profile = test::make_temp_dir("chromium-profile");
+    // coreutils timeout: a hung browser fails the test instead of stalling CI.
+    const auto r = test::run_program("/usr/bin/timeout",
+        {"120", chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--enable-unsafe-swiftshader", "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0",
+         "--window-size=1280,1800", "--screenshot=" + screenshot, "--dump-dom", url});
+    fs::remove_all(profile);
+    return r;
+}
+
+// Console messages (log, warning, error, uncaught exception) reach stderr as "...:CONSOLE(...)]".
+std::vector<std::string> console_lines(const std::string& err) {
+    std::vector<std::string> lines;
+    std::stringstream in(err);
+    for (std::string line; std::getline(in, line);)
+        if (line.find(":CONSOLE") != std::string::npos) lines.push_back(line);
+    return lines;
+}
+
+// The opening tag matching `tag_pattern` (a regex), or an empty string.
+std::string find_tag(const std::string& dom, const std::string& tag_pattern) {
+    std::smatch m;
+    return std::regex_search(dom, m, std::regex(tag_pattern)) ? m.str() : std::string();
+}
+
+std::string element_tag(const std::string& dom, const std::string& id) {
+    return find_tag(dom, "<[a-z]+[^>]*\\bid=\"" + id + "\"[^>]*>");
+}
+
+std::string attribute(const std::string& tag, const std::string& name) {
+    std::smatch a;
+    return std::regex_search(tag, a, std::regex("\\b" + name + "=\"([^\"]*)\"")) ? a[1].str() : "<no " + name + ">";
+}
+
+}  // namespace
+
+TEST(ReportBrowser, PageLoadsWithoutConsoleMessagesDrawsEveryImageAndShowsThem) {
+    const std::string dir = test::make_temp_dir("report-browser");
+    const auto fixture = test::write_report_fixture(dir);
+    const auto built = test::run_glassbench({"report", dir});
+    ASSERT_EQ(built.exit_code, 0) << built.err;
+    const std::string shot = dir + "/screenshot.png";
+    const auto r = load_page("file://" + dir + "/report.html", shot);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(console_lines(r.err).empty()) << console_lines(r.err).front();
+    // The page's script marks the body when it has decoded every embedded image and drawn row 0.
+    const std::string n = std::to_string(fixture.hdr_images);
+    const std::string body = find_tag(r.out, "<body[^>]*>");
+    EXPECT_EQ(attribute(body, "data-ready"), "1") << body;
+    EXPECT_EQ(attribute(body, "data-images"), n) << body;
+    EXPECT_EQ(attribute(body, "data-decoded"), n) << body;
+    for (const char* canvas : {"ref", "approx", "ab"})
+        EXPECT_EQ(attribute(element_tag(r.out, canvas), "data-drawn").rfind("i", 0), 0u) << canvas;
+    EXPECT_EQ(attribute(element_tag(r.out, "heatmap"), "src").rfind("data:image/png;base64,", 0), 0u);
+    ReadOptions raw;
+    raw.decode = Decode::raw;
+    const Image png = read_image(shot, raw);
+    std::set<std::array<int, 3>> colours;
+    for (int y = 0; y < png.height; ++y)
+        for (int x = 0; x < png.width; ++x)
+            colours.insert({static_cast<int>(png.at(x, y, 0) * 255 + 0.5f), static_cast<int>(png.at(x, y, 1) * 255 + 0.5f),
+                            static_cast<int>(png.at(x, y, 2) * 255 + 0.5f)});
+    // Text and table rules alone give a few dozen grey levels; the tone-mapped gradients of the
+    // images, the heatmap and the charts' coloured series give hundreds.
+    EXPECT_GT(colours.size(), 200u);
+    fs::remove_all(dir);
+}
+
+TEST(ReportBrowser, TheConsoleCheckSeesAnUncaughtScriptError) {
+    const std::string dir = test::make_temp_dir("report-browser-control");
+    test::write_file(dir + "/broken.html", "<!DOCTYPE html><html><body><script>undefined_function();</script></body></html>");
+    const auto r = load_page("file://" + dir + "/broken.html", dir + "/shot.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto lines = console_lines(r.err);
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_NE(lines[0].find("undefined_function"), std::string::npos) << lines[0];
+    fs::remove_all(dir);
+}

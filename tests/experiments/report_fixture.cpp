@@ -1,0 +1,134 @@
+#include "report_fixture.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/charts.h"
+#include "glassbench/image.h"
+
+namespace glassbench::test {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kSize = 48;
+
+// A sky gradient with a bright disc: enough structure that a blank canvas or screenshot shows.
+Image reference_image(double ior) {
+    Image im(kSize, kSize, {"R", "G", "B", "coverage"});
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const double dx = (x + 0.5) / kSize - 0.5, dy = (y + 0.5) / kSize - 0.5;
+            const bool inside = dx * dx + dy * dy < 0.1;
+            const double t = static_cast<double>(y) / kSize;
+            im.at(x, y, 0) = static_cast<float>(inside ? 2.0 * ior * (0.5 + dx) : 0.2 + 0.6 * t);
+            im.at(x, y, 1) = static_cast<float>(inside ? 1.5 * (0.5 - dy) : 0.3 + 0.5 * t);
+            im.at(x, y, 2) = static_cast<float>(inside ? 0.5 : 0.9 - 0.4 * t);
+            im.at(x, y, 3) = inside ? 1.0f : 0.0f;
+        }
+    return im;
+}
+
+// The "approximation": the reference with a method-dependent error on the sphere.
+Image approx_image(const Image& ref, int method) {
+    Image im = ref;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            if (im.at(x, y, 3) > 0.5f)
+                for (int c = 0; c < 3; ++c) im.at(x, y, c) *= 1.0f + 0.1f * (method + 1) * std::sin(0.3f * (x + c));
+    return im;
+}
+
+// Mean absolute error over the sphere's pixels and a heatmap image of it (red = large).
+double heatmap(const Image& ref, const Image& approx, Image& out) {
+    out = Image(kSize, kSize, {"R", "G", "B"});
+    double sum = 0.0;
+    int n = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            double e = 0.0;
+            for (int c = 0; c < 3; ++c) e += std::abs(approx.at(x, y, c) - ref.at(x, y, c)) / 3.0;
+            if (ref.at(x, y, 3) > 0.5f) sum += e, ++n;
+            out.at(x, y, 0) = static_cast<float>(std::min(1.0, 4.0 * e));
+            out.at(x, y, 1) = 0.1f;
+            out.at(x, y, 2) = static_cast<float>(1.0 - std::min(1.0, 4.0 * e));
+        }
+    return sum / n;
+}
+
+json point_row(ReportFixture& f, int index, int method, double ior) {
+    const std::string key = fmt::format("ior{:.2f}", ior);
+    const std::string point = fmt::format("points/{:05d}", index);
+    fs::create_directories(f.dir + "/" + point);
+    const Image ref = reference_image(ior);
+    const std::string ref_path = "ref/" + key + ".exr";
+    if (!fs::exists(f.dir + "/" + ref_path)) {
+        write_exr(f.dir + "/" + ref_path, ref);
+        f.images.push_back(ref_path), ++f.hdr_images;
+    }
+    const Image approx = approx_image(ref, method);
+    Image heat;
+    const double mae = heatmap(ref, approx, heat);
+    json images = {{"reference", ref_path}, {"approx", point + "/approx.exr"}, {"heatmap", point + "/heatmap.png"},
+                   {"sheet", point + "/sheet.png"}};
+    write_exr(f.dir + "/" + point + "/approx.exr", approx);
+    write_png(f.dir + "/" + point + "/heatmap.png", heat);
+    write_png(f.dir + "/" + point + "/sheet.png", approx);
+    for (const char* k : {"approx", "heatmap", "sheet"}) f.images.push_back(images[k]);
+    ++f.hdr_images;
+    json stats = {{"all", {{"abs", {{"mean", mae / 3}, {"max", 4 * mae}}}, {"ssim", {{"mean", 1 - mae}}}}},
+                  {"object", {{"abs", {{"mean", mae}, {"p95", 2 * mae}}}, {"flip", {{"mean", 0.5 * mae}}}}}};
+    return {{"index", index}, {"params", {{"raster.method", f.methods[method]}, {"material.ior", ior}}},
+            {"method", f.methods[method]},
+            {"timings", {{"raster_ms", 2.0 + method}, {"raster_first_frame_ms", 150.0}, {"reference_ms", 900.0}}},
+            {"counts", {{"nan", 0}, {"inf", 0}, {"undefined", method}}},
+            {"stats", stats}, {"images", images}};
+}
+
+void write_charts(const std::string& dir, const json& rows) {
+    fs::create_directories(dir + "/charts");
+    std::vector<ChartSeries> series(2);
+    for (const auto& row : rows) {
+        const int m = row["method"] == "fresnel" ? 1 : 0;
+        series[m].title = row["method"];
+        series[m].points.push_back({row["timings"]["raster_ms"], row["stats"]["object"]["abs"]["mean"]});
+    }
+    write_chart(speed_accuracy_chart(series, "mean absolute error (object)"), dir + "/charts/01_speed_accuracy");
+    write_bar_chart(error_budget_chart({{"seed Fresnel", 55.0}, {"second refraction", 30.0}, {"internal bounces", 15.0}}),
+                    dir + "/charts/02_error_budget");
+}
+
+}  // namespace
+
+ReportFixture write_report_fixture(const std::string& dir) {
+    ReportFixture f;
+    f.dir = dir;
+    f.size = kSize;
+    f.methods = {"reflect", "fresnel"};
+    fs::create_directories(dir + "/ref");
+    json rows = json::array();
+    int index = 0;
+    for (int m = 0; m < 2; ++m)
+        for (double ior : {1.33, 1.52}) rows.push_back(point_row(f, index++, m, ior));
+    f.rows = index;
+    const json spec = {{"axes", {{{"path", "raster.method"}, {"values", f.methods}},
+                                 {{"path", "material.ior"}, {"values", {1.33, 1.52}}}}}};
+    write_text_file(dir + "/results.json", json({{"spec", spec}, {"rows", rows}}).dump(2));
+    write_charts(dir, rows);
+    write_text_file(dir + "/budget.json", json({{"total", 0.042},
+                                                {"steps", {{{"step", "seed Fresnel"}, {"share_percent", 55.0}},
+                                                           {{"step", "second refraction"}, {"share_percent", 30.0}}}}})
+                                              .dump(2));
+    write_text_file(dir + "/fit.json", json({{"rows", {{{"ior", 1.33}, {"bias", 0.02}, {"scale", 0.98}, {"power", 4.7}},
+                                                       {{"ior", 1.52}, {"bias", 0.04}, {"scale", 0.96}, {"power", 5.1}}}}})
+                                           .dump(2));
+    return f;
+}
+
+}  // namespace glassbench::test

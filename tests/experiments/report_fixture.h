@@ -1,0 +1,23 @@
+// Test fixture: writes a small sweep directory in the layout `glassbench sweep` writes
+// (results.json, ref/, points/, charts/, budget.json, fit.json) from synthetic images, so the
+// report can be tested without rendering. Depends on the scene and experiments libraries.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace glassbench::test {
+
+struct ReportFixture {
+    std::string dir;                        // the sweep directory
+    std::vector<std::string> methods;       // every method, in row order of first appearance
+    std::vector<std::string> images;        // every image file results.json references (relative)
+    int rows = 0;                           // rows in results.json
+    int hdr_images = 0;                     // distinct reference + approximation files
+    int size = 0;                           // width = height of the synthetic images, pixels
+};
+
+// Writes the fixture into `dir` (which must exist and be empty).
+ReportFixture write_report_fixture(const std::string& dir);
+
+}  // namespace glassbench::test

@@ -1,0 +1,161 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "glassbench/error.h"
+#include "glassbench/report.h"
+#include "report_fixture.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+    return n;
+}
+
+// A fixture directory per test, removed afterwards.
+class ReportTest : public ::testing::Test {
+protected:
+    void SetUp() override { fixture = test::write_report_fixture(test::make_temp_dir("report")); }
+    void TearDown() override { fs::remove_all(fixture.dir); }
+    test::ReportFixture fixture;
+};
+
+}  // namespace
+
+TEST(Rgbe, RoundTripKeepsEveryChannelWithinOnePartIn256OfTheLargest) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> log_value(-12.0, 12.0);
+    for (int i = 0; i < 2000; ++i) {
+        const std::vector<float> rgb = {static_cast<float>(std::exp(log_value(rng))), static_cast<float>(std::exp(log_value(rng))),
+                                        static_cast<float>(std::exp(log_value(rng)))};
+        const RgbeImage e = encode_rgbe(rgb, 1, 1, 1);
+        float back[3];
+        decode_rgbe(e.bytes.data(), back);
+        const float largest = std::max({rgb[0], rgb[1], rgb[2]});
+        // 8 mantissa bits below the shared exponent: truncation plus the +0.5 decode offset is at
+        // most one unit of 2^(e-8), and 2^e <= 2 * largest.
+        for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(back[c] - rgb[c]), largest / 128.0f) << rgb[c];
+    }
+}
+
+TEST(Rgbe, NegativeAndNonFiniteValuesBecomeBlack) {
+    const RgbeImage e = encode_rgbe({-1.0f, NAN, INFINITY}, 1, 1, 4);
+    float back[3];
+    decode_rgbe(e.bytes.data(), back);
+    EXPECT_EQ(back[0], 0.0f);
+    EXPECT_EQ(back[1], 0.0f);
+    EXPECT_EQ(back[2], 0.0f);
+}
+
+TEST(Rgbe, LargeImagesAreBoxFilteredToTheCapKeepingTheMean) {
+    const int w = 1000, h = 10;
+    std::vector<float> rgb(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = (i / 3) % 2 ? 1.0f : 0.0f;  // alternating columns
+    const RgbeImage e = encode_rgbe(rgb, w, h, 512);
+    EXPECT_EQ(e.width, 500);  // factor ceil(1000 / 512) = 2
+    EXPECT_EQ(e.height, 5);
+    float back[3];
+    decode_rgbe(&e.bytes[4 * 123], back);
+    EXPECT_NEAR(back[0], 0.5f, 0.5f / 128);  // each 2x2 box averages two black and two white pixels
+}
+
+TEST(Base64, MatchesTheRfc4648TestVectors) {
+    const auto enc = [](const std::string& s) { return base64_encode(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); };
+    EXPECT_EQ(enc(""), "");
+    EXPECT_EQ(enc("f"), "Zg==");
+    EXPECT_EQ(enc("fo"), "Zm8=");
+    EXPECT_EQ(enc("foo"), "Zm9v");
+    EXPECT_EQ(enc("foob"), "Zm9vYg==");
+    EXPECT_EQ(enc("fooba"), "Zm9vYmE=");
+    EXPECT_EQ(enc("foobar"), "Zm9vYmFy");
+}
+
+TEST_F(ReportTest, PageHoldsEveryMethodImageChartAndTable) {
+    const std::string html = build_report(fixture.dir);
+    for (const auto& m : fixture.methods) EXPECT_NE(html.find("<option>" + m + "</option>"), std::string::npos) << m;
+    // A reference shared by two rows is embedded once.
+    EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
+    EXPECT_EQ(count(html, "data:image/png;base64,"), static_cast<std::size_t>(fixture.rows));
+    EXPECT_EQ(count(html, "class=\"row-detail\""), static_cast<std::size_t>(fixture.rows));
+    EXPECT_EQ(count(html, "<svg"), 2u);
+    for (const char* text : {">01_speed_accuracy<", ">02_error_budget<", "Speed vs accuracy", "Error budget", "Fresnel fit",
+                             "second refraction", "share_percent", ">power<", ">object<", "ssim", "p95", "raster_first_frame_ms",
+                             "material.ior = 1.52"})
+        EXPECT_NE(html.find(text), std::string::npos) << text;
+}
+
+TEST_F(ReportTest, PageFetchesNothingFromOutside) {
+    const std::string html = build_report(fixture.dir);
+    for (const char* fetch : {"src=\"http", "src='http", "href=\"http", "<link", "url(http", "@import", "src=\"//"})
+        EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+    // The charts' ids are made unique per chart so the inline SVGs do not clash.
+    EXPECT_EQ(count(html, "id=\"c0-gnuplot_canvas\""), 1u);
+    EXPECT_EQ(count(html, "id=\"c1-gnuplot_canvas\""), 1u);
+}
+
+TEST_F(ReportTest, EmbeddedImagesRespectTheSizeCap) {
+    ReportOptions options;
+    options.max_image_size = 16;
+    const std::string html = build_report(fixture.dir, options);
+    const int expected = (fixture.size + 2) / 3;  // factor ceil(48 / 16) = 3
+    EXPECT_EQ(count(html, "\"h\":" + std::to_string(expected)), static_cast<std::size_t>(fixture.hdr_images));
+}
+
+TEST_F(ReportTest, CliWritesTheReportAndPrintsItsPath) {
+    const auto r = test::run_glassbench({"report", fixture.dir});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string out = fixture.dir + "/report.html";
+    EXPECT_EQ(r.out, out + "\n");
+    EXPECT_NE(test::read_file(out).find("</html>"), std::string::npos);
+}
+
+TEST_F(ReportTest, AMissingImageIsBadInputAndNoReportIsWritten) {
+    fs::remove(fixture.dir + "/" + fixture.images.back());
+    const std::string out = fixture.dir + "/page.html";
+    const auto r = test::run_glassbench({"report", fixture.dir, "-o", out});
+    EXPECT_EQ(r.exit_code, 4);
+    EXPECT_EQ(count(r.err, "\n"), 1u) << r.err;
+    EXPECT_NE(r.err.find(fixture.images.back()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ReportTest, MalformedResultsAreBadInputNamingTheProblem) {
+    const std::string results = fixture.dir + "/results.json";
+    const std::pair<std::string, std::string> cases[] = {
+        {"{\"rows\": [", "malformed JSON"},
+        {"{\"spec\": {}}", "rows: must be an array"},
+        {"{\"rows\": []}", "rows: is empty"},
+        {"{\"rows\": [{\"images\": {}}]}", "rows[0].method"},
+        {"{\"rows\": [{\"method\": \"m\", \"images\": {\"reference\": \"ref/x.exr\"}}]}", "rows[0].images.approx: is missing"},
+        {"{\"rows\": [{\"method\": \"m\", \"stats\": 3, \"images\": {}}]}", "rows[0].stats: must be an object"},
+    };
+    for (const auto& [text, message] : cases) {
+        test::write_file(results, text);
+        try {
+            build_report(fixture.dir);
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+        }
+    }
+    fs::remove(results);
+    const auto r = test::run_glassbench({"report", fixture.dir});
+    EXPECT_EQ(r.exit_code, 4);
+    EXPECT_NE(r.err.find("results.json: file does not exist"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(fixture.dir + "/report.html"));
+}
+
+TEST(ReportCli, AMissingDirectoryIsBadInput) {
+    const auto r = test::run_glassbench({"report", "/nonexistent/sweep"});
+    EXPECT_EQ(r.exit_code, 4);
+    EXPECT_NE(r.err.find("/nonexistent/sweep: is not a directory"), std::string::npos) << r.err;
+    EXPECT_EQ(count(r.err, "\n"), 1u);
+}
