@@ -44,17 +44,26 @@ std::string embed_hdr(PageData& page, const std::string& path, const ReportOptio
     const Image image = read_image(path);
     if (image.channel_index("R") < 0 || image.channel_index("G") < 0 || image.channel_index("B") < 0)
         throw InputError(path + ": image has no R, G, B channels");
-    const RgbeImage rgbe = encode_rgbe(image.select({"R", "G", "B"}).pixels, image.width, image.height,
-                                       options.max_image_size);
+    const RgbeImage rgbe = encode_rgbe(image, options.max_image_size);
     const std::string id = "i" + std::to_string(page.images.size());
     page.images[id] = {{"w", rgbe.width}, {"h", rgbe.height},
                        {"rgbe", base64_encode(rgbe.bytes.data(), rgbe.bytes.size())}};
     return page.ids[path] = id;
 }
 
-std::string embed_png(PageData& page, const std::string& path) {
-    const std::string bytes = read_bytes(path);
+// A heatmap larger than the cap is box-filtered (in linear light) and re-encoded through a
+// temporary PNG, so the page stays small whatever the sweep's resolution.
+std::string embed_png(PageData& page, const std::string& path, const ReportOptions& options) {
+    std::string bytes = read_bytes(path);
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
+    const Image image = read_image(path);
+    if (std::max(image.width, image.height) > options.max_image_size) {
+        const std::string tmp = temporary_path_for((fs::temp_directory_path() / "glassbench-heatmap.png").string());
+        write_png(tmp, box_downsample(image, options.max_image_size));
+        bytes = read_bytes(tmp);
+        std::error_code ec;
+        fs::remove(tmp, ec);
+    }
     const std::string id = "h" + std::to_string(page.heatmaps.size());
     page.heatmaps[id] = "data:image/png;base64," +
                         base64_encode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
@@ -65,6 +74,8 @@ std::string embed_png(PageData& page, const std::string& path) {
 void check_row(const json& row, const std::string& where) {
     if (!row.is_object()) throw InputError(where + ": must be an object, got " + describe_json(row));
     if (!row.contains("method") || !row["method"].is_string()) throw InputError(where + ".method: must be a string");
+    if (row.contains("index") && !row["index"].is_number_integer())
+        throw InputError(where + ".index: must be an integer, got " + describe_json(row["index"]));
     for (const char* key : {"params", "timings", "counts", "stats", "images"})
         if (row.contains(key) && !row[key].is_object())
             throw InputError(fmt::format("{}.{}: must be an object, got {}", where, key, describe_json(row[key])));
@@ -101,7 +112,7 @@ void embed_row(PageData& page, const json& row, std::size_t position, const std:
     entry["reference"] = embed_hdr(page, path_of("reference"), options);
     entry["approx"] = embed_hdr(page, path_of("approx"), options);
     entry["heatmap"] = nullptr;
-    if (images.contains("heatmap")) entry["heatmap"] = embed_png(page, path_of("heatmap"));
+    if (images.contains("heatmap")) entry["heatmap"] = embed_png(page, path_of("heatmap"), options);
     page.rows.push_back(std::move(entry));
 }
 

@@ -29,28 +29,35 @@ void encode_pixel(float r, float g, float b, std::uint8_t* out) {
 
 }  // namespace
 
-RgbeImage encode_rgbe(const std::vector<float>& rgb, int width, int height, int max_size) {
-    if (width <= 0 || height <= 0 || max_size < 1 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
-        throw Error("encode_rgbe: image size and pixel count disagree");
-    const int factor = (std::max(width, height) + max_size - 1) / max_size;
-    RgbeImage out;
-    out.width = (width + factor - 1) / factor;
-    out.height = (height + factor - 1) / factor;
-    out.bytes.resize(static_cast<std::size_t>(out.width) * out.height * 4);
-    for (int y = 0; y < out.height; ++y) {
+Image box_downsample(const Image& image, int max_size) {
+    if (image.width <= 0 || image.height <= 0 || max_size < 1) throw Error("box_downsample: empty image or size cap");
+    const int factor = (std::max(image.width, image.height) + max_size - 1) / max_size;
+    Image out((image.width + factor - 1) / factor, (image.height + factor - 1) / factor, image.channels);
+    const int nc = image.num_channels();
+    std::vector<double> sum(nc);
+    for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {
-            double sum[3] = {0, 0, 0};
+            std::fill(sum.begin(), sum.end(), 0.0);
             int n = 0;
-            for (int j = y * factor; j < std::min(height, (y + 1) * factor); ++j)
-                for (int i = x * factor; i < std::min(width, (x + 1) * factor); ++i, ++n)
-                    for (int c = 0; c < 3; ++c) {
-                        const float v = rgb[(static_cast<std::size_t>(j) * width + i) * 3 + c];
+            for (int j = y * factor; j < std::min(image.height, (y + 1) * factor); ++j)
+                for (int i = x * factor; i < std::min(image.width, (x + 1) * factor); ++i, ++n)
+                    for (int c = 0; c < nc; ++c) {
+                        const float v = image.at(i, j, c);
                         sum[c] += std::isfinite(v) && v > 0.0f ? v : 0.0f;
                     }
-            encode_pixel(static_cast<float>(sum[0] / n), static_cast<float>(sum[1] / n), static_cast<float>(sum[2] / n),
-                         &out.bytes[(static_cast<std::size_t>(y) * out.width + x) * 4]);
+            for (int c = 0; c < nc; ++c) out.at(x, y, c) = static_cast<float>(sum[c] / n);
         }
-    }
+    return out;
+}
+
+RgbeImage encode_rgbe(const Image& image, int max_size) {
+    const Image small = box_downsample(image.select({"R", "G", "B"}), max_size);
+    RgbeImage out;
+    out.width = small.width;
+    out.height = small.height;
+    out.bytes.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+    for (std::size_t p = 0; p < static_cast<std::size_t>(out.width) * out.height; ++p)
+        encode_pixel(small.pixels[3 * p], small.pixels[3 * p + 1], small.pixels[3 * p + 2], &out.bytes[4 * p]);
     return out;
 }
 

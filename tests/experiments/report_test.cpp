@@ -34,9 +34,10 @@ TEST(Rgbe, RoundTripKeepsEveryChannelWithinOnePartIn256OfTheLargest) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> log_value(-12.0, 12.0);
     for (int i = 0; i < 2000; ++i) {
-        const std::vector<float> rgb = {static_cast<float>(std::exp(log_value(rng))), static_cast<float>(std::exp(log_value(rng))),
-                                        static_cast<float>(std::exp(log_value(rng)))};
-        const RgbeImage e = encode_rgbe(rgb, 1, 1, 1);
+        Image pixel(1, 1, {"R", "G", "B"});
+        for (float& v : pixel.pixels) v = static_cast<float>(std::exp(log_value(rng)));
+        const std::vector<float>& rgb = pixel.pixels;
+        const RgbeImage e = encode_rgbe(pixel, 1);
         float back[3];
         decode_rgbe(e.bytes.data(), back);
         const float largest = std::max({rgb[0], rgb[1], rgb[2]});
@@ -47,7 +48,9 @@ TEST(Rgbe, RoundTripKeepsEveryChannelWithinOnePartIn256OfTheLargest) {
 }
 
 TEST(Rgbe, NegativeAndNonFiniteValuesBecomeBlack) {
-    const RgbeImage e = encode_rgbe({-1.0f, NAN, INFINITY}, 1, 1, 4);
+    Image pixel(1, 1, {"R", "G", "B"});
+    pixel.pixels = {-1.0f, NAN, INFINITY};
+    const RgbeImage e = encode_rgbe(pixel, 4);
     float back[3];
     decode_rgbe(e.bytes.data(), back);
     EXPECT_EQ(back[0], 0.0f);
@@ -56,10 +59,9 @@ TEST(Rgbe, NegativeAndNonFiniteValuesBecomeBlack) {
 }
 
 TEST(Rgbe, LargeImagesAreBoxFilteredToTheCapKeepingTheMean) {
-    const int w = 1000, h = 10;
-    std::vector<float> rgb(static_cast<std::size_t>(w) * h * 3);
-    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = (i / 3) % 2 ? 1.0f : 0.0f;  // alternating columns
-    const RgbeImage e = encode_rgbe(rgb, w, h, 512);
+    Image image(1000, 10, {"B", "G", "R", "coverage"});  // channels are found by name
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = (i / 4) % 2 ? 1.0f : 0.0f;  // alternating columns
+    const RgbeImage e = encode_rgbe(image, 512);
     EXPECT_EQ(e.width, 500);  // factor ceil(1000 / 512) = 2
     EXPECT_EQ(e.height, 5);
     float back[3];
@@ -158,4 +160,50 @@ TEST(ReportCli, AMissingDirectoryIsBadInput) {
     EXPECT_EQ(r.exit_code, 4);
     EXPECT_NE(r.err.find("/nonexistent/sweep: is not a directory"), std::string::npos) << r.err;
     EXPECT_EQ(count(r.err, "\n"), 1u);
+}
+
+TEST_F(ReportTest, OptionalPartsMayBeAbsent) {
+    fs::remove_all(fixture.dir + "/charts");
+    fs::remove(fixture.dir + "/budget.json");
+    fs::remove(fixture.dir + "/fit.json");
+    const std::string html = build_report(fixture.dir);
+    EXPECT_NE(html.find("No charts"), std::string::npos);
+    EXPECT_EQ(html.find("<svg"), std::string::npos);
+    EXPECT_EQ(html.find("Fresnel fit"), std::string::npos);
+    EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
+}
+
+TEST_F(ReportTest, MalformedBudgetOrChartIsBadInput) {
+    test::write_file(fixture.dir + "/budget.json", "{\"total\": ");
+    EXPECT_THROW(build_report(fixture.dir), InputError);
+    fs::remove(fixture.dir + "/budget.json");
+    test::write_file(fixture.dir + "/charts/00_broken.svg", "<html>not a chart</html>");
+    try {
+        build_report(fixture.dir);
+        FAIL() << "accepted a chart without <svg";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("00_broken.svg"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(ReportTest, AnUnwritableOutputIsAnOutputError) {
+    const auto r = test::run_glassbench({"report", fixture.dir, "-o", fixture.dir + "/no/such/dir/report.html"});
+    EXPECT_EQ(r.exit_code, 5) << r.err;
+}
+
+TEST_F(ReportTest, LargeHeatmapsAreDownsampledToTheCap) {
+    Image big(200, 100, {"R", "G", "B"});
+    for (std::size_t i = 0; i < big.pixels.size(); ++i) big.pixels[i] = static_cast<float>(i % 7) / 7.0f;
+    write_png(fixture.dir + "/points/00000/heatmap.png", big);
+    ReportOptions options;
+    options.max_image_size = 32;
+    const std::string html = build_report(fixture.dir, options);
+    // The first heatmap's data URI starts with the PNG signature and IHDR chunk, whose width and
+    // height are big-endian at bytes 16..23: factor ceil(200 / 32) = 7 gives 29 x 15 pixels.
+    const std::string marker = "data:image/png;base64,";
+    const auto at = html.find(marker);
+    ASSERT_NE(at, std::string::npos);
+    const std::uint8_t header[24] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                     0, 0, 0, 29, 0, 0, 0, 15};
+    EXPECT_EQ(html.substr(at + marker.size(), 32), base64_encode(header, 24));
 }

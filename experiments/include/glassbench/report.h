@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "glassbench/image.h"
+
 namespace glassbench {
 
 struct ReportOptions {
@@ -23,10 +25,13 @@ struct RgbeImage {
     std::vector<std::uint8_t> bytes;  // width*height*4: R, G, B mantissas and a shared exponent
 };
 
-// Encodes linear RGB (negative and non-finite values become 0: RGBE holds neither) after an
-// integer box filter that brings both sides to at most `max_size` (Ward, "Real Pixels", Graphics
-// Gems II, 1991).
-RgbeImage encode_rgbe(const std::vector<float>& rgb, int width, int height, int max_size);
+// The image box-filtered by the smallest integer factor that brings both sides to at most
+// `max_size` (the image itself if it already fits); negative and non-finite values count as 0.
+Image box_downsample(const Image& image, int max_size);
+
+// Encodes the "R", "G", "B" channels (linear) after box_downsample; negative and non-finite values
+// become 0, which RGBE cannot hold (Ward, "Real Pixels", Graphics Gems II, 1991).
+RgbeImage encode_rgbe(const Image& image, int max_size);
 // The inverse of encode_rgbe for one pixel (the page's script does the same): linear RGB.
 void decode_rgbe(const std::uint8_t* rgbe, float rgb[3]);
 
