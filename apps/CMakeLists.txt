@@ -13,3 +13,6 @@ target_link_libraries(glassbench PRIVATE glassbench::compare)
   cmd_reference.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::raytrace CLI11::CLI11 fmt::fmt glassbench_warnings)
+  cmd_report.cpp
+)
+target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::raster glassbench::experiments CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -13,5 +13,6 @@ void add_raster_command(CLI::App& root);
 void add_compare_command(CLI::App& root);
 void add_reference_command(CLI::App& root);
 void add_check_command(CLI::App& root);
+void add_report_command(CLI::App& root);
 
 }  // namespace glassbench::app
