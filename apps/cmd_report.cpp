@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/report.h"
+#include "glassbench/html_report.h"
 
 namespace glassbench::app {
 

@@ -14,5 +14,6 @@ void add_compare_command(CLI::App& root);
 void add_reference_command(CLI::App& root);
 void add_check_command(CLI::App& root);
 void add_report_command(CLI::App& root);
+void add_sweep_command(CLI::App& root);
 
 }  // namespace glassbench::app

@@ -1,5 +1,6 @@
 add_library(glassbench_experiments STATIC
   src/minimize.cpp
+  src/sweep.cpp
   src/sweep_spec.cpp
   src/charts.cpp
   src/report.cpp
@@ -11,4 +12,4 @@ add_library(glassbench::experiments ALIAS glassbench_experiments)
 target_include_directories(glassbench_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_experiments
   PUBLIC glassbench::scene
-  PRIVATE fmt::fmt glassbench_warnings)
+  PRIVATE glassbench::raster glassbench::raytrace glassbench::compare fmt::fmt glassbench_warnings)

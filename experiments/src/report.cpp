@@ -1,4 +1,4 @@
-#include "glassbench/report.h"
+#include "glassbench/html_report.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "glassbench/error.h"
-#include "glassbench/report.h"
+#include "glassbench/html_report.h"
 
 namespace glassbench {
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "glassbench/error.h"
-#include "glassbench/report.h"
+#include "glassbench/html_report.h"
 #include "report_fixture.h"
 #include "run_binary.h"
 

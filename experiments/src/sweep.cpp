@@ -1,0 +1,278 @@
+#include "glassbench/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/comparison.h"
+#include "glassbench/environment.h"
+#include "glassbench/error.h"
+#include "glassbench/heatmap.h"
+#include "glassbench/json_file.h"
+#include "glassbench/raster.h"
+#include "glassbench/reference.h"
+#include "glassbench/scene_file.h"
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace glassbench {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Environments are shared by every point with the same environment settings.
+class EnvironmentCache {
+public:
+    const Environment& get(const Scene& scene) {
+        nlohmann::json key = scene_to_json(scene)["environment"];
+        key["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
+        auto& slot = m_envs[key.dump()];
+        if (!slot) slot = std::make_unique<Environment>(Environment::load(scene));
+        return *slot;
+    }
+
+private:
+    std::map<std::string, std::unique_ptr<Environment>> m_envs;
+};
+
+struct Rendered {
+    Image image;
+    double ms = 0.0;           // median frame time (raster) or render time (reference)
+    double first_ms = 0.0;     // raster: the first frame, which includes shader compilation
+};
+
+// The ground truth of a point, rendered once per cache key and kept in out_dir/ref/<key>.exr with
+// its render time beside it, so later points, later runs and other shards reuse it.
+Rendered truth_image(const Scene& truth, const Environment& env, const std::string& out_dir, std::string& rel_path) {
+    const std::string key = reference_cache_key(truth);
+    rel_path = "ref/" + key + ".exr";
+    const std::string image_path = out_dir + "/" + rel_path, meta_path = out_dir + "/ref/" + key + ".json";
+    Rendered r;
+    if (fs::exists(image_path) && fs::exists(meta_path)) {
+        r.image = read_image(image_path);
+        r.ms = read_json_file(meta_path).at("render_ms").get<double>();
+        return r;
+    }
+    const ReferenceImage ref = ReferenceRenderer(truth, env).render();
+    r.image = ref.image;
+    r.ms = ref.stats.render_seconds * 1e3;
+    write_exr(image_path, r.image);
+    write_text_file(meta_path, ojson{{"render_ms", r.ms}, {"rays", ref.stats.rays}, {"spp", truth.reference.spp}}.dump(2) + "\n");
+    return r;
+}
+
+Rendered approximation(const Scene& scene, const Environment& env, int frames) {
+    Rendered r;
+    if (scene.raster.method == reference_method()) {
+        const ReferenceImage ref = ReferenceRenderer(scene, env).render();
+        r.image = ref.image;
+        r.ms = r.first_ms = ref.stats.render_seconds * 1e3;
+        return r;
+    }
+    RasterRenderer raster(scene);
+    raster.set_environment(env);
+    auto t0 = std::chrono::steady_clock::now();
+    r.image = raster.render();
+    r.first_ms = seconds_since(t0) * 1e3;
+    std::vector<double> times;
+    for (int k = 0; k < frames; ++k) {
+        t0 = std::chrono::steady_clock::now();
+        r.image = raster.render();
+        times.push_back(seconds_since(t0) * 1e3);
+    }
+    r.ms = median(times);
+    return r;
+}
+
+ojson counts_json(const Image& image) {
+    std::size_t nan = 0, inf = 0;
+    for (int c = 0; c < 3 && c < image.num_channels(); ++c)
+        for (std::size_t p = 0; p < static_cast<std::size_t>(image.width) * image.height; ++p) {
+            const float v = image.pixels[p * image.num_channels() + c];
+            nan += std::isnan(v) ? 1 : 0;
+            inf += std::isinf(v) ? 1 : 0;
+        }
+    ojson j{{"nan", nan}, {"inf", inf}};
+    if (image.channel_index("undefined") >= 0) {
+        const RasterStats s = raster_stats(image);
+        j["undefined"] = s.undefined_pixels;
+        j["tir"] = s.tir_pixels;
+        j["fresnel_clamped"] = s.fresnel_clamped_pixels;
+    } else {
+        j["undefined"] = 0;
+    }
+    return j;
+}
+
+
+ojson number_json(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson stats_json(const Comparison& c, const std::vector<double>& thresholds) {
+    ojson all = ojson::object();
+    for (const RegionStats& rs : c.stats) {
+        const auto q = [&](const std::string& name) { return number_json(c.quantity(rs.region, name)); };
+        ojson over = ojson::object();
+        const MapStats& abs_stats = rs.maps[map_index("abs")];
+        for (std::size_t k = 0; k < thresholds.size() && k < abs_stats.fraction_over.size(); ++k)
+            over[fmt::format("{}", thresholds[k])] = abs_stats.fraction_over[k];
+        all[rs.region] = ojson{
+            {"pixels", rs.pixels},
+            {"psnr", q("psnr")},
+            {"rmse", q("rmse")},
+            {"abs", {{"mean", q("abs.mean")}, {"p95", q("abs.p95")}, {"p99", q("abs.p99")}, {"max", q("abs.max")},
+                     {"fraction_over", over}}},
+            {"flip", {{"mean", q("flip.mean")}, {"weighted_median", q("flip.weighted_median")}, {"p95", q("flip.p95")}}},
+            {"ssim", {{"mean", q("ssim.mean")}}},
+        };
+    }
+    return all;
+}
+
+ojson run_point(const SweepSpec& spec, const SweepPoint& p, const std::string& out_dir, EnvironmentCache& envs) {
+    const Environment& env = envs.get(p.scene);
+    std::string truth_rel;
+    const Rendered truth = truth_image(p.truth, env, out_dir, truth_rel);
+    const Rendered approx = approximation(p.scene, env, spec.raster_frames);
+    const std::string dir_rel = fmt::format("points/{:05}", p.index);
+    fs::create_directories(out_dir + "/" + dir_rel);
+    write_exr(out_dir + "/" + dir_rel + "/approx.exr", approx.image);
+
+    // Both renderers write colour and coverage; the rest of their channels differ by design.
+    const std::vector<std::string> compared{"R", "G", "B", "coverage"};
+    const Image truth_rgb = truth.image.select(compared), approx_rgb = approx.image.select(compared);
+    const InputInfo ref_info{out_dir + "/" + truth_rel, truth_rgb.width, truth_rgb.height, compared, true};
+    const InputInfo test_info{out_dir + "/" + dir_rel + "/approx.exr", approx_rgb.width, approx_rgb.height, compared, true};
+    CompareOptions options;
+    options.stats.thresholds = spec.thresholds;
+    options.nonfinite = NonFinite::exclude;  // counted in "counts"; the statistics cover the rest
+    const Comparison cmp = compare_images(truth_rgb, approx_rgb, ref_info, test_info, options);
+    // FLIP is the heatmap users look at: perceptual, in [0, 1], comparable across points.
+    HeatmapOptions heat_options;
+    heat_options.title = cmp.hdr ? "HDR-FLIP" : "LDR-FLIP";
+    const auto& flip = cmp.maps.get("flip").values;
+    const Image heat = render_heatmap(flip, cmp.maps.width, cmp.maps.height, cmp.valid,
+                                      heatmap_range(flip, cmp.valid, "flip", heat_options), heat_options);
+    write_png(out_dir + "/" + dir_rel + "/heatmap.png", heat);
+    write_png(out_dir + "/" + dir_rel + "/sheet.png",
+              render_sheet(cmp.reference_colour, cmp.test_colour, heat, automatic_exposure(cmp.reference_colour), heat_options));
+
+    return ojson{
+        {"index", p.index},
+        {"params", p.params},
+        {"method", p.scene.raster.method},
+        {"timings", {{"raster_ms", p.scene.raster.method == reference_method() ? ojson(nullptr) : ojson(approx.ms)},
+                     {"raster_first_frame_ms", p.scene.raster.method == reference_method() ? ojson(nullptr) : ojson(approx.first_ms)},
+                     {"approx_ms", approx.ms},
+                     {"reference_ms", truth.ms}}},
+        {"counts", counts_json(approx.image)},
+        {"stats", stats_json(cmp, spec.thresholds)},
+        {"images", {{"reference", truth_rel}, {"approx", dir_rel + "/approx.exr"}, {"heatmap", dir_rel + "/heatmap.png"},
+                    {"sheet", dir_rel + "/sheet.png"}}},
+    };
+}
+
+ojson spec_json(const SweepSpec& spec) {
+    ojson axes = ojson::array();
+    for (const auto& a : spec.axes)
+        axes.push_back(a.variants ? ojson{{"variants", a.values}} : ojson{{"path", a.path}, {"values", a.values}});
+    return {{"source", spec.source}, {"hash", hex64(spec.hash)}, {"axes", axes}, {"raster_frames", spec.raster_frames},
+            {"thresholds", spec.thresholds}, {"truth", spec.truth}};
+}
+
+void write_results(const ojson& results, const std::string& out_dir, const std::string& stem) {
+    write_text_file(out_dir + "/" + stem + ".json", results.dump(2) + "\n");
+    write_text_file(out_dir + "/" + stem + ".csv", results_csv(results));
+}
+
+}  // namespace
+
+ojson run_sweep(const SweepSpec& spec, const SweepOptions& options) {
+    if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+        throw InputError(fmt::format("--shard: need 0 <= i < N, got {}/{}", options.shard, options.shards));
+    if (!fs::is_directory(options.out_dir)) throw OutputError(options.out_dir + ": output directory does not exist");
+    fs::create_directories(options.out_dir + "/ref");
+    const auto points = shard_points(sweep_points(spec), options.shard, options.shards);
+    for (const auto& p : points)
+        if (p.scene.raster.method != reference_method())
+            check_raster_method(p.scene.raster.method, fmt::format("{}: point {}: raster.method", spec.source, p.index));
+    EnvironmentCache envs;
+    ojson rows = ojson::array();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        rows.push_back(run_point(spec, points[k], options.out_dir, envs));
+        if (options.progress) options.progress(k + 1, points.size(), points[k].params.dump());
+    }
+    ojson results{{"spec", spec_json(spec)}, {"shard", {{"index", options.shard}, {"count", options.shards}}}, {"rows", rows}};
+    const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
+    write_results(results, options.out_dir, stem);
+    return results;
+}
+
+ojson merge_sweep_results(const std::vector<std::string>& files, const std::string& out_dir) {
+    if (files.empty()) throw InputError("sweep --merge: no shard files given");
+    ojson merged;
+    std::map<std::size_t, ojson> rows;
+    for (const auto& file : files) {
+        const ojson shard = ojson::parse(read_json_file(file).dump());
+        if (!shard.contains("spec") || !shard.contains("rows")) throw InputError(file + ": not a sweep results file");
+        if (merged.is_null()) merged = ojson{{"spec", shard["spec"]}};
+        else if (shard["spec"]["hash"] != merged["spec"]["hash"])
+            throw InputError(file + ": belongs to a different sweep (spec hash differs)");
+        for (const auto& row : shard["rows"]) {
+            const auto index = row.at("index").get<std::size_t>();
+            if (!rows.emplace(index, row).second) throw InputError(fmt::format("{}: point {} appears twice", file, index));
+        }
+    }
+    std::size_t expected = 1;
+    for (const auto& axis : merged["spec"]["axes"]) expected *= axis.contains("variants") ? axis["variants"].size() : axis["values"].size();
+    for (std::size_t k = 0; k < expected; ++k)
+        if (!rows.count(k)) throw InputError(fmt::format("sweep --merge: point {} is missing from every shard", k));
+    merged["rows"] = ojson::array();
+    for (auto& [index, row] : rows) merged["rows"].push_back(row);
+    write_results(merged, out_dir, "results");
+    return merged;
+}
+
+std::string results_csv(const ojson& results) {
+    std::vector<std::string> axes;  // every parameter any row sets, in first-seen order
+    for (const auto& row : results["rows"])
+        for (const auto& item : row["params"].items())
+            if (std::find(axes.begin(), axes.end(), item.key()) == axes.end()) axes.push_back(item.key());
+    std::string out = "index";
+    for (const auto& a : axes) out += "," + a;
+    out += ",method,raster_ms,raster_first_frame_ms,approx_ms,reference_ms,nan,inf,undefined,region,pixels,"
+           "abs_mean,abs_p95,abs_p99,abs_max,rmse,psnr,flip_mean,flip_weighted_median,ssim_mean\n";
+    const auto cell = [](const ojson& v) { return v.is_null() ? std::string() : v.is_string() ? v.get<std::string>() : v.dump(); };
+    for (const auto& row : results["rows"]) {
+        for (const auto& [region, s] : row["stats"].items()) {
+            out += cell(row["index"]);
+            for (const auto& a : axes) out += "," + cell(row["params"][a]);
+            const auto& t = row["timings"];
+            const auto& c = row["counts"];
+            out += fmt::format(",{},{},{},{},{},{},{},{},{},{}", cell(row["method"]), cell(t["raster_ms"]),
+                               cell(t["raster_first_frame_ms"]), cell(t["approx_ms"]), cell(t["reference_ms"]),
+                               cell(c["nan"]), cell(c["inf"]), cell(c["undefined"]), region, cell(s["pixels"]));
+            out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", cell(s["abs"]["mean"]), cell(s["abs"]["p95"]),
+                               cell(s["abs"]["p99"]), cell(s["abs"]["max"]), cell(s["rmse"]), cell(s["psnr"]),
+                               cell(s["flip"]["mean"]), cell(s["flip"]["weighted_median"]), cell(s["ssim"]["mean"]));
+        }
+    }
+    return out;
+}
+
+}  // namespace glassbench
