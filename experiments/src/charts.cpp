@@ -17,6 +17,7 @@
 
 #include "glassbench/atomic_file.h"
 #include "glassbench/error.h"
+#include "glassbench/json_file.h"
 
 extern char** environ;
 
@@ -274,6 +275,54 @@ ChartFiles write_bar_chart(const BarChart& chart, const std::string& stem, const
         "plot data_file using 2:xtic(1) lc rgb '#4c72b0', \\\n"
         "     '' using 0:2:(sprintf('%.3g', $2)) with labels offset 0,0.8 notitle";
     return write_files(stem, data, script + script_outputs(chart.width, chart.height, plot), backend);
+}
+
+std::vector<ChartSeries> series_from_rows(const nlohmann::json& rows, const std::string& x, const std::string& y,
+                                          const std::string& group) {
+    using Pointer = nlohmann::json::json_pointer;
+    const auto pointer = [](const std::string& text) {
+        try {
+            return Pointer(text);
+        } catch (const nlohmann::json::exception&) {
+            throw InputError("'" + text + "': not a JSON pointer (write /timings/raster_ms)");
+        }
+    };
+    const Pointer px = pointer(x), py = pointer(y), pg = pointer(group);
+    std::vector<ChartSeries> series;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& row = rows[k];
+        if (!row.contains(px) || !row.contains(py)) continue;
+        const auto number_at = [&](const Pointer& p, const std::string& name) {
+            if (!row[p].is_number()) throw InputError(fmt::format("rows[{}]{}: must be a number, got {}", k, name, describe_json(row[p])));
+            return row[p].get<double>();
+        };
+        const std::string name = row.contains(pg) && row[pg].is_string() ? row[pg].get<std::string>() : "";
+        auto it = std::find_if(series.begin(), series.end(), [&](const ChartSeries& s) { return s.title == name; });
+        if (it == series.end()) it = series.insert(series.end(), ChartSeries{name, {}, true});
+        it->points.push_back({number_at(px, x), number_at(py, y)});
+    }
+    for (auto& s : series)
+        std::stable_sort(s.points.begin(), s.points.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
+    return series;
+}
+
+std::vector<ShadedRange> failure_ranges(std::vector<std::pair<double, bool>> samples, const std::string& label, bool log_x) {
+    std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto between = [&](double a, double b) { return log_x ? std::sqrt(a * b) : 0.5 * (a + b); };
+    std::vector<ShadedRange> ranges;
+    for (std::size_t i = 0; i < samples.size();) {
+        if (!samples[i].second) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j + 1 < samples.size() && samples[j + 1].second) ++j;
+        const double lo = i > 0 ? between(samples[i - 1].first, samples[i].first) : samples[i].first;
+        const double hi = j + 1 < samples.size() ? between(samples[j].first, samples[j + 1].first) : samples[j].first;
+        if (lo < hi) ranges.push_back({lo, hi, label});
+        i = j + 1;
+    }
+    return ranges;
 }
 
 namespace {

@@ -117,7 +117,13 @@ std::string_view report_script() {
       fillPoints(data.rows[row].method, row);
     });
   }
-  fillPoints(data.rows[0].method, 0);
+  // A link may name the view: #row=K&exposure=E&flip=b (each part optional).
+  const hash = new URLSearchParams(location.hash.slice(1));
+  const first = Math.min(Math.max(0, Math.floor(Number(hash.get('row')) || 0)), data.rows.length - 1);
+  if (hash.has('exposure')) $('exposure').value = hash.get('exposure');
+  state.approx = hash.get('flip') === 'b';
+  $('method').value = data.rows[first].method;
+  fillPoints(data.rows[first].method, first);
   body.dataset.ready = '1';
 })();
 )js";

@@ -144,3 +144,36 @@ TEST(Charts, MalformedChartsAreRejectedBeforeGnuplotRuns) {
     EXPECT_TRUE(fs::is_empty(dir));
     fs::remove_all(dir);
 }
+
+TEST(Charts, SeriesFromRowsGroupByMethodAndSortByX) {
+    const auto rows = nlohmann::json::parse(R"([
+      {"method": "fresnel", "params": {"material.ior": 1.5}, "stats": {"object": {"abs": {"mean": 0.2}}}},
+      {"method": "reflect", "params": {"material.ior": 1.3}, "stats": {"object": {"abs": {"mean": 0.5}}}},
+      {"method": "fresnel", "params": {"material.ior": 1.1}, "stats": {"object": {"abs": {"mean": 0.1}}}},
+      {"method": "fresnel", "params": {"material.ior": 1.2}}
+    ])");
+    const auto series = series_from_rows(rows, "/params/material.ior", "/stats/object/abs/mean");
+    ASSERT_EQ(series.size(), 2u);
+    EXPECT_EQ(series[0].title, "fresnel");
+    ASSERT_EQ(series[0].points.size(), 2u);  // the row without stats is left out
+    EXPECT_EQ(series[0].points[0].x, 1.1);
+    EXPECT_EQ(series[0].points[1].y, 0.2);
+    EXPECT_EQ(series[1].title, "reflect");
+    const auto bad = nlohmann::json::parse(R"([{"method": "m", "timings": {"raster_ms": "slow"}, "e": 1}])");
+    EXPECT_THROW(series_from_rows(bad, "/timings/raster_ms", "/e"), InputError);
+    EXPECT_THROW(series_from_rows(bad, "timings.raster_ms", "/e"), InputError);
+}
+
+TEST(Charts, FailureRangesCoverFailingRunsUpToHalfwayToPassingNeighbours) {
+    const auto ranges = failure_ranges({{1.4, false}, {0.8, true}, {0.9, true}, {1.0, false}, {2.0, true}, {2.4, true}}, "NaN");
+    ASSERT_EQ(ranges.size(), 2u);
+    EXPECT_DOUBLE_EQ(ranges[0].x_min, 0.8);   // the first sample: the run starts at it
+    EXPECT_DOUBLE_EQ(ranges[0].x_max, 0.95);  // halfway to the passing 1.0
+    EXPECT_DOUBLE_EQ(ranges[1].x_min, 1.7);   // halfway from the passing 1.4
+    EXPECT_DOUBLE_EQ(ranges[1].x_max, 2.4);
+    EXPECT_EQ(ranges[1].label, "NaN");
+    const auto log_ranges = failure_ranges({{1, false}, {100, true}}, "x", true);
+    ASSERT_EQ(log_ranges.size(), 1u);
+    EXPECT_DOUBLE_EQ(log_ranges[0].x_min, 10.0);  // geometric midpoint on a log axis
+    EXPECT_TRUE(failure_ranges({{1.0, true}}, "lone").empty());
+}

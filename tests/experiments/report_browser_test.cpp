@@ -72,7 +72,8 @@ TEST(ReportBrowser, PageLoadsWithoutConsoleMessagesDrawsEveryImageAndShowsThem) 
     const auto built = test::run_glassbench({"report", dir});
     ASSERT_EQ(built.exit_code, 0) << built.err;
     const std::string shot = dir + "/screenshot.png";
-    const auto r = load_page("file://" + dir + "/report.html", shot);
+    // The view named in the link: the last point, flipped to its approximation, +1 stop.
+    const auto r = load_page("file://" + dir + "/report.html#row=3&flip=b&exposure=1", shot);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(console_lines(r.err).empty()) << console_lines(r.err).front();
     // The page's script marks the body when it has decoded every embedded image and drawn row 0.
@@ -83,6 +84,12 @@ TEST(ReportBrowser, PageLoadsWithoutConsoleMessagesDrawsEveryImageAndShowsThem) 
     EXPECT_EQ(attribute(body, "data-decoded"), n) << body;
     for (const char* canvas : {"ref", "approx", "ab"})
         EXPECT_EQ(attribute(element_tag(r.out, canvas), "data-drawn").rfind("i", 0), 0u) << canvas;
+    EXPECT_EQ(attribute(body, "data-row"), "3");
+    EXPECT_EQ(attribute(element_tag(r.out, "ab"), "data-drawn"), attribute(element_tag(r.out, "approx"), "data-drawn"));
+    EXPECT_NE(attribute(element_tag(r.out, "ab"), "data-drawn"), attribute(element_tag(r.out, "ref"), "data-drawn"));
+    EXPECT_NE(r.out.find("1.0 stops"), std::string::npos);
+    EXPECT_NE(r.out.find("B: approximation"), std::string::npos);
+    EXPECT_EQ(find_tag(r.out, "<section class=\"row-detail\" data-row=\"3\"[^>]*>").find("hidden"), std::string::npos);
     EXPECT_EQ(attribute(element_tag(r.out, "heatmap"), "src").rfind("data:image/png;base64,", 0), 0u);
     ReadOptions raw;
     raw.decode = Decode::raw;

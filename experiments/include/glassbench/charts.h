@@ -1,14 +1,17 @@
 // Charts: named series of (x, y) points, or labelled bars, drawn by gnuplot as SVG and PNG. The
 // data (.dat) and the gnuplot script (.gp) are kept beside the images so users can re-plot them
 // (`gnuplot NAME.gp` in that directory). Also the Pareto front of (time, error) points and presets
-// for the experiments' charts. Depends on gnuplot at run time (spawned, no shell) and the scene
-// library's atomic files and errors.
+// for the experiments' charts. Depends on gnuplot at run time (spawned, no shell), nlohmann-json
+// and the scene library's atomic files and errors.
 #pragma once
 
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace glassbench {
 
@@ -91,6 +94,20 @@ ChartFiles write_bar_chart(const BarChart& chart, const std::string& stem, const
 // dominates (<= in both, < in one), sorted by increasing x; of identical points the first is kept.
 // Non-finite points are ignored.
 std::vector<std::size_t> pareto_front(const std::vector<ChartPoint>& points);
+
+// Series from sweep rows (results.json "rows"): one series per distinct string at `group`, in
+// order of first appearance, each point (x, y) read at the JSON pointers `x` and `y` (e.g.
+// "/timings/raster_ms", "/stats/object/abs/mean", "/params/material.ior"), sorted by x. Rows
+// lacking x or y are left out; a value that is not a number is an InputError naming the row.
+std::vector<ChartSeries> series_from_rows(const nlohmann::json& rows, const std::string& x, const std::string& y,
+                                          const std::string& group = "/method");
+
+// The shaded ranges over the runs of consecutive failing samples (x, failing): a run extends
+// halfway (geometrically on a log axis) to the neighbouring passing samples, and to its own end
+// sample at the ends of the data, so the shading sits between measured points. A lone sample
+// (no neighbour to extend to) gives no range.
+std::vector<ShadedRange> failure_ranges(std::vector<std::pair<double, bool>> samples, const std::string& label,
+                                        bool log_x = false);
 
 // Presets for the experiments' charts: the series are given, the axes, scales and decorations set.
 // Speed vs accuracy: time per frame (ms, log) against error (log), Pareto front drawn.
