@@ -204,10 +204,11 @@ std::string controls(const json& rows) {
            "<figure><img id=\"heatmap\" alt=\"error heatmap\"><figcaption>Error heatmap</figcaption></figure>\n</div>\n";
 }
 
-// JSON inside <script>: "</" would end the element, and "<\/" means the same inside a JSON string.
+// JSON inside <script>: "</script" would end the element and "<!--" change how it is parsed.
+// '<' can only occur inside JSON strings, where \u003c means the same character.
 std::string script_json(const json& value) {
     std::string text = value.dump();
-    for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.replace(at, 2, "<\\/");
+    for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 6)) text.replace(at, 1, "\\u003c");
     return text;
 }
 

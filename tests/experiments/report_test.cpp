@@ -207,3 +207,15 @@ TEST_F(ReportTest, LargeHeatmapsAreDownsampledToTheCap) {
                                      0, 0, 0, 29, 0, 0, 0, 15};
     EXPECT_EQ(html.substr(at + marker.size(), 32), base64_encode(header, 24));
 }
+
+TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
+    const std::string results = fixture.dir + "/results.json";
+    std::string text = test::read_file(results);
+    for (auto at = text.find("\"reflect\""); at != std::string::npos; at = text.find("\"reflect\"", at + 1))
+        text.replace(at, 9, "\"re</script><!--flect\"");
+    test::write_file(results, text);
+    const std::string html = build_report(fixture.dir);
+    EXPECT_EQ(count(html, "</script>"), 2u);  // the data block's and the page script's own
+    EXPECT_EQ(html.find("<!--flect"), std::string::npos);
+    EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
+}
