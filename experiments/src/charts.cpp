@@ -269,8 +269,12 @@ ChartFiles write_bar_chart(const BarChart& chart, const std::string& stem, const
     }
     std::string script = script_header(stem, chart.title);
     script += "set ylabel " + gp_quote(chart.y_label) + "\n"
-              "set style data histograms\nset style fill solid 0.85 border -1\nset boxwidth 0.8\n"
-              "set xtics rotate by -25 nomirror\nset xzeroaxis\nunset key\n";
+              "set style data histograms\nset style histogram clustered gap 0.5\nset boxwidth 0.7 relative\nset style fill solid 0.85 border -1\n"
+              "set xtics rotate by -25 nomirror\nset xzeroaxis\nunset key\n"
+              "set offsets 0, 0, graph 0.1, 0\n";  // headroom for the value labels
+    // Shares are compared against zero: an axis starting at the smallest bar would hide it.
+    if (std::all_of(chart.bars.begin(), chart.bars.end(), [](const Bar& b) { return b.value >= 0; }))
+        script += "set yrange [0:*]\n";
     const std::string plot =
         "plot data_file using 2:xtic(1) lc rgb '#4c72b0', \\\n"
         "     '' using 0:2:(sprintf('%.3g', $2)) with labels offset 0,0.8 notitle";

@@ -109,6 +109,8 @@ TEST(Charts, BarChartShowsEveryStepLabel) {
     const std::string text = svg_text(doc.document_element());
     for (const char* label : {"seed Fresnel", "second 'refraction'", "bounces", "Error budget"})
         EXPECT_NE(text.find(label), std::string::npos) << label;
+    // The axis starts at zero (a tick labelled " 0"), not at the smallest bar's 15.
+    EXPECT_NE(("\n" + text).find("\n 0\n"), std::string::npos) << text;
     fs::remove_all(dir);
 }
 
