@@ -1,14 +1,25 @@
 #!/usr/bin/env bash
-# make demo: renders the default scene end to end into the output directory.
+# make demo: renders the default scene (courtyard, crown glass) with the reference and every raster
+# method, compares them, runs a small sweep and writes the HTML report into the output directory.
 # Usage: scripts/demo.sh GLASSBENCH_BINARY OUT_DIR
 set -euo pipefail
 bin="$1"
 out="$2"
 scene="assets/scenes/default.json"
-mkdir -p "$out"
+mkdir -p "$out/sweep"
 
-echo "demo: exporting the environment both renderers sample" >&2
-"$bin" env --scene "$scene" --faces "$out/env.exr" --equirect "$out/env_equirect.exr" --width 2048 > /dev/null
-"$bin" env --scene "$scene" --equirect "$out/env_equirect.png" --width 1024 > /dev/null
+step() { echo "demo: $*" >&2; }
 
-echo "demo: wrote $out/env_{px,nx,py,ny,pz,nz}.exr, $out/env_equirect.exr and $out/env_equirect.png" >&2
+step "exporting the environment both renderers sample"
+"$bin" env --scene "$scene" --faces "$out/env.exr" --equirect "$out/env_equirect.png" --width 1024 > /dev/null
+
+step "reference (Embree, exact Fresnel, every internal bounce) and the seed's fresnel program"
+"$bin" reference --scene "$scene" -o "$out/reference.exr" > /dev/null
+"$bin" raster --scene "$scene" -o "$out/raster_fresnel.exr" > /dev/null
+
+step "sweep: every raster method x 4 IORs against the reference (assets/sweeps/demo.json)"
+"$bin" sweep assets/sweeps/demo.json -o "$out/sweep" > /dev/null
+
+step "report"
+"$bin" report "$out/sweep" -o "$out/report.html" --max-image-size 256 > /dev/null
+echo "demo: open $out/report.html" >&2

@@ -20,11 +20,22 @@ bool stored_as_float(const std::string& path) {
     return in && in->spec().format.is_floating_point();
 }
 
+std::vector<std::string> compared_channels(const std::vector<std::string>& channels) {
+    static const std::vector<std::string> auxiliary{"coverage", "rays", "tail", "undefined", "tir", "fresnel_clamped"};
+    std::vector<std::string> kept;
+    for (const auto& c : channels)
+        if (std::find(auxiliary.begin(), auxiliary.end(), c) == auxiliary.end() && c.rfind("order", 0) != 0) kept.push_back(c);
+    return kept;
+}
+
 void check_comparable(const InputInfo& ref, const InputInfo& test) {
     if (ref.width != test.width || ref.height != test.height)
         throw InputError(fmt::format("size mismatch: {} is {}x{}, {} is {}x{}", ref.path, ref.width, ref.height,
                                      test.path, test.width, test.height));
-    if (ref.channels != test.channels)
+    // What is compared is colour and alpha. The renderers' auxiliary channels (coverage, the
+    // reference's rays and per-order layers, the raster's failure flags) differ by design and are
+    // not compared, so glassbench's own outputs compare directly; the rest must match exactly.
+    if (compared_channels(ref.channels) != compared_channels(test.channels))
         throw InputError(fmt::format("channel mismatch: {} has {}, {} has {}", ref.path, fmt::join(ref.channels, ","),
                                      test.path, fmt::join(test.channels, ",")));
 }

@@ -60,10 +60,18 @@ TEST(Compare, SizeMismatchIsAnError) {
     EXPECT_THROW(compare(solid_rgb(8, 8, 0, 0, 0), solid_rgb(8, 9, 0, 0, 0)), InputError);
 }
 
-TEST(Compare, ChannelMismatchIsAnError) {
+TEST(Compare, ColourOrAlphaChannelMismatchIsAnError) {
     const Image a = solid_rgb(8, 8, 0, 0, 0);
-    const Image b = test::with_channel(a, "coverage", [](int, int) { return 1.0f; });
+    const Image b = test::with_channel(a, "A", [](int, int) { return 1.0f; });
     EXPECT_THROW(compare(a, b), InputError);
+}
+
+// The renderers write different auxiliary channels (reference: rays, per-order layers; raster:
+// failure flags); comparing their outputs directly must work and compare only the colour.
+TEST(Compare, RendererAuxiliaryChannelsAreNotCompared) {
+    const Image a = test::with_channel(solid_rgb(8, 8, 0.5f, 0.5f, 0.5f), "order1.R", [](int, int) { return 3.0f; });
+    const Image b = test::with_channel(solid_rgb(8, 8, 0.5f, 0.5f, 0.5f), "undefined", [](int, int) { return 1.0f; });
+    EXPECT_EQ(compare(a, b).quantity("image", "abs.max"), 0.0);
 }
 
 TEST(Compare, NonFiniteIsAnErrorByDefaultAndExcludedOnRequest) {
