@@ -2,3 +2,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(scene_bench scene_bench.cpp)
 target_link_libraries(scene_bench PRIVATE glassbench::scene benchmark::benchmark glassbench_warnings)
+
+find_package(embree 3 REQUIRED)  # the bare-Embree baseline in raytrace_bench
+add_executable(raytrace_bench raytrace_bench.cpp)
+target_link_libraries(raytrace_bench PRIVATE glassbench::raytrace glassbench::scene benchmark::benchmark embree TBB::tbb glassbench_warnings)
+target_compile_definitions(raytrace_bench PRIVATE GLASSBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

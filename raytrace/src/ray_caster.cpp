@@ -197,7 +197,6 @@ SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RTCRayHit& rh) co
 // offsetting; cf. Wachter & Binder, Ray Tracing Gems ch. 6). With the convex mesh this leaves no
 // self-hit of the neighbouring triangles and no missed exit (measured in tests/raytrace).
 CastRay RayCaster::Impl::offset_from_leaving(const CastRay& ray) const {
-    if (ray.leaving < 0) return ray;
     const glm::dvec3& n = face_normals[static_cast<std::size_t>(ray.leaving)];
     CastRay r = ray;
     r.origin += (glm::dot(ray.direction, n) < 0.0 ? -offset : offset) * n;
@@ -230,17 +229,24 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 GeometryMode RayCaster::mode() const { return m_impl->mode; }
 
 std::optional<SurfaceHit> RayCaster::cast(const CastRay& cast_ray) const {
-    const CastRay ray = m_impl->mode == GeometryMode::mesh ? m_impl->offset_from_leaving(cast_ray) : cast_ray;
+    CastRay offset_ray;  // the analytic path reads cast_ray in place (copying it costs a store-forwarding stall)
+    const bool offset = m_impl->mode == GeometryMode::mesh && cast_ray.leaving >= 0;
+    if (offset) offset_ray = m_impl->offset_from_leaving(cast_ray);
+    const CastRay& ray = offset ? offset_ray : cast_ray;
     CastContext ctx;
     rtcInitIntersectContext(&ctx.embree);
     ctx.ray = &ray;
-    RTCRayHit rh{};
+    RTCRayHit rh;
     rh.ray.org_x = float(ray.origin.x); rh.ray.org_y = float(ray.origin.y); rh.ray.org_z = float(ray.origin.z);
     rh.ray.dir_x = float(ray.direction.x); rh.ray.dir_y = float(ray.direction.y); rh.ray.dir_z = float(ray.direction.z);
     rh.ray.tnear = 0.0f;
     rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.time = 0.0f;
     rh.ray.mask = ~0u;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(m_impl->scene, &ctx.embree, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     if (m_impl->mode == GeometryMode::mesh) return m_impl->mesh_hit(ray, rh);
