@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "glassbench/environment.h"
+#include "glassbench/error.h"
 #include "glassbench/image.h"
 #include "glassbench/ray_caster.h"
 #include "glassbench/reference.h"
@@ -131,6 +132,22 @@ TEST(RobustRays, MeshNeverSelfHitsNorMissesTheExit) {
     EXPECT_EQ(missed, 0);
     EXPECT_EQ(wrong, 0);
     EXPECT_EQ(escaped_hits, 0);
+}
+
+TEST(RobustRays, ImpossibleSettingsAreInputErrors) {
+    SphereSettings flat;
+    flat.radius = 0.0;
+    EXPECT_THROW(RayCaster(flat, GeometryMode::analytic), InputError);
+    Scene scene = test::small_scene(4, 4);
+    const Environment env = Environment::load(scene);
+    scene.reference.spp = 0;
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
+    scene = test::small_scene(4, 4);
+    scene.material.ior_outside = -1.0;
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
+    scene = test::small_scene(4, 4);
+    scene.material.dispersion = glm::dvec3(1.5, 0.0, 1.5);
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
 }
 
 // Eye 1e-4 above the surface, looking along it: nearly every hit is grazing.

@@ -1,8 +1,8 @@
-// RayCaster: the scene's sphere inside Embree 3 and the one query the reference is built on, the
-// next surface hit of a double-precision ray. The sphere is either an analytic user geometry (a
-// double-precision quadratic) or the raster's UV-sphere mesh with interpolated normals. A ray that
-// leaves the surface names the primitive it leaves: on the analytic sphere that rules the self-hit
-// out exactly, without an epsilon; on the mesh the origin is moved a few float ulps off its triangle. Embree's device, scene and errors stay behind the pimpl. Depends on Embree (hidden), GLM.
+// RayCaster: the scene's sphere in Embree 3 (an analytic double-precision user geometry, or the
+// raster's UV-sphere mesh with interpolated normals) and the one query the reference is built on,
+// the next surface hit of a double-precision ray. A ray leaving the surface names the primitive it
+// leaves, which rules out self-hits (exactly on the analytic sphere; by a few-ulp offset on the
+// mesh). Embree's device, scene and errors stay behind the pimpl. Depends on Embree (hidden), GLM.
 #pragma once
 
 #include <memory>

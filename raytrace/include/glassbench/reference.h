@@ -1,9 +1,8 @@
-// Reference renderer: the ground truth for one glass or mirror sphere under a distant environment.
-// At every interface the ray tree splits into its reflected and transmitted branch with the exact
-// Fresnel weights, s and p polarisations carried separately (or averaged), with dispersion, total
-// internal reflection, Beer-Lambert absorption and normal maps; or it samples one path per channel
-// (stochastic mode) with the same expectation. Pixels are box-filtered with stratified jitter and
-// rendered in TBB tiles. Depends on ray_caster.h, fresnel.h and the scene library.
+// Reference renderer, the ground truth: one glass or mirror sphere under a distant environment.
+// Every interface splits into its reflected and transmitted branch with exact Fresnel weights (s and
+// p carried separately, or averaged), with TIR, dispersion, Beer-Lambert absorption and normal maps;
+// or one path per channel is sampled with the same expectation. Stratified pixels in TBB tiles.
+// Depends on ray_caster.h, fresnel.h and the scene library.
 #pragma once
 
 #include <cstdint>
