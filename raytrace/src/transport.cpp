@@ -73,8 +73,9 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch 
         Branch c;
         c.origin = h.position;
         c.direction = dir;
-        c.ws = b.ws * fs; c.wp = b.wp * fp;
-        c.ts = b.ts * fs; c.tp = b.tp * fp;
+        c.ws = b.ws * fs;
+        c.wp = b.wp * fp;
+        c.probability = b.probability;
         c.inside = glm::dot(dir, ng) < 0.0;
         c.order = b.order + (c.inside ? 1 : 0);
         c.depth = b.depth + 1;
@@ -116,11 +117,12 @@ void Transport::interface(const Branch& b, const SurfaceHit& h, double ior, Coun
         const double p = pick_reflection ? q : 1.0 - q;
         c.ws /= p;
         c.wp /= p;
+        c.probability *= p;
         children[0] = c;
         n = 1;
     }
     for (int k = 0; k < n; ++k) {
-        if (max_component(0.5 * (children[k].ts + children[k].tp)) < m_settings.min_weight)
+        if (max_component(0.5 * (children[k].ws + children[k].wp)) * children[k].probability < m_settings.min_weight)
             counters.tail += 0.5 * (children[k].ws + children[k].wp);
         else
             stack.push_back(children[k]);
@@ -141,7 +143,7 @@ void Transport::trace(const Ray& ray, CounterRng& rng, LeafSink& sink, TraceCoun
         Branch root;
         root.origin = ray.origin;
         root.direction = ray.direction;
-        root.ws = root.wp = root.ts = root.tp = g.mask;
+        root.ws = root.wp = g.mask;
         stack.clear();
         interface(root, *first, g.ior, rng, stack, counters);
         while (!stack.empty()) {
@@ -156,7 +158,8 @@ void Transport::trace(const Ray& ray, CounterRng& rng, LeafSink& sink, TraceCoun
             if (b.inside && absorbing) {  // Beer-Lambert: exp(-sigma * length) per channel
                 const glm::dvec3 a(std::exp(-m_absorption.x * h->t), std::exp(-m_absorption.y * h->t),
                                    std::exp(-m_absorption.z * h->t));
-                b.ws *= a; b.wp *= a; b.ts *= a; b.tp *= a;
+                b.ws *= a;
+                b.wp *= a;
             }
             interface(b, *h, g.ior, rng, stack, counters);
         }

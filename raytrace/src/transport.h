@@ -35,7 +35,8 @@ struct Branch {
     glm::dvec3 origin{0.0};
     glm::dvec3 direction{0.0};
     glm::dvec3 ws{0.0}, wp{0.0};  // estimator throughput, s and p (split mode: the tree throughput)
-    glm::dvec3 ts{0.0}, tp{0.0};  // throughput in the split tree: the min_weight cut looks at this
+    double probability = 1.0;     // product of the path mode's choice probabilities (split mode: 1);
+                                  // the split tree's throughput is w * probability, which the cut uses
     int order = 0;                // internal segments so far (including the one about to be cast)
     int depth = 0;                // interfaces met so far
     int leaving = -1;             // primitive the origin lies on
