@@ -103,7 +103,9 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch 
 // including the truncation.
 void Transport::interface(const Branch& b, const SurfaceHit& h, double ior, CounterRng& rng, std::vector<Branch>& stack,
                           TraceCounters& counters) const {
-    if (b.depth >= m_settings.max_depth) {
+    // Absorption along the segment may have taken the branch below the cut-off (or to 0, where path
+    // mode's choice probability would be 0/0).
+    if (b.depth >= m_settings.max_depth || max_component(0.5 * (b.ws + b.wp)) * b.probability < m_settings.min_weight) {
         counters.tail += 0.5 * (b.ws + b.wp);
         return;
     }

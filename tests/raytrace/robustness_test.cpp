@@ -174,6 +174,10 @@ TEST(RobustRays, NoNaNOrInfOverIorSweepAndGrazingViews) {
         grazing.material.absorption = glm::dvec3(0.1);
         ASSERT_EQ(nonfinite_in_render(grazing), 0u) << "grazing, ior " << ior;
     }
+    Scene opaque = test::small_scene(16, 16);  // absorption underflows every internal path to 0
+    opaque.material.absorption = glm::dvec3(1e6);
+    opaque.reference.mode = TransportMode::path;
+    ASSERT_EQ(nonfinite_in_render(opaque), 0u) << "opaque, path mode";
     for (double ior : {0.5, 1.0, 1.5, 3.0}) {  // a built-in map costs ~0.3 s to generate: fewer indices
         Scene grazing = grazing_view(ior);
         grazing.material.normal_map.builtin = "noise";
