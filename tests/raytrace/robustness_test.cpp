@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "glassbench/environment.h"
+#include "glassbench/error.h"
 #include "glassbench/image.h"
 #include "glassbench/ray_caster.h"
 #include "glassbench/reference.h"
@@ -133,6 +134,22 @@ TEST(RobustRays, MeshNeverSelfHitsNorMissesTheExit) {
     EXPECT_EQ(escaped_hits, 0);
 }
 
+TEST(RobustRays, ImpossibleSettingsAreInputErrors) {
+    SphereSettings flat;
+    flat.radius = 0.0;
+    EXPECT_THROW(RayCaster(flat, GeometryMode::analytic), InputError);
+    Scene scene = test::small_scene(4, 4);
+    const Environment env = Environment::load(scene);
+    scene.reference.spp = 0;
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
+    scene = test::small_scene(4, 4);
+    scene.material.ior_outside = -1.0;
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
+    scene = test::small_scene(4, 4);
+    scene.material.dispersion = glm::dvec3(1.5, 0.0, 1.5);
+    EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
+}
+
 // Eye 1e-4 above the surface, looking along it: nearly every hit is grazing.
 Scene grazing_view(double ior) {
     Scene s = test::small_scene(16, 16);
@@ -157,6 +174,10 @@ TEST(RobustRays, NoNaNOrInfOverIorSweepAndGrazingViews) {
         grazing.material.absorption = glm::dvec3(0.1);
         ASSERT_EQ(nonfinite_in_render(grazing), 0u) << "grazing, ior " << ior;
     }
+    Scene opaque = test::small_scene(16, 16);  // absorption underflows every internal path to 0
+    opaque.material.absorption = glm::dvec3(1e6);
+    opaque.reference.mode = TransportMode::path;
+    ASSERT_EQ(nonfinite_in_render(opaque), 0u) << "opaque, path mode";
     for (double ior : {0.5, 1.0, 1.5, 3.0}) {  // a built-in map costs ~0.3 s to generate: fewer indices
         Scene grazing = grazing_view(ior);
         grazing.material.normal_map.builtin = "noise";
