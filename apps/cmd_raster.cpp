@@ -62,7 +62,7 @@ void add_raster_command(CLI::App& root) {
     cmd->add_option("--geometry", o->geometry, "mesh (UV sphere) or analytic (exact silhouette)")
         ->check(CLI::IsMember({"mesh", "analytic"}));
     cmd->add_flag("--guard-tir", o->guard_tir, "Replace refract()'s zero vector at total internal reflection");
-    cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed")->check(CLI::Range(0, 16));
+    cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed")->check(CLI::Range(0, 64));
     cmd->callback([o] { run_raster(*o); });
 }
 

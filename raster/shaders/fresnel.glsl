@@ -5,7 +5,7 @@ vec2 fresnel_sp(float cos_i, float n1, float n2) {
     float eta = n1 / n2;
     float sin2_t = eta * eta * (1.0 - cos_i * cos_i);
     if (sin2_t >= 1.0) return vec2(1.0);
-    float cos_t = sqrt(1.0 - sin2_t);
+    float cos_t = sqrt(max(1.0 - sin2_t, 0.0));
     float rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
     float rp = (n1 * cos_t - n2 * cos_i) / (n1 * cos_t + n2 * cos_i);
     return vec2(rs * rs, rp * rp);

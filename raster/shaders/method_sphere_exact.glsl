@@ -38,17 +38,20 @@ vec3 trace(vec3 p, vec3 n, vec3 incident, float ior) {
     if (d == vec3(0.0)) return radiance;  // total internal reflection at the entry (ior < ior_outside)
     vec2 w = vec2(1.0) - r;               // s and p throughput inside the sphere
     vec3 transmittance = vec3(1.0);
-    for (int k = 0; k <= u_bounces; ++k) {
+    for (int k = 0; k <= u_bounces && w.x + w.y > 1e-7; ++k) {
         float len = exit_distance(p, d);
-        p += len * d;
+        // Back onto the sphere and unit length again: a float error in |m| would scale d at the
+        // reflection below and grow from bounce to bounce.
+        vec3 n_exit = normalize(p + len * d - u_center);
+        p = u_center + u_radius * n_exit;
         transmittance *= exp(-u_absorption * len);
-        m = shading_normal((p - u_center) / u_radius);
+        m = shading_normal(n_exit);
         vec3 out_dir = refract(d, -m, ior / u_ior_outside);
         vec2 re = out_dir == vec3(0.0) ? vec2(1.0) : interface_reflectance(abs(dot(d, m)), ior, u_ior_outside);
         if (out_dir != vec3(0.0))
             radiance += 0.5 * (w.x * (1.0 - re.x) + w.y * (1.0 - re.y)) * transmittance * env(out_dir);
         w *= re;
-        d = reflect(d, -m);
+        d = normalize(reflect(d, -m));
     }
     return radiance;
 }

@@ -3,6 +3,8 @@
 // per fragment from the geometric normal: u = 0.5 + atan(n.z, n.x)/(2 pi), v = acos(n.y)/pi,
 // t = normalize(cross(n, +Y)) (+X at the poles), b = cross(t, n); then
 // N = normalize(strength m.x t + strength m.y b + m.z n) with m the tangent-space texel.
+// v is computed as atan(|n.xz|, n.y)/pi, the same angle: llvmpipe's acos() is a coarse
+// approximation whose error, through the map's slopes, moved bumped normals by ~2e-3 (measured).
 #ifdef GB_NORMAL_MAP
 uniform sampler2D u_normal_map;
 uniform float u_normal_strength;
@@ -10,7 +12,7 @@ uniform float u_normal_strength;
 vec3 shading_normal(vec3 n) {
     const float pi = 3.14159265358979;
     float u = 0.5 + atan(n.z, n.x) / (2.0 * pi);
-    float v = acos(clamp(n.y, -1.0, 1.0)) / pi;
+    float v = atan(length(n.xz), n.y) / pi;
     vec3 c = cross(n, vec3(0.0, 1.0, 0.0));
     float len = length(c);
     vec3 t = len > 1e-12 ? c / len : vec3(1.0, 0.0, 0.0);

@@ -26,18 +26,26 @@ namespace {
 // Texture units: the environment cube map and the normal map.
 constexpr int kEnvUnit = 0;
 constexpr int kNormalMapUnit = 1;
+// llvmpipe allocates render targets in host memory; beyond this a frame is refused up front
+// rather than failing inside the driver.
+constexpr double kMaxTargetBytes = 4.0 * (1 << 30);
 
 void check_limits(const Scene& s, const GlLimits& l) {
     const int max_size = std::min({l.max_renderbuffer_size, l.max_viewport[0], l.max_viewport[1]});
     if (s.camera.width > max_size || s.camera.height > max_size)
         throw InputError(fmt::format("{}: camera.width/height: {}x{} exceeds the GL limit of {} pixels per side", s.source,
                                      s.camera.width, s.camera.height, max_size));
+    // Two RGBA32F colour buffers and a 32-bit depth buffer per sample, plus the resolve buffers.
+    const double bytes = static_cast<double>(s.camera.width) * s.camera.height * (36.0 * s.raster.msaa + (s.raster.msaa > 1 ? 32.0 : 0.0));
+    if (bytes > kMaxTargetBytes)
+        throw InputError(fmt::format("{}: camera.width/height: {}x{} with raster.msaa {} needs {:.1f} GiB of render target (limit {:.0f} GiB)",
+                                     s.source, s.camera.width, s.camera.height, s.raster.msaa, bytes / (1 << 30), kMaxTargetBytes / (1 << 30)));
     if (s.raster.msaa != 1 && s.raster.msaa != 2 && s.raster.msaa != 4)
         throw InputError(fmt::format("{}: raster.msaa: must be 1, 2 or 4, got {}", s.source, s.raster.msaa));
     if (s.raster.msaa > l.max_samples)
         throw InputError(fmt::format("{}: raster.msaa: {} exceeds GL_MAX_SAMPLES = {}", s.source, s.raster.msaa, l.max_samples));
-    if (s.raster.bounces < 0 || s.raster.bounces > 16)
-        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 16], got {}", s.source, s.raster.bounces));
+    if (s.raster.bounces < 0 || s.raster.bounces > 64)
+        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 64], got {}", s.source, s.raster.bounces));
     check_raster_method(s.raster.method, s.source + ": raster.method");
 }
 

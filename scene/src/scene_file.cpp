@@ -152,7 +152,7 @@ void parse_raster(const JsonReader& r, RasterSettings& s) {
     if (s.msaa == 3) r.fail("msaa", "must be 1, 2 or 4, got 3");
     s.geometry = parse_geometry(r, s.geometry);
     s.guard_tir = r.boolean("guard_tir", s.guard_tir);
-    s.bounces = static_cast<int>(r.integer("bounces", s.bounces, 0, 16));
+    s.bounces = static_cast<int>(r.integer("bounces", s.bounces, 0, 64));
     r.finish();
 }
 

@@ -2,5 +2,12 @@ glassbench_add_test(raster_tests
   raster_test_support.cpp
   background_test.cpp
   cube_sampler_test.cpp
+  sphere_optics_test.cpp
+  seed_methods_test.cpp
+  frame_test.cpp
+  shader_sources_test.cpp
+  cli_raster_test.cpp
 )
 target_link_libraries(raster_tests PRIVATE glassbench::raster glassbench::scene fmt::fmt)
+# shader_sources_test builds programs through the library's private GL helpers.
+target_include_directories(raster_tests PRIVATE ${PROJECT_SOURCE_DIR}/raster/src)

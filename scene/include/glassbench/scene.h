@@ -89,7 +89,7 @@ struct RasterSettings {
     int msaa = 1;                    // samples per pixel: 1, 2 or 4
     GeometryMode geometry = GeometryMode::mesh;  // UV-sphere mesh, or analytic silhouette
     bool guard_tir = false;          // false: seed-faithful (refract() may return 0); true: guarded
-    int bounces = 0;                 // sphere-exact: internal bounces followed, [0, 16]
+    int bounces = 0;                 // sphere-exact: internal bounces followed, [0, 64]
 };
 
 struct Scene {

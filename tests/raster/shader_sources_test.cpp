@@ -1,0 +1,37 @@
+// The embedded shader sources build for both targets: desktop GLSL 4.50 (what OSMesa runs) and,
+// with the GLSL ES 3.00 prelude, what WebGL2 will run. Mesa accepts "#version 300 es" in a 4.5
+// core context (ARB_ES3_compatibility), so every program and every #define switch is compiled
+// and linked both ways. Uses the raster library's private headers.
+#include <gtest/gtest.h>
+
+#include "gl_context.h"
+#include "gl_program.h"
+#include "glassbench/raster.h"
+#include "programs.h"
+#include "raster_test_support.h"
+
+namespace glassbench::raster_detail {
+namespace {
+
+TEST(ShaderSources, EveryProgramBuildsForGl45AndGlslEs300) {
+    GlContext context;
+    for (ShaderTarget target : {ShaderTarget::gl45, ShaderTarget::es300}) {
+        EXPECT_NO_THROW(GlProgram("background", background_vertex(target), background_fragment(target)));
+        for (const std::string& method : raster_methods()) {
+            if (method == "background") continue;
+            for (int switches = 0; switches < 32; switches += 7) {  // a spread of define combinations
+                Scene s = test::small_scene(8, method);
+                if (switches & 1) s.material.normal_map.builtin = "waves";
+                if (switches & 2) s.raster.geometry = GeometryMode::analytic;
+                if (switches & 4) s.raster.guard_tir = true;
+                if (switches & 8) s.material.dispersion = glm::dvec3(1.5, 1.52, 1.54);
+                if (switches & 16) s.material.polarization = Polarization::average;
+                EXPECT_NO_THROW(GlProgram(method, sphere_vertex(target), sphere_fragment(s, target)))
+                    << method << " switches " << switches << (target == ShaderTarget::es300 ? " es300" : " gl45");
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace glassbench::raster_detail
