@@ -2,3 +2,9 @@ find_package(benchmark REQUIRED)
 
 add_executable(scene_bench scene_bench.cpp)
 target_link_libraries(scene_bench PRIVATE glassbench::scene benchmark::benchmark glassbench_warnings)
+
+# raster_bench reaches into the raster library's private GL helpers for its bare-GL baseline.
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE glassbench::raster glassbench::scene PkgConfig::OSMESA benchmark::benchmark glassbench_warnings)
+target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR}/raster/src)
+target_compile_definitions(raster_bench PRIVATE GL_GLEXT_PROTOTYPES GLASSBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

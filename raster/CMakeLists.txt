@@ -1,7 +1,7 @@
 # glassbench_raster: the seed's environment-mapping programs and exact variants, drawn by OpenGL 4.5
 # core through OSMesa (llvmpipe). GL entry points come from libOSMesa itself: libGL is not linked.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 
 # The shader files, embedded into the library as text at build time (cmake/embed_shaders.cmake).
 set(GLASSBENCH_SHADERS

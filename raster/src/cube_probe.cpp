@@ -28,7 +28,7 @@ std::vector<glm::vec3> gl_cube_lookup(const CubeMap& cube, const std::vector<glm
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
     const unsigned dirs = upload_texture_2d(width, height, texels.data(), Filter::nearest, false, 1);
-    std::vector<float> colour, flags;
+    std::vector<float> colour;
     {
         const GlProgram program("cube probe", StageSource{"prelude_gl45.glsl", "", {"background.vert"}},
                                 StageSource{"prelude_gl45.glsl", "", {"cube_probe.frag"}});
@@ -42,7 +42,8 @@ std::vector<glm::vec3> gl_cube_lookup(const CubeMap& cube, const std::vector<glm
         glBindVertexArray(vao);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         check_gl("cube probe");
-        target.resolve_and_read(colour, flags);
+        target.resolve_and_read();
+        colour = target.colour();
         glDeleteBuffers(1, &vbo);
         glDeleteVertexArrays(1, &vao);
     }

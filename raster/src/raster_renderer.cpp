@@ -198,6 +198,12 @@ void RasterRenderer::set_environment(const Environment& environment) {
 }
 
 Image RasterRenderer::render() {
+    Image image;
+    render_into(image);
+    return image;
+}
+
+void RasterRenderer::render_into(Image& image) {
     auto& impl = *m_impl;
     if (!impl.has_environment) throw Error("raster: render() called before set_environment()");
     impl.context.make_current();
@@ -210,18 +216,22 @@ Image RasterRenderer::render() {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     check_gl("background pass");
     if (impl.sphere) impl.draw_sphere();
-    std::vector<float> colour, flags;
-    impl.target->resolve_and_read(colour, flags);
+    impl.target->resolve_and_read();
     const int w = impl.scene.camera.width, h = impl.scene.camera.height;
-    Image image(w, h, raster_channels());
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            // GL row 0 is the bottom row; the image's row 0 is the top.
-            const std::size_t src = (static_cast<std::size_t>(h - 1 - y) * w + x) * 4;
-            for (int c = 0; c < 4; ++c) image.at(x, y, c) = colour[src + c];
-            for (int c = 0; c < 3; ++c) image.at(x, y, 4 + c) = flags[src + c];
+    if (image.width != w || image.height != h || image.channels != raster_channels()) image = Image(w, h, raster_channels());
+    const float* colour = impl.target->colour().data();
+    const float* flags = impl.target->flags().data();
+    float* out = image.pixels.data();
+    for (int y = 0; y < h; ++y) {
+        // GL row 0 is the bottom row; the image's row 0 is the top.
+        const std::size_t row = static_cast<std::size_t>(h - 1 - y) * w * 4;
+        for (int x = 0; x < w; ++x, out += image.num_channels()) {
+            const float* c = colour + row + 4 * x;
+            const float* f = flags + row + 4 * x;
+            out[0] = c[0]; out[1] = c[1]; out[2] = c[2]; out[3] = c[3];
+            out[4] = f[0]; out[5] = f[1]; out[6] = f[2];
         }
-    return image;
+    }
 }
 
 const std::vector<std::string>& raster_channels() {

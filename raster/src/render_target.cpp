@@ -73,7 +73,7 @@ void RenderTarget::begin() {
     check_gl("clear");
 }
 
-void RenderTarget::resolve_and_read(std::vector<float>& colour, std::vector<float>& flags) {
+void RenderTarget::resolve_and_read() {
     unsigned read_fbo = m_draw_fbo;
     if (m_samples > 1) {
         // A multisample blit resolves one read buffer into the bound draw buffers: one per attachment.
@@ -90,12 +90,12 @@ void RenderTarget::resolve_and_read(std::vector<float>& colour, std::vector<floa
     glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     const std::size_t n = static_cast<std::size_t>(m_width) * m_height * 4;
-    colour.resize(n);
-    flags.resize(n);
+    m_colour.resize(n);
+    m_flags.resize(n);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, colour.data());
+    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, m_colour.data());
     glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, flags.data());
+    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_FLOAT, m_flags.data());
     check_gl("read back");
 }
 

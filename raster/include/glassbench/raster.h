@@ -55,6 +55,9 @@ public:
     // compiles the shaders (llvmpipe compiles at the first draw). Throws BackendError naming the
     // pass on any GL error; Error if set_environment() was not called.
     Image render();
+    // The same frame written into `image`, reusing its storage when it already has the frame's
+    // size and channels (for repeated frames, as in benchmarks).
+    void render_into(Image& image);
     // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     std::string gl_renderer() const;
 
