@@ -157,5 +157,28 @@ TEST(SphereOptics, SphereExactWithEqualBouncesAgreesToFloatPrecision) {
     EXPECT_LE(a.diff.max_abs, 1e-2);
 }
 
+TEST(SphereOptics, TheSeedsMethodsKeepTheirHonestErrorAgainstTheGlassPath) {
+    // The seed's single-refraction programs are far from the true glass path (the exit refraction
+    // inverts the image a real ball shows). Each mean error is pinned within -25%/+33% of its
+    // value measured on this 64^2 courtyard (float-level changes move it by far less), so a
+    // regression or an accidental change of method fails; sphere-exact must stay two orders of
+    // magnitude below them all.
+    const std::pair<const char*, double> seed[] = {
+        {"refract", 1.24}, {"fresnel", 1.08}, {"fresnel-exact", 1.04}, {"dispersion", 1.08}};
+    const double exact = sphere_exact_agreement(64, 16, 64).diff.mean_abs;
+    for (const auto& [method, measured] : seed) {
+        Scene s = courtyard_scene(64, method);
+        s.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
+        s.raster.geometry = GeometryMode::analytic;
+        const double mean = agree(s, [&](const Environment& env, const Ray& ray, double t) {
+                                return glass_path(s, env, ray, t, 64);
+                            }).diff.mean_abs;
+        EXPECT_GT(mean, 0.75 * measured) << method;
+        EXPECT_LT(mean, 1.33 * measured) << method;
+        EXPECT_GT(mean, 100.0 * exact) << method;
+        ::testing::Test::RecordProperty(method, fmt::format("{:.3g}", mean));
+    }
+}
+
 }  // namespace
 }  // namespace glassbench::test
