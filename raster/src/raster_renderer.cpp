@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <optional>
 
 #include <GL/gl.h>
@@ -35,8 +36,8 @@ void check_limits(const Scene& s, const GlLimits& l) {
     if (s.camera.width > max_size || s.camera.height > max_size)
         throw InputError(fmt::format("{}: camera.width/height: {}x{} exceeds the GL limit of {} pixels per side", s.source,
                                      s.camera.width, s.camera.height, max_size));
-    // Two RGBA32F colour buffers and a 32-bit depth buffer per sample, plus the resolve buffers.
-    const double bytes = static_cast<double>(s.camera.width) * s.camera.height * (36.0 * s.raster.msaa + (s.raster.msaa > 1 ? 32.0 : 0.0));
+    // RGBA32F colour, RGBA16F flags and a 32-bit depth buffer per sample, plus the resolve buffers.
+    const double bytes = static_cast<double>(s.camera.width) * s.camera.height * (28.0 * s.raster.msaa + (s.raster.msaa > 1 ? 24.0 : 0.0));
     if (bytes > kMaxTargetBytes)
         throw InputError(fmt::format("{}: camera.width/height: {}x{} with raster.msaa {} needs {:.1f} GiB of render target (limit {:.0f} GiB)",
                                      s.source, s.camera.width, s.camera.height, s.raster.msaa, bytes / (1 << 30), kMaxTargetBytes / (1 << 30)));

@@ -24,6 +24,9 @@ void check_complete(const char* which) {
 }
 
 const GLenum kBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+// The flags are 0/1 per sample and resolve to multiples of 1/samples, which half floats hold
+// exactly: half the memory traffic of RGBA32F for the second attachment.
+const GLenum kFlagsFormat = GL_RGBA16F;
 
 }  // namespace
 
@@ -32,7 +35,7 @@ RenderTarget::RenderTarget(int width, int height, int samples) : m_width(width),
     glGenRenderbuffers(3, m_draw_rb);
     glBindFramebuffer(GL_FRAMEBUFFER, m_draw_fbo);
     storage(m_draw_rb[0], samples, GL_RGBA32F, width, height);
-    storage(m_draw_rb[1], samples, GL_RGBA32F, width, height);
+    storage(m_draw_rb[1], samples, kFlagsFormat, width, height);
     storage(m_draw_rb[2], samples, GL_DEPTH_COMPONENT32F, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_draw_rb[0]);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, m_draw_rb[1]);
@@ -44,7 +47,7 @@ RenderTarget::RenderTarget(int width, int height, int samples) : m_width(width),
         glGenRenderbuffers(2, m_resolve_rb);
         glBindFramebuffer(GL_FRAMEBUFFER, m_resolve_fbo);
         for (int k = 0; k < 2; ++k) {
-            storage(m_resolve_rb[k], 1, GL_RGBA32F, width, height);
+            storage(m_resolve_rb[k], 1, k == 0 ? GL_RGBA32F : kFlagsFormat, width, height);
             glFramebufferRenderbuffer(GL_FRAMEBUFFER, kBuffers[k], GL_RENDERBUFFER, m_resolve_rb[k]);
         }
         check_complete("resolve");

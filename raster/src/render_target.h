@@ -1,4 +1,4 @@
-// The float render target of a frame: two RGBA32F colour attachments (colour + coverage, and the
+// The float render target of a frame: two colour attachments (RGBA32F colour + coverage, RGBA16F
 // per-pixel flags) and a depth buffer, optionally multisampled and resolved by a blit. Private to
 // the raster library. Depends on GL (hidden in the .cpp).
 #pragma once

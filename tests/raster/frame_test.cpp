@@ -86,7 +86,7 @@ TEST(RasterFrame, LimitsAreRejectedBeforeDrawing) {
     EXPECT_THROW(RasterRenderer{s}, InputError);
     s.camera.width = 16384;
     s.camera.height = 16384;
-    s.raster.msaa = 4;  // 38 GiB of render target
+    s.raster.msaa = 4;  // 34 GiB of render target
     EXPECT_THROW(RasterRenderer{s}, InputError);
     s = small_scene(32, "no-such-method");
     try {
