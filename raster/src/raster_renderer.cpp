@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <optional>
 
 #include <GL/gl.h>
@@ -26,18 +27,26 @@ namespace {
 // Texture units: the environment cube map and the normal map.
 constexpr int kEnvUnit = 0;
 constexpr int kNormalMapUnit = 1;
+// llvmpipe allocates render targets in host memory; beyond this a frame is refused up front
+// rather than failing inside the driver.
+constexpr double kMaxTargetBytes = 4.0 * (1 << 30);
 
 void check_limits(const Scene& s, const GlLimits& l) {
     const int max_size = std::min({l.max_renderbuffer_size, l.max_viewport[0], l.max_viewport[1]});
     if (s.camera.width > max_size || s.camera.height > max_size)
         throw InputError(fmt::format("{}: camera.width/height: {}x{} exceeds the GL limit of {} pixels per side", s.source,
                                      s.camera.width, s.camera.height, max_size));
+    // RGBA32F colour, RGBA16F flags and a 32-bit depth buffer per sample, plus the resolve buffers.
+    const double bytes = static_cast<double>(s.camera.width) * s.camera.height * (28.0 * s.raster.msaa + (s.raster.msaa > 1 ? 24.0 : 0.0));
+    if (bytes > kMaxTargetBytes)
+        throw InputError(fmt::format("{}: camera.width/height: {}x{} with raster.msaa {} needs {:.1f} GiB of render target (limit {:.0f} GiB)",
+                                     s.source, s.camera.width, s.camera.height, s.raster.msaa, bytes / (1 << 30), kMaxTargetBytes / (1 << 30)));
     if (s.raster.msaa != 1 && s.raster.msaa != 2 && s.raster.msaa != 4)
         throw InputError(fmt::format("{}: raster.msaa: must be 1, 2 or 4, got {}", s.source, s.raster.msaa));
     if (s.raster.msaa > l.max_samples)
         throw InputError(fmt::format("{}: raster.msaa: {} exceeds GL_MAX_SAMPLES = {}", s.source, s.raster.msaa, l.max_samples));
-    if (s.raster.bounces < 0 || s.raster.bounces > 16)
-        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 16], got {}", s.source, s.raster.bounces));
+    if (s.raster.bounces < 0 || s.raster.bounces > 64)
+        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 64], got {}", s.source, s.raster.bounces));
     check_raster_method(s.raster.method, s.source + ": raster.method");
 }
 
@@ -190,6 +199,12 @@ void RasterRenderer::set_environment(const Environment& environment) {
 }
 
 Image RasterRenderer::render() {
+    Image image;
+    render_into(image);
+    return image;
+}
+
+void RasterRenderer::render_into(Image& image) {
     auto& impl = *m_impl;
     if (!impl.has_environment) throw Error("raster: render() called before set_environment()");
     impl.context.make_current();
@@ -202,18 +217,22 @@ Image RasterRenderer::render() {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     check_gl("background pass");
     if (impl.sphere) impl.draw_sphere();
-    std::vector<float> colour, flags;
-    impl.target->resolve_and_read(colour, flags);
+    impl.target->resolve_and_read();
     const int w = impl.scene.camera.width, h = impl.scene.camera.height;
-    Image image(w, h, raster_channels());
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            // GL row 0 is the bottom row; the image's row 0 is the top.
-            const std::size_t src = (static_cast<std::size_t>(h - 1 - y) * w + x) * 4;
-            for (int c = 0; c < 4; ++c) image.at(x, y, c) = colour[src + c];
-            for (int c = 0; c < 3; ++c) image.at(x, y, 4 + c) = flags[src + c];
+    if (image.width != w || image.height != h || image.channels != raster_channels()) image = Image(w, h, raster_channels());
+    const float* colour = impl.target->colour().data();
+    const float* flags = impl.target->flags().data();
+    float* out = image.pixels.data();
+    for (int y = 0; y < h; ++y) {
+        // GL row 0 is the bottom row; the image's row 0 is the top.
+        const std::size_t row = static_cast<std::size_t>(h - 1 - y) * w * 4;
+        for (int x = 0; x < w; ++x, out += image.num_channels()) {
+            const float* c = colour + row + 4 * x;
+            const float* f = flags + row + 4 * x;
+            out[0] = c[0]; out[1] = c[1]; out[2] = c[2]; out[3] = c[3];
+            out[4] = f[0]; out[5] = f[1]; out[6] = f[2];
         }
-    return image;
+    }
 }
 
 const std::vector<std::string>& raster_channels() {
