@@ -14,4 +14,4 @@ add_library(glassbench::compare ALIAS glassbench_compare)
 target_include_directories(glassbench_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_compare
   PUBLIC glassbench::scene nlohmann_json::nlohmann_json
-  PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb glassbench_warnings)
+  PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb TBB::tbbmalloc glassbench_warnings)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <tbb/parallel_for.h>
 
@@ -13,6 +15,7 @@ namespace glassbench {
 namespace {
 
 using detail::Kernel;
+using detail::Plane;
 using Mat3 = std::array<std::array<double, 3>, 3>;
 using Vec3 = std::array<float, 3>;
 
@@ -56,6 +59,22 @@ const Colour& colour() {
     return c;
 }
 
+// Cube root for t > 0: an exponent-thirding bit estimate refined by two Halley steps (cubic
+// convergence; relative error below 1e-7, under float precision). std::cbrt was the single most
+// expensive call of LDR-FLIP.
+float cube_root(float t) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    bits = bits / 3 + 709921077u;
+    float y;
+    std::memcpy(&y, &bits, sizeof y);
+    for (int k = 0; k < 2; ++k) {
+        const float y3 = y * y * y;
+        y *= (y3 + 2 * t) / (2 * y3 + t);
+    }
+    return y;
+}
+
 // CIELAB of linear RGB (CIE 15), relative to the D65 white, then the Hunt adjustment of the FLIP
 // paper (Eq. 2): a and b scaled by 0.01 L.
 Vec3 hunt_lab(const Vec3& rgb) {
@@ -63,7 +82,7 @@ Vec3 hunt_lab(const Vec3& rgb) {
     const Vec3 xyz = mul(c.to_xyz, rgb);
     constexpr float delta = 6.0f / 29.0f;
     auto f = [&](float t) {
-        return t > delta * delta * delta ? std::cbrt(t) : t / (3 * delta * delta) + 4.0f / 29.0f;
+        return t > delta * delta * delta ? cube_root(t) : t / (3 * delta * delta) + 4.0f / 29.0f;
     };
     const float fx = f(xyz[0] / c.white[0]), fy = f(xyz[1] / c.white[1]), fz = f(xyz[2] / c.white[2]);
     const float l = 116 * fy - 16;
@@ -107,13 +126,19 @@ CsfChannel csf_channel(double a1, double b1, double a2, double b2, double ppd) {
     return ch;
 }
 
-std::vector<float> apply_csf(const std::vector<float>& in, int w, int h, const CsfChannel& ch) {
-    std::vector<float> out(in.size(), 0.0f);
-    for (std::size_t t = 0; t < ch.kernels.size(); ++t) {
-        const auto part = detail::filter_separable(in, w, h, ch.kernels[t], ch.kernels[t]);
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] += ch.weights[t] * part[i];
+// Filters `plane` in place; tmp and part are scratch planes of the same size.
+void apply_csf(Plane& plane, Plane& tmp, Plane& part, int w, int h, const CsfChannel& ch) {
+    if (ch.kernels.size() == 1) {  // weight 1: one separable pass
+        detail::filter_separable(plane.data(), part.data(), tmp.data(), w, h, ch.kernels[0], ch.kernels[0]);
+        plane.swap(part);
+        return;
     }
-    return out;
+    Plane sum(plane.size(), 0.0f);
+    for (std::size_t t = 0; t < ch.kernels.size(); ++t) {
+        detail::filter_separable(plane.data(), part.data(), tmp.data(), w, h, ch.kernels[t], ch.kernels[t]);
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ch.weights[t] * part[i];
+    }
+    plane.swap(sum);
 }
 
 // Edge and point detectors (FLIP paper, Section 3.2): first and second derivatives of a Gaussian
@@ -157,19 +182,18 @@ Filters make_filters(double ppd) {
 // One image after both FLIP pipelines: Hunt-adjusted Lab of the CSF-filtered image, and the
 // magnitudes of its edge and point responses.
 struct Prepared {
-    std::vector<Vec3> lab;
-    std::vector<float> edge, point;
+    std::vector<Vec3, tbb::scalable_allocator<Vec3>> lab;
+    Plane edge, point;
 };
 
-// Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)).
-std::vector<float> feature_magnitude(const std::vector<float>& y, const std::vector<float>& y_gauss_rows, int w,
-                                     int h, const FeatureKernels& f, const Kernel& d) {
-    std::vector<float> rows, gx, gy;
-    detail::filter_rows(y, rows, w, h, d);
-    detail::filter_columns(rows, gx, w, h, f.gauss);
-    detail::filter_columns(y_gauss_rows, gy, w, h, d);
-    for (std::size_t i = 0; i < gx.size(); ++i) gx[i] = std::hypot(gx[i], gy[i]);
-    return gx;
+// Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)) into out; rows is scratch.
+void feature_magnitude(const Plane& y, const Plane& y_gauss_rows, Plane& rows, Plane& out, int w, int h,
+                       const FeatureKernels& f, const Kernel& d) {
+    Plane gy(y.size());
+    detail::filter_rows(y.data(), rows.data(), w, h, d);
+    detail::filter_columns(rows.data(), out.data(), w, h, f.gauss);
+    detail::filter_columns(y_gauss_rows.data(), gy.data(), w, h, d);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::hypot(out[i], gy[i]);
 }
 
 Prepared prepare(const ColourPlanes& img, const Filters& filters) {
@@ -178,7 +202,7 @@ Prepared prepare(const ColourPlanes& img, const Filters& filters) {
     const std::size_t n = img.size();
     // YCxCz opponent space (FLIP paper, Section 3.1): Y' = 116 Y/Yn - 16, Cx = 500 (X/Xn - Y/Yn),
     // Cz = 200 (Y/Yn - Z/Zn). The feature pipeline uses (Y' + 16) / 116 = Y / Yn.
-    std::vector<float> yy(n), cx(n), cz(n), lum(n);
+    Plane yy(n), cx(n), cz(n), lum(n), tmp(n), part(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         const Vec3 xyz = mul(c.to_xyz, {std::clamp(img.r[i], 0.0f, 1.0f), std::clamp(img.g[i], 0.0f, 1.0f),
                                         std::clamp(img.b[i], 0.0f, 1.0f)});
@@ -188,9 +212,9 @@ Prepared prepare(const ColourPlanes& img, const Filters& filters) {
         cx[i] = 500 * (x - y);
         cz[i] = 200 * (y - z);
     });
-    yy = apply_csf(yy, w, h, filters.achromatic);
-    cx = apply_csf(cx, w, h, filters.red_green);
-    cz = apply_csf(cz, w, h, filters.blue_yellow);
+    apply_csf(yy, tmp, part, w, h, filters.achromatic);
+    apply_csf(cx, tmp, part, w, h, filters.red_green);
+    apply_csf(cz, tmp, part, w, h, filters.blue_yellow);
     Prepared p;
     p.lab.resize(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
@@ -201,10 +225,12 @@ Prepared prepare(const ColourPlanes& img, const Filters& filters) {
         for (auto& v : rgb) v = std::clamp(v, 0.0f, 1.0f);
         p.lab[i] = hunt_lab(rgb);
     });
-    std::vector<float> gauss_rows;
-    detail::filter_rows(lum, gauss_rows, w, h, filters.features.gauss);
-    p.edge = feature_magnitude(lum, gauss_rows, w, h, filters.features, filters.features.edge);
-    p.point = feature_magnitude(lum, gauss_rows, w, h, filters.features, filters.features.point);
+    // tmp holds the Gaussian-filtered rows shared by both detectors; part is scratch.
+    detail::filter_rows(lum.data(), tmp.data(), w, h, filters.features.gauss);
+    p.edge.resize(n);
+    p.point.resize(n);
+    feature_magnitude(lum, tmp, part, p.edge, w, h, filters.features, filters.features.edge);
+    feature_magnitude(lum, tmp, part, p.point, w, h, filters.features, filters.features.point);
     return p;
 }
 

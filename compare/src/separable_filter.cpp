@@ -16,17 +16,17 @@ Kernel gaussian_kernel(double sigma, int radius) {
     return k;
 }
 
-void filter_rows(const std::vector<float>& in, std::vector<float>& out, int width, int height, const Kernel& k) {
-    out.resize(in.size());
+void filter_rows(const float* in, float* out, int width, int height, const Kernel& k) {
     const int r = k.radius;
     tbb::parallel_for(0, height, [&](int y) {
         // Pad the row with replicated edge values so the inner loop has no branches and vectorises.
-        std::vector<float> padded(width + 2 * r);
-        const float* row = in.data() + static_cast<std::size_t>(y) * width;
+        thread_local std::vector<float> padded;
+        padded.resize(width + 2 * r);
+        const float* row = in + static_cast<std::size_t>(y) * width;
         for (int x = -r; x < width + r; ++x) padded[x + r] = row[std::clamp(x, 0, width - 1)];
-        float* dst = out.data() + static_cast<std::size_t>(y) * width;
-        std::fill(dst, dst + width, 0.0f);
-        for (int t = 0; t <= 2 * r; ++t) {
+        float* dst = out + static_cast<std::size_t>(y) * width;
+        for (int x = 0; x < width; ++x) dst[x] = k.taps[0] * padded[x];
+        for (int t = 1; t <= 2 * r; ++t) {
             const float w = k.taps[t];
             const float* src = padded.data() + t;
             for (int x = 0; x < width; ++x) dst[x] += w * src[x];
@@ -34,26 +34,25 @@ void filter_rows(const std::vector<float>& in, std::vector<float>& out, int widt
     });
 }
 
-void filter_columns(const std::vector<float>& in, std::vector<float>& out, int width, int height, const Kernel& k) {
-    out.resize(in.size());
+void filter_columns(const float* in, float* out, int width, int height, const Kernel& k) {
     const int r = k.radius;
     tbb::parallel_for(0, height, [&](int y) {
-        float* dst = out.data() + static_cast<std::size_t>(y) * width;
-        std::fill(dst, dst + width, 0.0f);
-        for (int t = 0; t <= 2 * r; ++t) {
+        float* dst = out + static_cast<std::size_t>(y) * width;
+        auto row = [&](int t) { return in + static_cast<std::size_t>(std::clamp(y + t - r, 0, height - 1)) * width; };
+        const float* first = row(0);
+        for (int x = 0; x < width; ++x) dst[x] = k.taps[0] * first[x];
+        for (int t = 1; t <= 2 * r; ++t) {
             const float w = k.taps[t];
-            const float* src = in.data() + static_cast<std::size_t>(std::clamp(y + t - r, 0, height - 1)) * width;
+            const float* src = row(t);
             for (int x = 0; x < width; ++x) dst[x] += w * src[x];
         }
     });
 }
 
-std::vector<float> filter_separable(const std::vector<float>& in, int width, int height, const Kernel& kx,
-                                    const Kernel& ky) {
-    std::vector<float> tmp, out;
+void filter_separable(const float* in, float* out, float* tmp, int width, int height, const Kernel& kx,
+                      const Kernel& ky) {
     filter_rows(in, tmp, width, height, kx);
     filter_columns(tmp, out, width, height, ky);
-    return out;
 }
 
 }  // namespace glassbench::detail

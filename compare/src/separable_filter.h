@@ -1,10 +1,16 @@
 // Separable convolution of float planes with replicated edges (the padding FLIP's reference code
-// uses), parallel over rows with TBB. Internal to the compare module.
+// uses), parallel over rows with TBB. Planes use TBB's scalable allocator, which keeps freed large
+// blocks for reuse: on this platform fresh pages (page faults plus zeroing) cost more than the
+// filtering itself. Internal to the compare module.
 #pragma once
 
 #include <vector>
 
+#include <tbb/scalable_allocator.h>
+
 namespace glassbench::detail {
+
+using Plane = std::vector<float, tbb::scalable_allocator<float>>;
 
 // A 1D kernel of odd size 2*radius+1; taps[radius] is the centre.
 struct Kernel {
@@ -15,12 +21,12 @@ struct Kernel {
 // Normalised 1D Gaussian exp(-x^2 / (2 sigma^2)) sampled at integer x in [-radius, radius].
 Kernel gaussian_kernel(double sigma, int radius);
 
-// out(x, y) = sum_k k.taps[k] * in(clamp(x + k - r), y).
-void filter_rows(const std::vector<float>& in, std::vector<float>& out, int width, int height, const Kernel& k);
-// out(x, y) = sum_k k.taps[k] * in(x, clamp(y + k - r)).
-void filter_columns(const std::vector<float>& in, std::vector<float>& out, int width, int height, const Kernel& k);
-// filter_rows with kx, then filter_columns with ky.
-std::vector<float> filter_separable(const std::vector<float>& in, int width, int height, const Kernel& kx,
-                                    const Kernel& ky);
+// out(x, y) = sum_k k.taps[k] * in(clamp(x + k - r), y); in and out are width*height, distinct.
+void filter_rows(const float* in, float* out, int width, int height, const Kernel& k);
+// out(x, y) = sum_k k.taps[k] * in(x, clamp(y + k - r)); in and out distinct.
+void filter_columns(const float* in, float* out, int width, int height, const Kernel& k);
+// filter_rows with kx into tmp, then filter_columns with ky into out.
+void filter_separable(const float* in, float* out, float* tmp, int width, int height, const Kernel& kx,
+                      const Kernel& ky);
 
 }  // namespace glassbench::detail

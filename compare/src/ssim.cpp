@@ -15,7 +15,7 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
     double offset = 0;
     for (float v : ref) offset += v;
     const float c = static_cast<float>(offset / static_cast<double>(n));
-    std::vector<float> xs(n), ys(n), xx(n), yy(n), xy(n);
+    detail::Plane xs(n), ys(n), xx(n), yy(n), xy(n), tmp(n), mx(n), my(n), sxx(n), syy(n), sxy(n);
     for (std::size_t i = 0; i < n; ++i) {
         xs[i] = ref[i] - c;
         ys[i] = test[i] - c;
@@ -23,11 +23,8 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
         yy[i] = ys[i] * ys[i];
         xy[i] = xs[i] * ys[i];
     }
-    const auto mx = detail::filter_separable(xs, width, height, k, k);
-    const auto my = detail::filter_separable(ys, width, height, k, k);
-    const auto sxx = detail::filter_separable(xx, width, height, k, k);
-    const auto syy = detail::filter_separable(yy, width, height, k, k);
-    const auto sxy = detail::filter_separable(xy, width, height, k, k);
+    for (auto [in, out] : {std::pair{&xs, &mx}, {&ys, &my}, {&xx, &sxx}, {&yy, &syy}, {&xy, &sxy}})
+        detail::filter_separable(in->data(), out->data(), tmp.data(), width, height, k, k);
     const double c1 = (options.k1 * options.dynamic_range) * (options.k1 * options.dynamic_range);
     const double c2 = (options.k2 * options.dynamic_range) * (options.k2 * options.dynamic_range);
     std::vector<float> out(n);

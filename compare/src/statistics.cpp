@@ -5,10 +5,19 @@
 
 namespace glassbench {
 
+namespace {
+
+// 0-based index of the nearest-rank percentile p of n values: ceil(p n) - 1, within [0, n - 1].
+std::size_t rank_index(std::size_t n, double p) {
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+    return std::clamp<std::size_t>(rank, 1, n) - 1;
+}
+
+}  // namespace
+
 double nearest_rank(std::vector<float>& values, double p) {
     if (values.empty()) return 0;
-    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(values.size())));
-    const auto nth = values.begin() + static_cast<std::ptrdiff_t>(std::clamp<std::size_t>(rank, 1, values.size()) - 1);
+    const auto nth = values.begin() + static_cast<std::ptrdiff_t>(rank_index(values.size(), p));
     std::nth_element(values.begin(), nth, values.end());
     return *nth;
 }
@@ -28,7 +37,10 @@ double weighted_percentile(const std::vector<float>& sorted, double p) {
 MapStats compute_map_stats(const std::vector<float>& values, int width, const std::vector<unsigned char>& select,
                            const StatsOptions& options) {
     MapStats s;
-    std::vector<float> picked;
+    // Reused per thread: a fresh multi-megabyte buffer per (map, region) costs more in page faults
+    // than the statistics themselves.
+    thread_local std::vector<float> picked;
+    picked.clear();
     picked.reserve(values.size());
     double sum = 0, sum_sq = 0;
     std::size_t arg_max = 0;
@@ -57,11 +69,17 @@ MapStats compute_map_stats(const std::vector<float>& values, int width, const st
         const auto above = std::count_if(picked.begin(), picked.end(), [&](float v) { return v > limit; });
         s.fraction_over[t] = static_cast<double>(above) / n;
     }
-    s.median = nearest_rank(picked, 0.5);
-    s.p25 = nearest_rank(picked, 0.25);
-    s.p75 = nearest_rank(picked, 0.75);
-    s.p95 = nearest_rank(picked, 0.95);
-    s.p99 = nearest_rank(picked, 0.99);
+    // Ascending ranks, each selected within the part right of the previous one (everything there
+    // is >= the previous value), so the five selections cost about 2.5 passes instead of 5.
+    double* const targets[] = {&s.p25, &s.median, &s.p75, &s.p95, &s.p99};
+    const double ps[] = {0.25, 0.5, 0.75, 0.95, 0.99};
+    auto from = picked.begin();
+    for (int k = 0; k < 5; ++k) {
+        const auto nth = picked.begin() + static_cast<std::ptrdiff_t>(rank_index(picked.size(), ps[k]));
+        std::nth_element(from, nth, picked.end());
+        *targets[k] = *nth;
+        from = nth;
+    }
     if (options.weighted && s.min >= 0) {
         std::sort(picked.begin(), picked.end());
         s.has_weighted = true;
