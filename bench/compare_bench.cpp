@@ -2,6 +2,7 @@
 // whole comparison (every map, regions and statistics) for LDR and HDR inputs. Issue 5 asks for
 // all metrics including FLIP in <= 0.5 s on 2 cores.
 #include <cmath>
+#include <ctime>
 
 #include <benchmark/benchmark.h>
 
@@ -50,8 +51,24 @@ const Pair& pair(bool hdr) {
     return p;
 }
 
+// Process CPU time (every thread) per iteration, in ms: on a shared, oversubscribed machine the
+// wall time mostly measures the neighbours, while CPU time / 2 bounds the time on 2 idle cores.
+class CpuClock {
+public:
+    explicit CpuClock(benchmark::State& state) : m_state(state), m_start(std::clock()) {}
+    ~CpuClock() {
+        const double ms = 1000.0 * static_cast<double>(std::clock() - m_start) / CLOCKS_PER_SEC;
+        m_state.counters["cpu_ms"] = ms / static_cast<double>(std::max<benchmark::IterationCount>(m_state.iterations(), 1));
+    }
+
+private:
+    benchmark::State& m_state;
+    std::clock_t m_start;
+};
+
 void BM_Differences(benchmark::State& state) {
     const Pair& p = pair(false);
+    const CpuClock cpu(state);
     for (auto _ : state) {
         ErrorMaps maps;
         add_difference_maps(p.ref_c, p.test_c, {}, maps);
@@ -62,6 +79,7 @@ BENCHMARK(BM_Differences)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_FlipLdr(benchmark::State& state) {
     const Pair& p = pair(false);
+    const CpuClock cpu(state);
     for (auto _ : state) benchmark::DoNotOptimize(flip_ldr(p.ref_c, p.test_c, {}));
 }
 BENCHMARK(BM_FlipLdr)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -69,6 +87,7 @@ BENCHMARK(BM_FlipLdr)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_FlipHdr(benchmark::State& state) {
     const Pair& p = pair(true);
     const FlipExposures e = flip_exposure_range(p.ref_c, {});
+    const CpuClock cpu(state);
     for (auto _ : state) benchmark::DoNotOptimize(flip_hdr(p.ref_c, p.test_c, e, {}));
     state.counters["exposures"] = e.count;
 }
@@ -77,6 +96,7 @@ BENCHMARK(BM_FlipHdr)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_Ssim(benchmark::State& state) {
     const Pair& p = pair(false);
     const auto a = p.ref_c.luminance(), b = p.test_c.luminance();
+    const CpuClock cpu(state);
     for (auto _ : state) benchmark::DoNotOptimize(ssim_map(a, b, size, size, {}));
 }
 BENCHMARK(BM_Ssim)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -84,6 +104,7 @@ BENCHMARK(BM_Ssim)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The issue's budget: every per-pixel metric (15 difference maps, LDR-FLIP, SSIM) of one pair.
 void BM_AllMetrics(benchmark::State& state) {
     const Pair& p = pair(false);
+    const CpuClock cpu(state);
     for (auto _ : state) {
         ErrorMaps maps;
         add_difference_maps(p.ref_c, p.test_c, {}, maps);
@@ -99,6 +120,7 @@ void BM_StatisticsOneMap(benchmark::State& state) {
     const auto y = p.ref_c.luminance();
     StatsOptions o;
     o.weighted = state.range(0) != 0;
+    const CpuClock cpu(state);
     for (auto _ : state) benchmark::DoNotOptimize(compute_map_stats(y, size, {}, o));
 }
 BENCHMARK(BM_StatisticsOneMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -106,6 +128,7 @@ BENCHMARK(BM_StatisticsOneMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->U
 // Everything `glassbench compare` computes after reading: 17 maps, 4 regions, statistics.
 void BM_CompareAll(benchmark::State& state) {
     const Pair& p = pair(state.range(0) != 0);
+    const CpuClock cpu(state);
     for (auto _ : state)
         benchmark::DoNotOptimize(compare_images(p.ref, p.test, describe_input("r", p.ref), describe_input("t", p.test), {}));
 }

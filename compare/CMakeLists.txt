@@ -3,6 +3,7 @@ add_library(glassbench_compare STATIC
   src/comparison.cpp
   src/flip.cpp
   src/heatmap.cpp
+  src/large_buffer.cpp
   src/metrics.cpp
   src/regions.cpp
   src/report.cpp
@@ -14,4 +15,4 @@ add_library(glassbench::compare ALIAS glassbench_compare)
 target_include_directories(glassbench_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_compare
   PUBLIC glassbench::scene nlohmann_json::nlohmann_json
-  PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb TBB::tbbmalloc glassbench_warnings)
+  PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb glassbench_warnings)

@@ -133,7 +133,7 @@ void apply_csf(Plane& plane, Plane& tmp, Plane& part, int w, int h, const CsfCha
         plane.swap(part);
         return;
     }
-    Plane sum(plane.size(), 0.0f);
+    Plane sum = detail::plane(plane.size());
     for (std::size_t t = 0; t < ch.kernels.size(); ++t) {
         detail::filter_separable(plane.data(), part.data(), tmp.data(), w, h, ch.kernels[t], ch.kernels[t]);
         for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ch.weights[t] * part[i];
@@ -182,14 +182,14 @@ Filters make_filters(double ppd) {
 // One image after both FLIP pipelines: Hunt-adjusted Lab of the CSF-filtered image, and the
 // magnitudes of its edge and point responses.
 struct Prepared {
-    std::vector<Vec3, tbb::scalable_allocator<Vec3>> lab;
+    std::vector<Vec3, detail::HugePageAllocator<Vec3>> lab;
     Plane edge, point;
 };
 
 // Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)) into out; rows is scratch.
 void feature_magnitude(const Plane& y, const Plane& y_gauss_rows, Plane& rows, Plane& out, int w, int h,
                        const FeatureKernels& f, const Kernel& d) {
-    Plane gy(y.size());
+    Plane gy = detail::plane(y.size());
     detail::filter_rows(y.data(), rows.data(), w, h, d);
     detail::filter_columns(rows.data(), out.data(), w, h, f.gauss);
     detail::filter_columns(y_gauss_rows.data(), gy.data(), w, h, d);
@@ -202,7 +202,8 @@ Prepared prepare(const ColourPlanes& img, const Filters& filters) {
     const std::size_t n = img.size();
     // YCxCz opponent space (FLIP paper, Section 3.1): Y' = 116 Y/Yn - 16, Cx = 500 (X/Xn - Y/Yn),
     // Cz = 200 (Y/Yn - Z/Zn). The feature pipeline uses (Y' + 16) / 116 = Y / Yn.
-    Plane yy(n), cx(n), cz(n), lum(n), tmp(n), part(n);
+    Plane yy = detail::plane(n), cx = detail::plane(n), cz = detail::plane(n), lum = detail::plane(n),
+          tmp = detail::plane(n), part = detail::plane(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         const Vec3 xyz = mul(c.to_xyz, {std::clamp(img.r[i], 0.0f, 1.0f), std::clamp(img.g[i], 0.0f, 1.0f),
                                         std::clamp(img.b[i], 0.0f, 1.0f)});
@@ -227,8 +228,8 @@ Prepared prepare(const ColourPlanes& img, const Filters& filters) {
     });
     // tmp holds the Gaussian-filtered rows shared by both detectors; part is scratch.
     detail::filter_rows(lum.data(), tmp.data(), w, h, filters.features.gauss);
-    p.edge.resize(n);
-    p.point.resize(n);
+    p.edge = detail::plane(n);
+    p.point = detail::plane(n);
     feature_magnitude(lum, tmp, part, p.edge, w, h, filters.features, filters.features.edge);
     feature_magnitude(lum, tmp, part, p.point, w, h, filters.features, filters.features.point);
     return p;
@@ -253,7 +254,7 @@ std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, c
     const Prepared pr = prepare(ref, filters), pt = prepare(test, filters);
     constexpr float qc = 0.7f, qf = 0.5f;
     const float cmax = std::pow(hyab(hunt_lab({0, 1, 0}), hunt_lab({0, 0, 1})), qc);
-    std::vector<float> out(ref.size());
+    std::vector<float> out = detail::large_vector<float>(ref.size());
     tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
         const float colour_error = redistribute(std::pow(hyab(pr.lab[i], pt.lab[i]), qc), cmax);
         // Feature error (Eq. 5) and the final combination (Eq. 6): dE_c^(1 - dE_f).
@@ -307,7 +308,7 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
 
 std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
                             const FlipOptions& options) {
-    std::vector<float> out(ref.size(), 0.0f);
+    std::vector<float> out = detail::large_vector<float>(ref.size());
     const double step = (exposures.stop - exposures.start) / std::max(exposures.count - 1, 1);
     auto tone_mapped = [](const ColourPlanes& src, float gain) {
         ColourPlanes t = src;

@@ -5,11 +5,12 @@
 #include <tbb/parallel_for.h>
 
 #include "glassbench/error.h"
+#include "large_buffer.h"
 
 namespace glassbench {
 
 std::vector<float> ColourPlanes::luminance() const {
-    std::vector<float> y(size());
+    std::vector<float> y = detail::large_vector<float>(size());
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = glassbench::luminance(r[i], g[i], b[i]);
     return y;
 }
@@ -27,9 +28,9 @@ ColourPlanes colour_planes(const Image& image, const std::string& source) {
     p.width = image.width;
     p.height = image.height;
     const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
-    p.r.resize(n);
-    p.g.resize(n);
-    p.b.resize(n);
+    p.r = detail::large_vector<float>(n);
+    p.g = detail::large_vector<float>(n);
+    p.b = detail::large_vector<float>(n);
     const std::size_t nc = image.channels.size();
     for (std::size_t i = 0; i < n; ++i) {
         p.r[i] = image.pixels[i * nc + cr];
@@ -91,7 +92,7 @@ void add_difference_maps(const ColourPlanes& ref, const ColourPlanes& test, cons
     const std::size_t first = out.maps.size();
     for (const auto& kind : difference_kinds())
         for (const auto& ch : difference_channels())
-            out.maps.push_back({ch.empty() ? kind : kind + "." + ch, std::vector<float>(n)});
+            out.maps.push_back({ch.empty() ? kind : kind + "." + ch, detail::large_vector<float>(n)});
     // Map index = first + kind * 5 + channel, channel 0 the RGB mean, 1..3 R, G, B, 4 luminance.
     auto at = [&](int kind, int ch) -> float* { return out.maps[first + kind * 5 + ch].values.data(); };
     const float eps = options.relative_epsilon;

@@ -1,16 +1,17 @@
 // Separable convolution of float planes with replicated edges (the padding FLIP's reference code
-// uses), parallel over rows with TBB. Planes use TBB's scalable allocator, which keeps freed large
-// blocks for reuse: on this platform fresh pages (page faults plus zeroing) cost more than the
-// filtering itself. Internal to the compare module.
+// uses), parallel over rows with TBB. Internal to the compare module.
 #pragma once
 
 #include <vector>
 
-#include <tbb/scalable_allocator.h>
+#include "large_buffer.h"
 
 namespace glassbench::detail {
 
-using Plane = std::vector<float, tbb::scalable_allocator<float>>;
+using Plane = std::vector<float, HugePageAllocator<float>>;
+
+// A zeroed plane of n values on huge pages (large_buffer.h).
+inline Plane plane(std::size_t n) { return Plane(n); }
 
 // A 1D kernel of odd size 2*radius+1; taps[radius] is the centre.
 struct Kernel {

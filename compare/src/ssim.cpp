@@ -15,7 +15,9 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
     double offset = 0;
     for (float v : ref) offset += v;
     const float c = static_cast<float>(offset / static_cast<double>(n));
-    detail::Plane xs(n), ys(n), xx(n), yy(n), xy(n), tmp(n), mx(n), my(n), sxx(n), syy(n), sxy(n);
+    detail::Plane xs = detail::plane(n), ys = detail::plane(n), xx = detail::plane(n), yy = detail::plane(n),
+                  xy = detail::plane(n), tmp = detail::plane(n), mx = detail::plane(n), my = detail::plane(n),
+                  sxx = detail::plane(n), syy = detail::plane(n), sxy = detail::plane(n);
     for (std::size_t i = 0; i < n; ++i) {
         xs[i] = ref[i] - c;
         ys[i] = test[i] - c;
@@ -27,7 +29,7 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
         detail::filter_separable(in->data(), out->data(), tmp.data(), width, height, k, k);
     const double c1 = (options.k1 * options.dynamic_range) * (options.k1 * options.dynamic_range);
     const double c2 = (options.k2 * options.dynamic_range) * (options.k2 * options.dynamic_range);
-    std::vector<float> out(n);
+    std::vector<float> out = detail::large_vector<float>(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         // Local (co)variances as E[xy] - E[x]E[y] (Wang et al., Eq. 14-16 with a Gaussian window).
         const double sx = mx[i], sy = my[i], ux = sx + c, uy = sy + c;
