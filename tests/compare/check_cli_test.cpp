@@ -91,6 +91,8 @@ TEST_F(CheckCli, BadInputIsExitFourWithOneLineAndNoReport) {
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
     EXPECT_FALSE(fs::exists(dir + "/out.json"));
+    const auto unwritable = run_glassbench({"check", "--bounds", bounds, ref, near, "--json", dir + "/no/dir/c.json"});
+    EXPECT_EQ(unwritable.exit_code, 5) << unwritable.err;
 }
 
 }  // namespace

@@ -123,6 +123,33 @@ TEST_F(CompareCli, BadInputsGiveOneLineErrorsExitFourAndNoOutput) {
     EXPECT_FALSE(fs::exists(path("h.png")));
 }
 
+TEST_F(CompareCli, HdrAndJpegInputsAreCompared) {
+    // Radiance .hdr (float, so HDR-FLIP) and JPEG (8-bit sRGB, so LDR-FLIP) as a user might bring.
+    const std::string a = write("a.hdr", pattern(0)), b = write("b.hdr", pattern(0.2f));
+    const auto hdr = run_glassbench({"compare", a, b, "--json", path("h.json")});
+    ASSERT_EQ(hdr.exit_code, 0) << hdr.err;
+    EXPECT_EQ(read_json(path("h.json"))["options"]["flip"]["used"], "hdr");
+    const std::string png = write("a.png", pattern(0)), jpg = path("a.jpg");
+    ASSERT_EQ(test::run_program("/usr/bin/oiiotool", {png, "-o", jpg}).exit_code, 0);
+    const auto ldr = run_glassbench({"compare", png, jpg, "--json", path("j.json")});
+    ASSERT_EQ(ldr.exit_code, 0) << ldr.err;
+    const auto j = read_json(path("j.json"));
+    EXPECT_EQ(j["options"]["flip"]["used"], "ldr");
+    // JPEG's lossy coding leaves a small but non-zero error.
+    EXPECT_GT(j["regions"]["image"]["maps"]["abs"]["mean"].get<double>(), 0.0);
+    EXPECT_LT(j["regions"]["image"]["maps"]["abs"]["mean"].get<double>(), 0.05);
+}
+
+TEST_F(CompareCli, CsvWithOtherColumnsIsRefusedAndLeftUntouched) {
+    const std::string a = write("a.exr", pattern(0));
+    test::write_file(path("rows.csv"), "some,other,header\n1,2,3\n");
+    const auto r = run_glassbench({"compare", a, a, "--csv", path("rows.csv")});
+    expect_one_line_error(r, 4, "different columns");
+    std::ifstream csv(path("rows.csv"));
+    const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "some,other,header\n1,2,3\n");
+}
+
 TEST_F(CompareCli, NonFiniteExcludeReportsTheCount) {
     const std::string a = write("a.exr", pattern(0));
     Image nan_img = pattern(0);
