@@ -2,8 +2,16 @@ add_executable(glassbench
   glassbench.cpp
   app_common.cpp
   cmd_env.cpp
+  cmd_raster.cpp
+  cmd_reference.cpp
   cmd_compare.cpp
   cmd_check.cpp
   compare_options.cpp
+  cmd_sweep.cpp
+  cmd_report.cpp
 )
-target_link_libraries(glassbench PRIVATE glassbench::scene glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::raster)
+target_link_libraries(glassbench PRIVATE glassbench::raytrace)
+target_link_libraries(glassbench PRIVATE glassbench::compare)
+target_link_libraries(glassbench PRIVATE glassbench::experiments)

@@ -9,7 +9,11 @@ class App;
 namespace glassbench::app {
 
 void add_env_command(CLI::App& root);
+void add_raster_command(CLI::App& root);
 void add_compare_command(CLI::App& root);
+void add_reference_command(CLI::App& root);
 void add_check_command(CLI::App& root);
+void add_report_command(CLI::App& root);
+void add_sweep_command(CLI::App& root);
 
 }  // namespace glassbench::app

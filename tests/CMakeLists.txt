@@ -19,4 +19,8 @@ endfunction()
 
 add_subdirectory(scene)
 add_subdirectory(cli)
+add_subdirectory(experiments)
+add_subdirectory(raster)
 add_subdirectory(compare)
+add_subdirectory(bad_inputs)
+add_subdirectory(raytrace)

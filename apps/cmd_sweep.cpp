@@ -1,0 +1,59 @@
+// `glassbench sweep`: renders, times and compares every point of a sweep spec (or one shard of
+// it), and `--merge` joins the shards' result files.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app_common.h"
+#include "commands.h"
+#include "glassbench/error.h"
+#include "glassbench/sweep.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct SweepCliOptions {
+    std::string spec;
+    std::string out_dir;
+    std::string shard = "0/1";
+    std::vector<std::string> merge;
+};
+
+void run_sweep_command(const SweepCliOptions& o) {
+    if (!o.merge.empty()) {
+        if (!o.spec.empty()) throw InputError("sweep: give either a spec or --merge shard files, not both");
+        const auto merged = merge_sweep_results(o.merge, o.out_dir);
+        fmt::print("{}/results.json ({} points)\n", o.out_dir, merged["rows"].size());
+        return;
+    }
+    if (o.spec.empty()) throw InputError("sweep: give a spec file (or --merge shard files)");
+    SweepOptions options;
+    options.out_dir = o.out_dir;
+    parse_shard(o.shard, options.shard, options.shards);
+    const SweepSpec spec = load_sweep_spec(o.spec);
+    const auto bar = progress_bar("sweep");
+    options.progress = [&](std::size_t done, std::size_t total, const std::string&) {
+        if (bar) bar(static_cast<int>(done), static_cast<int>(total));
+    };
+    const auto results = run_sweep(spec, options);
+    const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
+    fmt::print("{}/{}.json ({} points)\n", o.out_dir, stem, results["rows"].size());
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& root) {
+    auto o = std::make_shared<SweepCliOptions>();
+    CLI::App* cmd = root.add_subcommand("sweep", "Render, time and compare every point of a sweep spec");
+    cmd->add_option("spec", o->spec, "Sweep spec (JSON), see docs/experiments.md");
+    cmd->add_option("-o,--output", o->out_dir, "Output directory (must exist)")->required();
+    cmd->add_option("--shard", o->shard, "Run shard i of N (i/N, 0-based): the points with index % N == i");
+    cmd->add_option("--merge", o->merge, "Join these shard result files into OUTPUT/results.json");
+    cmd->callback([o] { run_sweep_command(*o); });
+}
+
+}  // namespace glassbench::app
