@@ -3,6 +3,7 @@ add_library(glassbench_compare STATIC
   src/comparison.cpp
   src/flip.cpp
   src/heatmap.cpp
+  src/large_buffer.cpp
   src/metrics.cpp
   src/regions.cpp
   src/report.cpp
