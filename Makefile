@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 OUT ?= out
 GLASSBENCH = $(BUILD_DIR)/apps/glassbench
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test bench clean test-asan fuzz
 
 all: build
 
@@ -27,5 +27,22 @@ test: build
 bench: build
 	@scripts/bench.sh $(BUILD_DIR) $(OUT)
 
+# The whole suite under AddressSanitizer + UBSan in its own build tree (docs/testing.md).
+ASAN_DIR ?= build-asan
+test-asan: deps
+	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLASSBENCH_SANITIZE=ON -DGLASSBENCH_BUILD_BENCH=OFF > $(ASAN_DIR).configure.log 2>&1 || (cat $(ASAN_DIR).configure.log; exit 1)
+	@cmake --build $(ASAN_DIR) -j $(JOBS)
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer targets built with clang in their own tree, each run FUZZ_SECONDS (docs/testing.md).
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLASSBENCH_FUZZ=ON -DGLASSBENCH_BUILD_TESTS=OFF -DGLASSBENCH_BUILD_BENCH=OFF > $(FUZZ_DIR).configure.log 2>&1 || (cat $(FUZZ_DIR).configure.log; exit 1)
+	@cmake --build $(FUZZ_DIR) -j $(JOBS)
+	@scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(OUT)
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(OUT) $(ASAN_DIR) $(ASAN_DIR).configure.log $(FUZZ_DIR) $(FUZZ_DIR).configure.log

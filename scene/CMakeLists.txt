@@ -14,3 +14,7 @@ target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(glassbench_scene
   PUBLIC glm::glm nlohmann_json::nlohmann_json
   PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb glassbench_warnings)
+# GCC -O3 vectorises build_cube's texel loop (procedural "direction" environment), and which of the
+# vector and scalar loop versions runs varied between runs: ~20 texels of a 32^2 cube differed by
+# 1 ulp, with 2 TBB threads (tests/determinism). Both renderers read this cube, so it stays scalar.
+set_source_files_properties(src/environment.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-vectorize)

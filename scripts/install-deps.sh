@@ -7,6 +7,7 @@ packages=(
   libembree-dev libopenimageio-dev openimageio-tools libglm-dev libosmesa6-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -25,7 +25,17 @@ int face_of_axis(int axis, float component) { return 2 * axis + (component < 0.0
 
 }  // namespace
 
-FaceCoord select_face(const glm::vec3& r) {
+FaceCoord select_face(const glm::vec3& direction) {
+    // Zero or non-finite: no face is defined (GLSL refract() returns 0 at total internal
+    // reflection). The result is fixed to the centre of +X (docs/conventions.md), never NaN.
+    if (!std::isfinite(direction.x) || !std::isfinite(direction.y) || !std::isfinite(direction.z) ||
+        direction == glm::vec3(0.0f))
+        return FaceCoord{face_px, 0.5f, 0.5f};
+    // 1/|ma| overflows for a denormal major axis and underflows for one above 2^126; scaling by a
+    // power of two is exact, changes neither face nor (s, t), and leaves ordinary input untouched.
+    glm::vec3 r = direction;
+    const int e = std::ilogb(std::max({std::abs(r.x), std::abs(r.y), std::abs(r.z)}));
+    if (e < -60 || e > 60) r = glm::vec3(std::ldexp(r.x, -e), std::ldexp(r.y, -e), std::ldexp(r.z, -e));
     const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
     int face;
     if (ax >= ay && ax >= az) face = face_of_axis(0, r.x);

@@ -28,6 +28,8 @@ void sanitize(Image& image, const std::string& path, EnvironmentReport& report) 
     for (float& v : image.pixels) {
         report.min_value = std::min(report.min_value, v);
         report.max_value = std::max(report.max_value, v);
+        if (v > kMaxRadiance)
+            throw InputError(fmt::format("{}: texel value {} exceeds the largest radiance accepted, {}", path, v, kMaxRadiance));
         if (v < kNegativeTolerance)
             throw InputError(fmt::format("{}: texel value {} is negative (below {}): not a radiance", path, v, kNegativeTolerance));
         if (v < 0.0f) { v = 0.0f; ++report.clamped_negative; }

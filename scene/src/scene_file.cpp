@@ -1,5 +1,6 @@
 #include "glassbench/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -70,8 +71,9 @@ void parse_environment(const JsonReader& r, EnvironmentSettings& e) {
     } else if (r.has("constant")) {
         e.kind = EnvironmentKind::constant;
         e.constant = r.vec3("constant", e.constant);
-        if (!finite3(e.constant) || e.constant.x < 0 || e.constant.y < 0 || e.constant.z < 0)
-            r.fail("constant", "must be finite and >= 0");
+        const double m = std::max({e.constant.x, e.constant.y, e.constant.z});
+        if (!finite3(e.constant) || e.constant.x < 0 || e.constant.y < 0 || e.constant.z < 0 || m > kMaxRadiance)
+            r.fail("constant", fmt::format("must be finite and >= 0, and at most {}", kMaxRadiance));
     } else {
         e.kind = EnvironmentKind::procedural;
         e.procedural = r.choice("procedural", "sky", {"sky", "direction"}) == "sky" ? ProceduralEnv::sky

@@ -28,6 +28,10 @@ struct SphereSettings {
     int rings = 64;                    // raster mesh: latitudinal rings, [2, 4096]
 };
 
+// Largest radiance an environment may hold (texels, constants): the sampler's corner mean sums
+// three texels in float, and renderers sum weighted lookups (docs/conventions.md, "Radiance range").
+constexpr double kMaxRadiance = 1e30;
+
 enum class EnvironmentKind { equirect, faces, procedural, constant };
 enum class ProceduralEnv { sky, direction };
 
@@ -36,7 +40,7 @@ struct EnvironmentSettings {
     std::string equirect;                      // path of an EXR/HDR lat-long image (kind equirect)
     std::array<std::string, 6> faces;          // +X -X +Y -Y +Z -Z image paths (kind faces)
     ProceduralEnv procedural = ProceduralEnv::sky;  // built-in environment (kind procedural)
-    glm::dvec3 constant{1.0, 1.0, 1.0};        // linear RGB radiance (kind constant), >= 0
+    glm::dvec3 constant{1.0, 1.0, 1.0};        // linear RGB radiance (kind constant), [0, kMaxRadiance]
     int face_size = 512;                       // cube-map face size when converting, texels, [1, 4096]
     double rotation_deg = 0.0;                 // rotation of the environment about +Y, degrees
 };

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target in BUILD_DIR for SECONDS each, starting from the seed corpus in
+# tests/fuzz/corpus/<target>/. New inputs go to BUILD_DIR/fuzz-corpus/<target>/ (never into the
+# source tree); a crash leaves BUILD_DIR/fuzz-artifacts/<target>-crash-* and fails the run.
+# To keep a finding as a regression test, copy the artifact into tests/fuzz/corpus/<target>/.
+set -euo pipefail
+build_dir=${1:?usage: fuzz.sh BUILD_DIR [SECONDS]}
+seconds=${2:-20}
+src=$(cd "$(dirname "$0")/.." && pwd)
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+status=0
+for exe in "$build_dir"/tests/fuzz/fuzz_*; do
+  [ -x "$exe" ] || continue
+  target=$(basename "$exe"); target=${target#fuzz_}
+  work="$build_dir/fuzz-corpus/$target"; artifacts="$build_dir/fuzz-artifacts"
+  mkdir -p "$work" "$artifacts"
+  echo "fuzz: $target for ${seconds} s" >&2
+  if ! "$exe" "$work" "$src/tests/fuzz/corpus/$target" -max_total_time="$seconds" -timeout=10 \
+       -rss_limit_mb=2048 -artifact_prefix="$artifacts/$target-" -print_final_stats=1 \
+       > "$build_dir/fuzz-$target.log" 2>&1; then
+    echo "fuzz: $target FOUND A PROBLEM, log: $build_dir/fuzz-$target.log, inputs: $artifacts/$target-*" >&2
+    grep -E "fuzz finding|ERROR: |SUMMARY" "$build_dir/fuzz-$target.log" | head -5 >&2 || true
+    status=1
+  else
+    grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$build_dir/fuzz-$target.log" \
+      | sed "s/^/fuzz: $target: /" >&2
+  fi
+done
+exit $status
