@@ -1,8 +1,13 @@
 # glassbench_add_fuzz_target(NAME SOURCE): a libFuzzer target fuzz_NAME (GLASSBENCH_FUZZ=ON, clang)
 # and, in the default suite, fuzz_NAME_replay, which replays tests/fuzz/corpus/NAME/ through it.
+if(GLASSBENCH_FUZZ)
+  add_custom_target(fuzz_targets)  # `make fuzz` builds only these, not the whole tree
+endif()
+
 function(glassbench_add_fuzz_target name source)
   if(GLASSBENCH_FUZZ)
     add_executable(fuzz_${name} ${source} fuzz_support.cpp)
+    add_dependencies(fuzz_targets fuzz_${name})
     target_link_libraries(fuzz_${name} PRIVATE glassbench::scene glassbench_warnings)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()
