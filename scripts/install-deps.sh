@@ -8,6 +8,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
   chromium
+  clang libclang-rt-14-dev
 )
 
 missing=()

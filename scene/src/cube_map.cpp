@@ -31,7 +31,19 @@ int face_of_axis(int axis, float component) { return 2 * axis + (std::signbit(co
 // then Z if |z| >= max(|x|, |y|). Ties therefore resolve to Z over Y over X. The projection is
 // s = sc * (0.5 / |ma|) + 0.5 in that order of float operations. For the zero vector llvmpipe
 // replaces 0.5/|ma| by 0, so it reads the centre of the +Z (or, for -0, -Z) face.
-FaceCoord select_face(const glm::vec3& r) {
+FaceCoord select_face(const glm::vec3& direction) {
+    // Non-finite: no face is defined; the result is fixed to the zero vector's (docs/conventions.md),
+    // never NaN.
+    if (!std::isfinite(direction.x) || !std::isfinite(direction.y) || !std::isfinite(direction.z))
+        return FaceCoord{face_pz, 0.5f, 0.5f};
+    // 1/|ma| overflows for a denormal major axis and underflows for one above 2^126; scaling by a
+    // power of two is exact, changes neither face nor (s, t), and leaves ordinary input untouched.
+    glm::vec3 r = direction;
+    const float largest = std::max({std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+    if (largest > 0.0f) {
+        const int e = std::ilogb(largest);
+        if (e < -60 || e > 60) r = glm::vec3(std::ldexp(r.x, -e), std::ldexp(r.y, -e), std::ldexp(r.z, -e));
+    }
     const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
     int face;
     if (az >= std::max(ax, ay)) face = face_of_axis(2, r.z);
