@@ -45,6 +45,7 @@ void run_compare(CompareArgs a) {
     apply_out_dir(a);
     for (const auto* path : {&a.json, &a.csv, &a.maps, &a.heatmap, &a.sheet})
         if (!path->empty()) check_output_path(*path);
+    if (!a.csv.empty()) check_csv_appendable(a.csv);
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);

@@ -163,18 +163,26 @@ std::string read_text(const std::string& path) {
 
 std::string csv_header() { return fmt::format("reference,test,flip,region,pixels,{}", fmt::join(csv_quantities(), ",")); }
 
-void append_csv(const std::string& path, const Comparison& c) {
+namespace {
+
+// The existing text of the CSV file (empty if there is none), after checking its header.
+std::string existing_csv(const std::string& path) {
     check_output_path(path);
-    std::string text;
     std::error_code ec;
-    if (std::filesystem::exists(path, ec)) text = read_text(path);
-    if (text.empty()) {
-        text = csv_header() + "\n";
-    } else {
-        const std::string first = text.substr(0, text.find('\n'));
-        if (first != csv_header()) throw InputError(path + ": existing CSV has different columns; not appending");
-        if (text.back() != '\n') text += '\n';
-    }
+    const std::string text = std::filesystem::exists(path, ec) ? read_text(path) : std::string();
+    if (!text.empty() && text.substr(0, text.find('\n')) != csv_header())
+        throw InputError(path + ": existing CSV has different columns; not appending");
+    return text;
+}
+
+}  // namespace
+
+void check_csv_appendable(const std::string& path) { existing_csv(path); }
+
+void append_csv(const std::string& path, const Comparison& c) {
+    std::string text = existing_csv(path);
+    if (text.empty()) text = csv_header() + "\n";
+    if (text.back() != '\n') text += '\n';
     for (const auto& rs : c.stats) {
         text += fmt::format("{},{},{},{},{}", csv_field(c.reference.path), csv_field(c.test.path), c.hdr ? "hdr" : "ldr",
                             rs.region, rs.pixels);

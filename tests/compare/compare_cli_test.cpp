@@ -143,8 +143,9 @@ TEST_F(CompareCli, HdrAndJpegInputsAreCompared) {
 TEST_F(CompareCli, CsvWithOtherColumnsIsRefusedAndLeftUntouched) {
     const std::string a = write("a.exr", pattern(0));
     test::write_file(path("rows.csv"), "some,other,header\n1,2,3\n");
-    const auto r = run_glassbench({"compare", a, a, "--csv", path("rows.csv")});
+    const auto r = run_glassbench({"compare", a, a, "--csv", path("rows.csv"), "--json", path("c.json")});
     expect_one_line_error(r, 4, "different columns");
+    EXPECT_FALSE(fs::exists(path("c.json")));  // refused before any output
     std::ifstream csv(path("rows.csv"));
     const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
     EXPECT_EQ(text, "some,other,header\n1,2,3\n");

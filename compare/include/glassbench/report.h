@@ -27,4 +27,8 @@ std::string csv_header();
 // not csv_header() is refused (InputError) rather than extended with mismatched columns.
 void append_csv(const std::string& path, const Comparison& comparison);
 
+// The checks append_csv makes before writing (directory writable, existing header matches), so a
+// caller can refuse before producing any output.
+void check_csv_appendable(const std::string& path);
+
 }  // namespace glassbench
