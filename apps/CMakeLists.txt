@@ -9,6 +9,9 @@ add_executable(glassbench
   compare_options.cpp
   cmd_sweep.cpp
   cmd_report.cpp
+  cmd_budget.cpp
+  cmd_fit.cpp
+  cmd_stability.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
 target_link_libraries(glassbench PRIVATE glassbench::raster)

@@ -15,5 +15,8 @@ void add_reference_command(CLI::App& root);
 void add_check_command(CLI::App& root);
 void add_report_command(CLI::App& root);
 void add_sweep_command(CLI::App& root);
+void add_budget_command(CLI::App& root);
+void add_fit_command(CLI::App& root);
+void add_stability_command(CLI::App& root);
 
 }  // namespace glassbench::app

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
     glassbench::app::add_check_command(app);
     glassbench::app::add_report_command(app);
     glassbench::app::add_sweep_command(app);
+    glassbench::app::add_budget_command(app);
+    glassbench::app::add_fit_command(app);
+    glassbench::app::add_stability_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

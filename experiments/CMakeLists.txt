@@ -2,6 +2,10 @@ add_library(glassbench_experiments STATIC
   src/minimize.cpp
   src/sweep.cpp
   src/sweep_spec.cpp
+  src/sweep_charts.cpp
+  src/budget.cpp
+  src/fit.cpp
+  src/stability.cpp
   src/charts.cpp
   src/report.cpp
   src/report_encoding.cpp

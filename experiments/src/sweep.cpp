@@ -18,6 +18,8 @@
 #include "glassbench/raster.h"
 #include "glassbench/reference.h"
 #include "glassbench/scene_file.h"
+#include "glassbench/sweep_charts.h"
+#include "sweep_detail.h"
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
@@ -36,26 +38,17 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Environments are shared by every point with the same environment settings.
-class EnvironmentCache {
-public:
-    const Environment& get(const Scene& scene) {
-        nlohmann::json key = scene_to_json(scene)["environment"];
-        key["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
-        auto& slot = m_envs[key.dump()];
-        if (!slot) slot = std::make_unique<Environment>(Environment::load(scene));
-        return *slot;
-    }
+}  // namespace
 
-private:
-    std::map<std::string, std::unique_ptr<Environment>> m_envs;
-};
+namespace sweep_detail {
 
-struct Rendered {
-    Image image;
-    double ms = 0.0;           // median frame time (raster) or render time (reference)
-    double first_ms = 0.0;     // raster: the first frame, which includes shader compilation
-};
+const Environment& EnvironmentCache::get(const Scene& scene) {
+    nlohmann::json key = scene_to_json(scene)["environment"];
+    key["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
+    auto& slot = m_envs[key.dump()];
+    if (!slot) slot = std::make_unique<Environment>(Environment::load(scene));
+    return *slot;
+}
 
 // The ground truth of a point, rendered once per cache key and kept in out_dir/ref/<key>.exr with
 // its render time beside it, so later points, later runs and other shards reuse it.
@@ -121,6 +114,35 @@ ojson counts_json(const Image& image) {
 }
 
 
+Comparison compare_to_truth(const Image& truth, const Image& approx, const std::string& truth_path,
+                            const std::string& approx_path, const std::vector<double>& thresholds) {
+    // Both renderers write colour and coverage; the rest of their channels differ by design.
+    const std::vector<std::string> compared{"R", "G", "B", "coverage"};
+    const Image truth_rgb = truth.select(compared), approx_rgb = approx.select(compared);
+    const InputInfo ref_info{truth_path, truth_rgb.width, truth_rgb.height, compared, true};
+    const InputInfo test_info{approx_path, approx_rgb.width, approx_rgb.height, compared, true};
+    CompareOptions options;
+    options.stats.thresholds = thresholds;
+    options.nonfinite = NonFinite::exclude;  // counted in "counts"; the statistics cover the rest
+    return compare_images(truth_rgb, approx_rgb, ref_info, test_info, options);
+}
+
+void check_truth_spp(int spp, const std::string& option) {
+    ReferenceSettings settings;
+    settings.spp = spp;
+    try {
+        validate_reference_settings(settings);
+    } catch (const InputError& e) {
+        throw InputError(option + ": " + e.what());
+    }
+}
+
+}  // namespace sweep_detail
+
+namespace {
+
+using namespace sweep_detail;
+
 ojson number_json(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
 ojson stats_json(const Comparison& c, const std::vector<double>& thresholds) {
@@ -144,24 +166,26 @@ ojson stats_json(const Comparison& c, const std::vector<double>& thresholds) {
     return all;
 }
 
-ojson run_point(const SweepSpec& spec, const SweepPoint& p, const std::string& out_dir, EnvironmentCache& envs) {
+// What the charts need and the params may not say: the relative index and the mesh size.
+ojson scene_summary(const Scene& scene) {
+    const bool mesh = scene.raster.geometry == GeometryMode::mesh;
+    // uv_sphere_mesh: two triangles per quad except one at each pole, segments x (2 rings - 2).
+    const long long triangles = 2LL * scene.sphere.segments * (scene.sphere.rings - 1);
+    return ojson{{"ior", scene.material.ior}, {"ior_outside", scene.material.ior_outside},
+                 {"geometry", mesh ? "mesh" : "analytic"}, {"triangles", mesh ? ojson(triangles) : ojson(nullptr)}};
+}
+
+ojson run_point(const EvaluationSettings& settings, const SweepPoint& p, const std::string& out_dir, EnvironmentCache& envs) {
     const Environment& env = envs.get(p.scene);
     std::string truth_rel;
     const Rendered truth = truth_image(p.truth, env, out_dir, truth_rel);
-    const Rendered approx = approximation(p.scene, env, spec.raster_frames);
+    const Rendered approx = approximation(p.scene, env, settings.raster_frames);
     const std::string dir_rel = fmt::format("points/{:05}", p.index);
     fs::create_directories(out_dir + "/" + dir_rel);
     write_exr(out_dir + "/" + dir_rel + "/approx.exr", approx.image);
 
-    // Both renderers write colour and coverage; the rest of their channels differ by design.
-    const std::vector<std::string> compared{"R", "G", "B", "coverage"};
-    const Image truth_rgb = truth.image.select(compared), approx_rgb = approx.image.select(compared);
-    const InputInfo ref_info{out_dir + "/" + truth_rel, truth_rgb.width, truth_rgb.height, compared, true};
-    const InputInfo test_info{out_dir + "/" + dir_rel + "/approx.exr", approx_rgb.width, approx_rgb.height, compared, true};
-    CompareOptions options;
-    options.stats.thresholds = spec.thresholds;
-    options.nonfinite = NonFinite::exclude;  // counted in "counts"; the statistics cover the rest
-    const Comparison cmp = compare_images(truth_rgb, approx_rgb, ref_info, test_info, options);
+    const Comparison cmp = compare_to_truth(truth.image, approx.image, out_dir + "/" + truth_rel,
+                                            out_dir + "/" + dir_rel + "/approx.exr", settings.thresholds);
     // FLIP is the heatmap users look at: perceptual, in [0, 1], comparable across points.
     HeatmapOptions heat_options;
     heat_options.title = cmp.hdr ? "HDR-FLIP" : "LDR-FLIP";
@@ -176,12 +200,13 @@ ojson run_point(const SweepSpec& spec, const SweepPoint& p, const std::string& o
         {"index", p.index},
         {"params", p.params},
         {"method", p.scene.raster.method},
+        {"scene", scene_summary(p.scene)},
         {"timings", {{"raster_ms", p.scene.raster.method == reference_method() ? ojson(nullptr) : ojson(approx.ms)},
                      {"raster_first_frame_ms", p.scene.raster.method == reference_method() ? ojson(nullptr) : ojson(approx.first_ms)},
                      {"approx_ms", approx.ms},
                      {"reference_ms", truth.ms}}},
         {"counts", counts_json(approx.image)},
-        {"stats", stats_json(cmp, spec.thresholds)},
+        {"stats", stats_json(cmp, settings.thresholds)},
         {"images", {{"reference", truth_rel}, {"approx", dir_rel + "/approx.exr"}, {"heatmap", dir_rel + "/heatmap.png"},
                     {"sheet", dir_rel + "/sheet.png"}}},
     };
@@ -202,24 +227,31 @@ void write_results(const ojson& results, const std::string& out_dir, const std::
 
 }  // namespace
 
+ojson evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir, const EvaluationSettings& settings,
+                      const std::function<void(std::size_t, std::size_t, const std::string&)>& progress) {
+    fs::create_directories(out_dir + "/ref");
+    EnvironmentCache envs;
+    ojson rows = ojson::array();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        rows.push_back(run_point(settings, points[k], out_dir, envs));
+        if (progress) progress(k + 1, points.size(), points[k].params.dump());
+    }
+    return rows;
+}
+
 ojson run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
         throw InputError(fmt::format("--shard: need 0 <= i < N, got {}/{}", options.shard, options.shards));
     if (!fs::is_directory(options.out_dir)) throw OutputError(options.out_dir + ": output directory does not exist");
-    fs::create_directories(options.out_dir + "/ref");
     const auto points = shard_points(sweep_points(spec), options.shard, options.shards);
     for (const auto& p : points)
         if (p.scene.raster.method != reference_method())
             check_raster_method(p.scene.raster.method, fmt::format("{}: point {}: raster.method", spec.source, p.index));
-    EnvironmentCache envs;
-    ojson rows = ojson::array();
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        rows.push_back(run_point(spec, points[k], options.out_dir, envs));
-        if (options.progress) options.progress(k + 1, points.size(), points[k].params.dump());
-    }
+    const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds}, options.progress);
     ojson results{{"spec", spec_json(spec)}, {"shard", {{"index", options.shard}, {"count", options.shards}}}, {"rows", rows}};
     const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
     write_results(results, options.out_dir, stem);
+    if (options.shards == 1) write_sweep_charts(results, options.out_dir);  // a shard alone would chart part of the sweep
     return results;
 }
 
@@ -245,6 +277,7 @@ ojson merge_sweep_results(const std::vector<std::string>& files, const std::stri
     merged["rows"] = ojson::array();
     for (auto& [index, row] : rows) merged["rows"].push_back(row);
     write_results(merged, out_dir, "results");
+    write_sweep_charts(merged, out_dir);
     return merged;
 }
 

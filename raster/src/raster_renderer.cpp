@@ -1,3 +1,4 @@
+#include <cmath>
 #include <optional>
 
 #include <GL/gl.h>
@@ -173,6 +174,13 @@ RasterRenderer::RasterRenderer(const Scene& scene) : m_impl(std::make_unique<Imp
 }
 
 RasterRenderer::~RasterRenderer() = default;
+
+void RasterRenderer::set_fresnel_approx(const FresnelApprox& approx) {
+    if (!std::isfinite(approx.bias) || !std::isfinite(approx.scale) || !std::isfinite(approx.power) || approx.power < 0)
+        throw InputError(fmt::format("{}: material.fresnel_approx: need finite bias, scale and power >= 0, got ({}, {}, {})",
+                                     m_impl->scene.source, approx.bias, approx.scale, approx.power));
+    m_impl->scene.material.fresnel_approx = approx;
+}
 
 std::string RasterRenderer::gl_renderer() const { return m_impl->context.renderer(); }
 

@@ -27,6 +27,19 @@ struct SweepOptions {
 // against the truth (the point's scene with the spec's "truth" reference settings).
 inline const char* reference_method() { return "reference"; }
 
+// What an evaluation measures besides the images.
+struct EvaluationSettings {
+    int raster_frames = 5;                            // timed frames per raster point (median), >= 1
+    std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
+};
+
+// Renders, times and compares each point as a sweep does and returns one row per point (the row
+// schema of results.json); images go to out_dir/points/<index>/, the truth cache to out_dir/ref/.
+// The built-in experiments (budget, stability) evaluate their own lists of labelled scenes with it.
+nlohmann::ordered_json evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir,
+                                       const EvaluationSettings& settings,
+                                       const std::function<void(std::size_t, std::size_t, const std::string&)>& progress = {});
+
 // Runs the shard's points and writes out_dir/results.json and results.csv (or, with shards > 1,
 // results.shard-<i>-of-<n>.json/.csv). Returns the results document.
 nlohmann::ordered_json run_sweep(const SweepSpec& spec, const SweepOptions& options);

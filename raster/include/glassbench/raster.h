@@ -55,6 +55,10 @@ public:
     // compiles the shaders (llvmpipe compiles at the first draw). Throws BackendError naming the
     // pass on any GL error; Error if set_environment() was not called.
     Image render();
+    // Changes the empirical Fresnel parameters used from the next frame on (the fit evaluates many
+    // without a new context and shader compile). Throws InputError if power is negative or any
+    // value is not finite.
+    void set_fresnel_approx(const FresnelApprox& approx);
     // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     std::string gl_renderer() const;
 

@@ -1,0 +1,47 @@
+// `glassbench fit`: the empirical Fresnel's bias, scale and power that minimise the seed's fresnel
+// method's error against the reference, per IOR, beside the seed's defaults and Schlick's choice.
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "glassbench/fit.h"
+#include "glassbench/scene_file.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct FitCliOptions {
+    std::string scene;
+    FitOptions fit;
+};
+
+void run_fit_command(const FitCliOptions& o) {
+    const auto fit = run_fit(load_scene(o.scene), o.fit);
+    fmt::print("| IOR | seed error | Schlick error | fitted error | bias | scale | power |\n|---|---|---|---|---|---|---|\n");
+    for (const auto& row : fit["fits"]) {
+        const auto& p = row["fit"]["params"];
+        fmt::print("| {} | {:.4g} | {:.4g} | {:.4g} | {:.3f} | {:.3f} | {:.2f} |\n", row["ior"].get<double>(),
+                   row["seed"]["error"].get<double>(), row["schlick"]["error"].get<double>(), row["fit"]["error"].get<double>(),
+                   p["bias"].get<double>(), p["scale"].get<double>(), p["power"].get<double>());
+    }
+    fmt::print("{}/fit.json\n", o.fit.out_dir);
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& root) {
+    auto o = std::make_shared<FitCliOptions>();
+    CLI::App* cmd = root.add_subcommand("fit", "Fit the empirical Fresnel (bias, scale, power) to the reference per IOR");
+    cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
+    cmd->add_option("-o,--output", o->fit.out_dir, "Output directory (must exist)")->required();
+    cmd->add_option("--ior", o->fit.iors, "Indices of refraction to fit (default 1.1 ... 2.4)")->delimiter(',');
+    cmd->add_option("--truth-spp", o->fit.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
+    cmd->add_option("--evaluations", o->fit.max_evaluations, "Frames rendered per IOR by Nelder-Mead")->capture_default_str();
+    cmd->callback([o] { run_fit_command(*o); });
+}
+
+}  // namespace glassbench::app

@@ -1,0 +1,46 @@
+// `glassbench stability`: where each raster method breaks, over the IOR (bubbles included),
+// grazing views and the tessellation; failure maps and a summary table.
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "glassbench/scene_file.h"
+#include "glassbench/stability.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct StabilityCliOptions {
+    std::string scene;
+    StabilityOptions stability;
+};
+
+void run_stability_command(const StabilityCliOptions& o) {
+    const auto doc = run_stability(load_scene(o.scene), o.stability);
+    fmt::print("{}", stability_table(doc));
+    fmt::print("{}/stability.json\n", o.stability.out_dir);
+}
+
+}  // namespace
+
+void add_stability_command(CLI::App& root) {
+    auto o = std::make_shared<StabilityCliOptions>();
+    auto& s = o->stability;
+    CLI::App* cmd = root.add_subcommand("stability", "Where each raster method breaks: IOR, grazing views, tessellation");
+    cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
+    cmd->add_option("-o,--output", s.out_dir, "Output directory (must exist)")->required();
+    cmd->add_option("--method", s.methods, "Raster methods (default: all but background)")->delimiter(',');
+    cmd->add_option("--ior", s.iors, "material.ior values (default 0.5 ... 3)")->delimiter(',');
+    cmd->add_option("--segments", s.segments, "Mesh tessellations, segments (rings = segments / 2)")->delimiter(',');
+    cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
+    cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
+    cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
+    cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")->capture_default_str();
+    cmd->callback([o] { run_stability_command(*o); });
+}
+
+}  // namespace glassbench::app

@@ -1,0 +1,152 @@
+#include "glassbench/budget.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/charts.h"
+#include "glassbench/error.h"
+#include "glassbench/heatmap.h"
+#include "glassbench/image.h"
+#include "glassbench/metrics.h"
+#include "glassbench/sweep.h"
+#include "glassbench/sweep_charts.h"
+#include "sweep_detail.h"
+
+namespace glassbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+struct Rung {
+    const char* label;
+    const char* adds;    // what the step adds over the rung before it
+};
+
+SweepPoint rung_point(std::size_t index, const std::string& label, Scene scene, const Scene& truth) {
+    SweepPoint p;
+    p.index = index;
+    p.params = ojson{{"step", label}, {"raster.method", scene.raster.method}};
+    p.scene = std::move(scene);
+    p.truth = truth;
+    return p;
+}
+
+// The reference's order layers as the budget names them (reference.h: order0 = R, order1 = TT, ...).
+const std::pair<const char*, const char*> kOrders[] = {
+    {"R", "order0"}, {"TT", "order1"}, {"TRT", "order2"}, {"3plus", "order3plus"}, {"total", ""}};
+
+ojson write_order_images(const std::string& work_dir, const std::string& truth_rel, const std::string& out_dir) {
+    const Image truth = read_image(work_dir + "/" + truth_rel);
+    const Image total = truth.select({"R", "G", "B"});
+    // One exposure for every layer, the total's, so their brightness compares directly.
+    const double exposure = automatic_exposure(colour_planes(total, truth_rel));
+    fs::create_directories(out_dir + "/orders");
+    ojson files = ojson::object();
+    for (const auto& [name, layer] : kOrders) {
+        Image image = *layer ? truth.select({std::string(layer) + ".R", std::string(layer) + ".G", std::string(layer) + ".B"}) : total;
+        image.channels = {"R", "G", "B"};
+        const std::string rel = fmt::format("orders/{}.png", name);
+        PngOptions png;
+        png.exposure = static_cast<float>(exposure);
+        write_png(out_dir + "/" + rel, image, png);
+        files[name] = rel;
+    }
+    return files;
+}
+
+double rung_error(const ojson& row) {
+    const ojson::json_pointer p(sweep_error_pointer());
+    if (!row.contains(p) || !row[p].is_number())
+        throw InputError(fmt::format("budget: rung '{}' has no object-region error (no sphere pixels?)",
+                                     row["params"]["step"].get<std::string>()));
+    return row[p].get<double>();
+}
+
+}  // namespace
+
+std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& options) {
+    if (scene.material.kind != MaterialKind::glass)
+        throw InputError(scene.source + ": material.kind: the budget needs glass (a mirror has no refraction to budget)");
+    if (options.bounces < 1 || options.bounces > 16)
+        throw InputError(fmt::format("budget: --bounces must be in [1, 16], got {}", options.bounces));
+    sweep_detail::check_truth_spp(options.truth_spp, "budget: --truth-spp");
+    Scene truth = scene;
+    truth.reference.spp = options.truth_spp;
+    truth.reference.geometry = GeometryMode::analytic;
+    // Rungs before the dispersion step use one index for all channels: the middle (G) channel's.
+    Scene mono = scene;
+    if (mono.material.dispersion) mono.material.ior = mono.material.dispersion->y;
+    mono.material.dispersion.reset();
+    mono.raster.msaa = 1;
+    const auto with = [](Scene s, const char* method, GeometryMode geometry, int bounces) {
+        s.raster.method = method;
+        s.raster.geometry = geometry;
+        s.raster.bounces = bounces;
+        return s;
+    };
+    std::vector<SweepPoint> ladder;
+    const auto add = [&](const std::string& label, Scene s) { ladder.push_back(rung_point(ladder.size(), label, std::move(s), truth)); };
+    add("seed fresnel (mesh)", with(mono, "fresnel", GeometryMode::mesh, 0));
+    add("analytic silhouette", with(mono, "fresnel", GeometryMode::analytic, 0));
+    add("exact Fresnel", with(mono, "fresnel-exact", GeometryMode::analytic, 0));
+    add("second refraction", with(mono, "sphere-exact", GeometryMode::analytic, 0));
+    add(fmt::format("internal bounces ({})", options.bounces), with(mono, "sphere-exact", GeometryMode::analytic, options.bounces));
+    if (scene.material.dispersion) {
+        Scene dispersed = scene;
+        dispersed.raster.msaa = 1;
+        add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));
+    }
+    return ladder;
+}
+
+std::vector<double> budget_shares(const std::vector<double>& errors) {
+    if (errors.empty() || !(errors.front() > 0)) throw InputError("budget: the seed rung's error must be > 0 to share it out");
+    std::vector<double> shares;
+    for (std::size_t k = 1; k < errors.size(); ++k) shares.push_back(100.0 * (errors[k - 1] - errors[k]) / errors.front());
+    shares.push_back(100.0 * errors.back() / errors.front());
+    return shares;
+}
+
+ojson run_budget(const Scene& scene, const BudgetOptions& options) {
+    if (!fs::is_directory(options.out_dir)) throw OutputError(options.out_dir + ": output directory does not exist");
+    const std::vector<SweepPoint> ladder = budget_ladder(scene, options);
+    EvaluationSettings settings;
+    settings.raster_frames = options.raster_frames;
+    // The rungs are a sweep of their own in out_dir/budget, so a sweep in out_dir keeps its points.
+    const std::string work = options.out_dir + "/budget";
+    fs::create_directories(work);
+    const ojson rows = evaluate_points(ladder, work, settings);
+    std::vector<double> errors;
+    for (const auto& row : rows) errors.push_back(rung_error(row));
+    const std::vector<double> shares = budget_shares(errors);
+    ojson steps = ojson::array();
+    std::vector<Bar> bars;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const std::string label = rows[k]["params"]["step"];
+        steps.push_back({{"step", label}, {"method", rows[k]["method"]}, {"error", errors[k]},
+                         {"removed", k ? ojson(errors[k - 1] - errors[k]) : ojson(nullptr)},
+                         {"share_percent", k ? ojson(shares[k - 1]) : ojson(nullptr)}});
+        if (k) bars.push_back({label, shares[k - 1]});
+    }
+    bars.push_back({"residual", shares.back()});
+    ojson budget{{"scene", scene.source},
+                 {"metric", "object region mean |error| of linear R, G, B (stats.object.abs.mean)"},
+                 {"truth_spp", options.truth_spp},
+                 {"total_error", errors.front()},
+                 {"residual", {{"error", errors.back()}, {"share_percent", shares.back()}}},
+                 {"steps", steps},
+                 {"orders", write_order_images(work, rows[0]["images"]["reference"], options.out_dir)}};
+    const ojson results{{"spec", {{"source", scene.source}, {"budget", true}}}, {"rows", rows}};
+    write_text_file(work + "/results.json", results.dump(2) + "\n");
+    fs::create_directories(options.out_dir + "/charts");
+    write_bar_chart(error_budget_chart(bars), options.out_dir + "/charts/05_error_budget");
+    write_text_file(options.out_dir + "/budget.json", budget.dump(2) + "\n");
+    return budget;
+}
+
+}  // namespace glassbench

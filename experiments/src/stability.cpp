@@ -1,0 +1,236 @@
+#include "glassbench/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/error.h"
+#include "glassbench/image.h"
+#include "glassbench/raster.h"
+#include "glassbench/sweep.h"
+#include "glassbench/sweep_charts.h"
+#include "sweep_detail.h"
+
+namespace glassbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+// The camera aimed at the silhouette point above the sphere's centre (the tangent point in the
+// plane of the view and up vectors), where incidence is grazing, with a narrow field of view.
+Scene rim_view(Scene s, double fov_deg) {
+    const glm::dvec3 c = s.sphere.center, eye = s.camera.eye;
+    const double d = glm::length(eye - c), r = s.sphere.radius;
+    const glm::dvec3 a = (eye - c) / d;
+    const glm::dvec3 u = glm::normalize(s.camera.up - glm::dot(s.camera.up, a) * a);
+    const double cos_phi = r / d, sin_phi = std::sqrt(std::max(0.0, 1.0 - cos_phi * cos_phi));
+    s.camera.target = c + r * (cos_phi * a + sin_phi * u);
+    s.camera.fov_y = fov_deg;
+    return s;
+}
+
+void check_options(const Scene& scene, const StabilityOptions& o) {
+    if (scene.material.kind != MaterialKind::glass)
+        throw InputError(scene.source + ": material.kind: the stability sweep needs glass");
+    for (const auto& m : o.methods) check_raster_method(m, "stability: --method");
+    for (double n : o.iors)
+        if (!(n > 0) || !std::isfinite(n)) throw InputError(fmt::format("stability: --ior: {} is not a positive index", n));
+    for (int s : o.segments)
+        if (s < 4 || s > 4096) throw InputError(fmt::format("stability: --segments: {} must be in [4, 4096]", s));
+    sweep_detail::check_truth_spp(o.truth_spp, "stability: --truth-spp");
+    if (o.size < 0 || o.size > 4096) throw InputError(fmt::format("stability: --size: {} must be in [0, 4096]", o.size));
+}
+
+// Per-pixel failure classes, most severe first (the map shows the first that applies).
+glm::vec3 failure_colour(const Image& a, const Image& truth, int x, int y, double threshold) {
+    const auto ch = [&](const Image& im, const char* name) {
+        const int c = im.channel_index(name);
+        return c < 0 ? 0.0f : im.at(x, y, c);
+    };
+    float worst = 0.0f;
+    bool nonfinite = false;
+    for (int c = 0; c < 3; ++c) {
+        const float v = a.at(x, y, c);
+        nonfinite = nonfinite || !std::isfinite(v);
+        if (std::isfinite(v)) worst = std::max(worst, std::abs(v - truth.at(x, y, c)));
+    }
+    if (nonfinite) return {1, 0, 1};
+    if (ch(a, "undefined") > 0) return {1, 0, 0};
+    if (ch(a, "tir") > 0) return {0, 1, 1};
+    if (ch(a, "fresnel_clamped") > 0) return {0.2f, 0.3f, 1};
+    if (worst > threshold) return {1, 0.55f, 0};
+    return ch(a, "coverage") > 0 ? glm::vec3(0.25f) : glm::vec3(0.0f);
+}
+
+void write_failure_map(const std::string& dir, const ojson& row, double threshold, const std::string& path) {
+    const Image a = read_image(dir + "/" + row["images"]["approx"].get<std::string>());
+    const Image truth = read_image(dir + "/" + row["images"]["reference"].get<std::string>());
+    Image map(a.width, a.height, {"R", "G", "B"});
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const glm::vec3 c = failure_colour(a, truth, x, y, threshold);
+            for (int k = 0; k < 3; ++k) map.at(x, y, k) = c[k];
+        }
+    PngOptions png;
+    png.srgb = false;  // category colours, not radiance
+    write_png(path, map, png);
+}
+
+// Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method.
+std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error) {
+    std::vector<std::string> out;
+    const auto count = [&](const char* key) { return row["counts"].value(key, 0.0); };
+    if (count("nan") + count("inf") > 0) out.push_back("NaN/Inf");
+    if (count("undefined") > 0) out.push_back("undefined directions");
+    const double object = row["stats"].contains("object") ? row["stats"]["object"].value("pixels", 0.0) : 0.0;
+    if (object > 0 && count("fresnel_clamped") > o.clamp_fraction * object) out.push_back("clamp saturation");
+    const ojson::json_pointer e(sweep_error_pointer());
+    const double error = row.contains(e) && row[e].is_number() ? row[e].get<double>() : NAN;
+    if (error > o.error_threshold) out.push_back("error over threshold");
+    if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
+    return out;
+}
+
+std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{}", v.get<double>()); }
+
+}  // namespace
+
+std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options) {
+    check_options(scene, options);
+    std::vector<std::string> methods = options.methods;
+    if (methods.empty())
+        for (const auto& m : raster_methods())
+            if (m != "background") methods.push_back(m);
+    Scene base = scene;
+    if (options.size > 0) base.camera.width = base.camera.height = options.size;
+    std::vector<SweepPoint> points;
+    const auto add = [&](const std::string& method, const char* axis, const char* key, const ojson& value, Scene s) {
+        s.raster.method = method;
+        SweepPoint p;
+        p.index = points.size();
+        p.params = ojson{{"axis", axis}, {"raster.method", method}, {key, value}};
+        p.truth = s;
+        p.truth.reference.spp = options.truth_spp;
+        p.truth.reference.geometry = GeometryMode::analytic;
+        p.scene = std::move(s);
+        points.push_back(std::move(p));
+    };
+    for (const auto& m : methods) {
+        for (double n : options.iors) {
+            Scene s = base;
+            s.material.ior = n;
+            s.material.dispersion.reset();  // one index per point, so the axis reads directly
+            add(m, "ior", "material.ior", n, s);
+        }
+        if (options.grazing)
+            for (double fov : {20.0, 8.0}) add(m, "view", "camera.view", fmt::format("rim {}deg", fov), rim_view(base, fov));
+        for (int seg : options.segments) {
+            Scene s = base;
+            s.raster.geometry = GeometryMode::mesh;
+            s.sphere.segments = seg;
+            s.sphere.rings = std::max(2, seg / 2);
+            add(m, "tessellation", "sphere.tessellation.segments", seg, s);
+        }
+    }
+    return points;
+}
+
+namespace {
+
+// Runs of consecutive failing values of one method's axis (in the axis's order) with the union
+// of their reasons: the parameter ranges where the method breaks.
+ojson failing_ranges(const std::vector<const ojson*>& points) {
+    ojson ranges = ojson::array();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if ((*points[i])["fails"].empty()) continue;
+        std::size_t j = i;
+        std::vector<std::string> why;
+        for (; j < points.size() && !(*points[j])["fails"].empty(); ++j)
+            for (const auto& r : (*points[j])["fails"])
+                if (std::find(why.begin(), why.end(), r.get<std::string>()) == why.end()) why.push_back(r.get<std::string>());
+        ranges.push_back({{"from", (*points[i])["value"]}, {"to", (*points[j - 1])["value"]}, {"reasons", why}});
+        i = j - 1;
+    }
+    return ranges;
+}
+
+double finest_error(const ojson& rows, const std::string& method) {
+    double best_segments = -1, error = INFINITY;
+    const ojson::json_pointer e(sweep_error_pointer());
+    for (const auto& row : rows)
+        if (row["method"] == method && row["params"]["axis"] == "tessellation" && row.contains(e) && row[e].is_number()) {
+            const double seg = row["params"]["sphere.tessellation.segments"];
+            if (seg > best_segments) best_segments = seg, error = row[e].get<double>();
+        }
+    return error;
+}
+
+}  // namespace
+
+ojson run_stability(const Scene& scene, const StabilityOptions& options) {
+    if (!fs::is_directory(options.out_dir)) throw OutputError(options.out_dir + ": output directory does not exist");
+    const std::vector<SweepPoint> points = stability_points(scene, options);
+    EvaluationSettings settings;
+    settings.raster_frames = 1;  // stability, not speed: one timed frame after the first
+    settings.thresholds = {options.error_threshold};
+    const ojson rows = evaluate_points(points, options.out_dir, settings);
+    write_text_file(options.out_dir + "/results.json", ojson{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}}.dump(2) + "\n");
+    fs::create_directories(options.out_dir + "/failures");
+    ojson table = ojson::array();
+    std::map<std::string, double> finest;
+    for (const auto& row : rows) {
+        const std::string method = row["method"], axis = row["params"]["axis"];
+        if (!finest.count(method)) finest[method] = finest_error(rows, method);
+        const std::string key = axis == "ior" ? "material.ior" : axis == "view" ? "camera.view" : "sphere.tessellation.segments";
+        const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
+        write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
+        const ojson::json_pointer e(sweep_error_pointer());
+        table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
+                         {"counts", row["counts"]}, {"error", row.contains(e) ? row[e] : ojson(nullptr)},
+                         {"fails", reasons(row, options, finest[method])}, {"failure_map", map}});
+    }
+    ojson summary = ojson::object();
+    for (const auto& point : table) {
+        const std::string method = point["method"], axis = point["axis"];
+        if (summary.contains(method) && summary[method].contains(axis)) continue;
+        std::vector<const ojson*> same;
+        for (const auto& p : table)
+            if (p["method"] == method && p["axis"] == axis) same.push_back(&p);
+        if (axis != "view")
+            std::stable_sort(same.begin(), same.end(), [](const ojson* a, const ojson* b) { return (*a)["value"].get<double>() < (*b)["value"].get<double>(); });
+        summary[method][axis] = failing_ranges(same);
+    }
+    const ojson doc{{"scene", scene.source},
+                    {"criteria", {{"error_threshold", options.error_threshold}, {"clamp_fraction", options.clamp_fraction},
+                                  {"facet_factor", options.facet_factor}, {"truth_spp", options.truth_spp}}},
+                    {"summary", summary},
+                    {"points", table}};
+    write_text_file(options.out_dir + "/stability.json", doc.dump(2) + "\n");
+    return doc;
+}
+
+std::string stability_table(const ojson& stability) {
+    std::string out = fmt::format("{:<14} {:<13} {}\n", "method", "axis", "breaks at");
+    for (const auto& [method, axes] : stability.at("summary").items())
+        for (const auto& [axis, ranges] : axes.items()) {
+            std::string text;
+            for (const auto& r : ranges) {
+                std::string why;
+                for (const auto& w : r["reasons"]) why += (why.empty() ? "" : ", ") + w.get<std::string>();
+                const std::string span = r["from"] == r["to"] ? value_text(r["from"])
+                                                              : fmt::format("[{}, {}]", value_text(r["from"]), value_text(r["to"]));
+                text += (text.empty() ? "" : "; ") + span + " (" + why + ")";
+            }
+            out += fmt::format("{:<14} {:<13} {}\n", method, axis, text.empty() ? "-" : text);
+        }
+    return out;
+}
+
+}  // namespace glassbench

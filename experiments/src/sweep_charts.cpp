@@ -1,0 +1,235 @@
+#include "glassbench/sweep_charts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace glassbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+using XOf = std::function<double(const ojson& row)>;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double number_at(const ojson& row, const std::string& pointer) {
+    const ojson::json_pointer p(pointer);
+    return row.contains(p) && row[p].is_number() ? row[p].get<double>() : kNaN;
+}
+
+double error_of(const ojson& row) { return number_at(row, sweep_error_pointer()); }
+
+// The legend entry of a row: its method and every parameter not in `excluded` (those vary along
+// the x axis or are the method itself), so rows differing in another axis get their own series.
+std::string series_title(const ojson& row, const std::set<std::string>& excluded) {
+    std::string title = row.value("method", std::string("?"));
+    std::string rest;
+    if (row.contains("params"))
+        for (const auto& [key, v] : row["params"].items())
+            if (key != "raster.method" && !excluded.count(key))
+                rest += (rest.empty() ? "" : ", ") + key + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+    return rest.empty() ? title : title + " (" + rest + ")";
+}
+
+std::vector<ChartSeries> grouped(const ojson& rows, const std::function<bool(const ojson&)>& keep, const XOf& x_of,
+                                 const std::set<std::string>& excluded, bool lines) {
+    std::vector<ChartSeries> out;
+    std::map<std::string, std::size_t> slot;
+    for (const auto& row : rows) {
+        if (!keep(row)) continue;
+        const ChartPoint p{x_of(row), error_of(row)};
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+        const std::string title = series_title(row, excluded);
+        auto it = slot.find(title);
+        if (it == slot.end()) {
+            it = slot.emplace(title, out.size()).first;
+            out.push_back({title, {}, lines});
+        }
+        out[it->second].points.push_back(p);
+    }
+    if (lines)
+        for (auto& s : out)
+            std::stable_sort(s.points.begin(), s.points.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
+    return out;
+}
+
+bool varies(const ojson& rows, const std::function<double(const ojson&)>& value) {
+    std::set<double> seen;
+    for (const auto& row : rows)
+        if (const double v = value(row); std::isfinite(v)) seen.insert(v);
+    return seen.size() > 1;
+}
+
+// The presets draw log axes: a chart is only worth writing with a point > 0 on both.
+bool plottable(const Chart& chart) {
+    for (const auto& s : chart.series)
+        for (const auto& p : s.points)
+            if (p.y > 0 && std::isfinite(p.y) && (!chart.options.log_x || p.x > 0) && std::isfinite(p.x)) return true;
+    return false;
+}
+
+double relative_ior(const ojson& row) {
+    const double n = number_at(row, "/scene/ior"), outside = number_at(row, "/scene/ior_outside");
+    return std::isfinite(n) && std::isfinite(outside) ? n / outside : number_at(row, "/params/material.ior");
+}
+
+double failure_threshold(const ojson& results) {
+    double t = 0.1;  // the spec's default largest threshold
+    if (results.contains("spec") && results["spec"].contains("thresholds") && !results["spec"]["thresholds"].empty())
+        for (const auto& v : results["spec"]["thresholds"]) t = std::max(t, v.get<double>());
+    return t;
+}
+
+Chart ior_chart(const ojson& rows, double threshold) {
+    const auto raster = [](const ojson& r) { return r.value("method", std::string()) != "reference"; };
+    const std::set<std::string> excluded{"material.ior", "material.ior_outside"};
+    std::vector<ChartSeries> series = grouped(rows, raster, relative_ior, excluded, true);
+    // One shaded range set per combination of failing methods: for each x, which methods fail.
+    std::map<double, std::set<std::string>> failing;
+    for (const auto& row : rows) {
+        const double x = relative_ior(row);
+        if (!raster(row) || !std::isfinite(x)) continue;
+        auto& at = failing[x];
+        if (row_fails(row, threshold)) at.insert(row.value("method", std::string("?")));
+    }
+    std::map<std::set<std::string>, std::vector<std::pair<double, bool>>> by_set;
+    for (const auto& [x, methods] : failing)
+        if (!methods.empty()) by_set[methods];
+    std::vector<ShadedRange> shaded;
+    for (auto& [methods, samples] : by_set) {
+        std::string label;
+        for (const auto& m : methods) label += (label.empty() ? "" : ", ") + m;
+        for (const auto& [x, at] : failing) samples.emplace_back(x, at == methods);
+        for (auto& r : failure_ranges(samples, label + " fail")) shaded.push_back(r);
+    }
+    return error_vs_ior_chart(std::move(series), std::move(shaded), "object mean |error| (linear radiance)");
+}
+
+Chart convergence(const ojson& rows) {
+    const auto reference = [](const ojson& r) { return r.value("method", std::string()) == "reference"; };
+    const XOf spp = [](const ojson& r) { return number_at(r, "/params/reference.spp"); };
+    std::vector<ChartSeries> series = grouped(rows, reference, spp, {"reference.spp"}, true);
+    bool path_mode = false;
+    for (const auto& row : rows)
+        if (reference(row) && row.contains("params") && row["params"].value("reference.mode", std::string()) == "path") path_mode = true;
+    // Stratified jitter with N = n x n samples (Mitchell 1996; Pharr et al., PBRT 7.3): the pixel
+    // integral's RMS error falls as N^-1 where the integrand is smooth and N^-3/4 in pixels an edge
+    // crosses (the silhouette, texel seams); the object region holds both and the edges dominate as
+    // N grows. Stochastic path sampling adds Monte Carlo noise, N^-1/2.
+    ReferenceSlope slope;
+    slope.slope = path_mode ? -0.5 : -0.75;
+    slope.label = path_mode ? "slope -1/2 (Monte Carlo paths)" : "slope -3/4 (jittered strata, edges)";
+    const ChartSeries* first = nullptr;
+    for (const auto& s : series)
+        if (!s.points.empty() && (!first || s.points.front().x < first->points.front().x)) first = &s;
+    if (first) {
+        slope.x0 = first->points.front().x;
+        slope.y_at_x0 = first->points.front().y;
+    }
+    return convergence_chart(std::move(series), slope, "object mean |error| vs truth (linear radiance)");
+}
+
+Chart tessellation(const ojson& rows) {
+    const auto mesh = [](const ojson& r) { return std::isfinite(number_at(r, "/scene/triangles")); };
+    const std::set<std::string> excluded{"sphere.tessellation.segments", "sphere.tessellation.rings", "raster.geometry"};
+    const XOf triangles = [](const ojson& r) { return number_at(r, "/scene/triangles"); };
+    std::vector<ChartSeries> series = grouped(rows, mesh, triangles, excluded, true);
+    double lo = kNaN, hi = kNaN;
+    for (const auto& s : series)
+        for (const auto& p : s.points) {
+            lo = std::isfinite(lo) ? std::min(lo, p.x) : p.x;
+            hi = std::isfinite(hi) ? std::max(hi, p.x) : p.x;
+        }
+    // The analytic silhouette has no triangles to count: drawn as a level line across the mesh range.
+    const auto analytic = [](const ojson& r) {
+        const ojson::json_pointer geometry("/scene/geometry");
+        return r.contains(geometry) && r[geometry] == "analytic" && r.value("method", std::string()) != "reference";
+    };
+    for (auto s : grouped(rows, analytic, [&](const ojson&) { return lo; }, excluded, false)) {
+        double sum = 0.0;
+        for (const auto& p : s.points) sum += p.y;
+        const double level = sum / static_cast<double>(s.points.size());
+        series.push_back({s.title + ", analytic silhouette", {{lo, level}, {hi, level}}, true});
+    }
+    return tessellation_chart(std::move(series), "object mean |error| (linear radiance)");
+}
+
+}  // namespace
+
+std::vector<ChartSeries> series_from_rows(const ojson& rows, const std::string& x_pointer, const std::string& y_pointer) {
+    std::vector<ChartSeries> out;
+    std::map<std::string, std::size_t> slot;
+    for (const auto& row : rows) {
+        const ChartPoint p{number_at(row, x_pointer), number_at(row, y_pointer)};
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+        const std::string method = row.value("method", std::string("?"));
+        auto it = slot.emplace(method, out.size()).first;
+        if (it->second == out.size()) out.push_back({method, {}, true});
+        out[it->second].points.push_back(p);
+    }
+    return out;
+}
+
+std::vector<ShadedRange> failure_ranges(std::vector<std::pair<double, bool>> samples, const std::string& label) {
+    std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<ShadedRange> out;
+    const std::size_t n = samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!samples[i].second) continue;
+        std::size_t j = i;
+        while (j + 1 < n && samples[j + 1].second) ++j;
+        const double spacing = n > 1 ? (i > 0 ? samples[i].first - samples[i - 1].first : samples[1].first - samples[0].first) : 1.0;
+        const double end_spacing = n > 1 ? (j + 1 < n ? samples[j + 1].first - samples[j].first : samples[j].first - samples[j - 1].first) : 1.0;
+        const double lo = i > 0 ? 0.5 * (samples[i - 1].first + samples[i].first) : samples[i].first - 0.25 * spacing;
+        const double hi = j + 1 < n ? 0.5 * (samples[j].first + samples[j + 1].first) : samples[j].first + 0.25 * end_spacing;
+        if (lo < hi) out.push_back({lo, hi, label});
+        i = j;
+    }
+    return out;
+}
+
+bool row_fails(const ojson& row, double threshold) {
+    for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
+        if (number_at(row, key) > 0) return true;
+    return error_of(row) > threshold;
+}
+
+std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
+    const ojson& rows = results.at("rows");
+    std::vector<std::pair<std::string, Chart>> charts;
+    std::vector<ChartSeries> speed;
+    for (auto& s : series_from_rows(rows, "/timings/approx_ms", sweep_error_pointer())) {
+        s.lines = false;  // points of one method differ in other axes, not along a curve
+        speed.push_back(std::move(s));
+    }
+    if (!speed.empty()) charts.emplace_back("01_speed_accuracy", speed_accuracy_chart(std::move(speed), "object mean |error| (linear radiance)"));
+    if (varies(rows, relative_ior)) charts.emplace_back("02_error_vs_ior", ior_chart(rows, failure_threshold(results)));
+    const auto reference_spp = [](const ojson& r) {
+        return r.value("method", std::string()) == "reference" ? number_at(r, "/params/reference.spp") : kNaN;
+    };
+    if (varies(rows, reference_spp)) charts.emplace_back("03_convergence", convergence(rows));
+    if (varies(rows, [](const ojson& r) { return number_at(r, "/scene/triangles"); }))
+        charts.emplace_back("04_tessellation", tessellation(rows));
+    charts.erase(std::remove_if(charts.begin(), charts.end(), [](const auto& c) { return !plottable(c.second); }), charts.end());
+    return charts;
+}
+
+std::vector<std::string> write_sweep_charts(const ojson& results, const std::string& dir, const ChartBackend& backend) {
+    const auto charts = sweep_charts(results);
+    std::vector<std::string> written;
+    if (charts.empty()) return written;
+    fs::create_directories(fs::path(dir) / "charts");
+    for (const auto& [stem, chart] : charts)
+        written.push_back(write_chart(chart, (fs::path(dir) / "charts" / stem).string(), backend).svg);
+    return written;
+}
+
+}  // namespace glassbench

@@ -1,0 +1,55 @@
+// Internals of the sweep runner shared by the built-in experiments (budget, fit, stability):
+// environments cached per settings, the cached truth reference, timed approximations, and the
+// comparison against the truth. Depends on the raytrace, raster and compare libraries.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/comparison.h"
+#include "glassbench/environment.h"
+#include "glassbench/image.h"
+#include "glassbench/scene.h"
+
+namespace glassbench::sweep_detail {
+
+// Environments are shared by every point with the same environment settings.
+class EnvironmentCache {
+public:
+    const Environment& get(const Scene& scene);
+
+private:
+    std::map<std::string, std::unique_ptr<Environment>> m_envs;
+};
+
+struct Rendered {
+    Image image;
+    double ms = 0.0;           // median frame time (raster) or render time (reference)
+    double first_ms = 0.0;     // raster: the first frame, which includes shader compilation
+};
+
+// The ground truth of a scene, rendered once per reference_cache_key and kept in
+// out_dir/ref/<key>.exr (every reference channel, per-order layers included) with its render
+// time beside it; rel_path receives "ref/<key>.exr".
+Rendered truth_image(const Scene& truth, const Environment& env, const std::string& out_dir, std::string& rel_path);
+
+// The scene's approximation: its raster method (first frame timed apart, then the median of
+// `frames`), or the reference at the scene's own settings for the "reference" pseudo-method.
+Rendered approximation(const Scene& scene, const Environment& env, int frames);
+
+// Colour and coverage of `approx` against `truth`, NaN/Inf pixels excluded, with the given
+// "fraction over" thresholds; the paths only label the inputs.
+Comparison compare_to_truth(const Image& truth, const Image& approx, const std::string& truth_path,
+                            const std::string& approx_path, const std::vector<double>& thresholds);
+
+// Throws InputError "<option>: ..." if `spp` is not a valid reference sample count.
+void check_truth_spp(int spp, const std::string& option);
+
+// {"nan", "inf", "undefined", and for raster images "tir", "fresnel_clamped"}: pixel counts.
+nlohmann::ordered_json counts_json(const Image& image);
+
+}  // namespace glassbench::sweep_detail

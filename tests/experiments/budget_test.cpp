@@ -1,0 +1,82 @@
+// The error budget: the ladder's rungs, shares that add up to the whole, the files it writes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "experiment_scenes.h"
+#include "glassbench/budget.h"
+#include "glassbench/error.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+TEST(BudgetShares, StepsAndResidualSumToOneHundred) {
+    const std::vector<double> errors{0.08, 0.05, 0.06, 0.02, 0.01};  // one step makes it worse
+    const auto shares = budget_shares(errors);
+    ASSERT_EQ(shares.size(), 5u);
+    double sum = 0;
+    for (double s : shares) sum += s;
+    EXPECT_NEAR(sum, 100.0, 1e-9);  // telescoping: exact up to rounding
+    EXPECT_NEAR(shares[1], -12.5, 1e-9);
+    EXPECT_NEAR(shares.back(), 12.5, 1e-9);
+    EXPECT_THROW(budget_shares({0.0, 0.0}), InputError);
+}
+
+TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
+    Scene scene = test::tiny_glass_scene();
+    BudgetOptions options;
+    const auto plain = budget_ladder(scene, options);
+    ASSERT_EQ(plain.size(), 5u);
+    EXPECT_EQ(plain[0].scene.raster.method, "fresnel");
+    EXPECT_EQ(plain[0].scene.raster.geometry, GeometryMode::mesh);
+    EXPECT_EQ(plain[4].scene.raster.bounces, options.bounces);
+    scene.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
+    const auto dispersed = budget_ladder(scene, options);
+    ASSERT_EQ(dispersed.size(), 6u);
+    EXPECT_FALSE(dispersed[4].scene.material.dispersion.has_value());
+    EXPECT_DOUBLE_EQ(dispersed[4].scene.material.ior, 1.52);  // the middle channel's index
+    EXPECT_TRUE(dispersed[5].scene.material.dispersion.has_value());
+    EXPECT_TRUE(dispersed[0].truth.material.dispersion.has_value());  // the truth keeps dispersion
+}
+
+TEST(BudgetLadder, RefusesAMirrorAndBadBounces) {
+    Scene mirror = test::tiny_glass_scene();
+    mirror.material.kind = MaterialKind::mirror;
+    EXPECT_THROW(budget_ladder(mirror, {}), InputError);
+    BudgetOptions options;
+    options.bounces = 0;
+    EXPECT_THROW(budget_ladder(test::tiny_glass_scene(), options), InputError);
+}
+
+TEST(RunBudget, SharesSumToTheWholeAndFilesAreWritten) {
+    const std::string dir = test::make_temp_dir("budget");
+    BudgetOptions options;
+    options.out_dir = dir;
+    options.truth_spp = 4;
+    options.bounces = 2;
+    options.raster_frames = 1;
+    const auto budget = run_budget(test::tiny_glass_scene(), options);
+    double sum = budget["residual"]["share_percent"].get<double>();
+    for (const auto& step : budget["steps"])
+        if (!step["share_percent"].is_null()) sum += step["share_percent"].get<double>();
+    EXPECT_NEAR(sum, 100.0, 1e-9);
+    EXPECT_GT(budget["total_error"].get<double>(), 0.0);
+    // The exact sphere with bounces must beat the seed's program: the ladder's point.
+    EXPECT_LT(budget["residual"]["error"].get<double>(), budget["total_error"].get<double>());
+    for (const char* f : {"budget.json", "charts/05_error_budget.svg", "orders/R.png", "orders/TT.png", "orders/TRT.png",
+                          "orders/3plus.png", "budget/results.json"})
+        EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
+    fs::remove_all(dir);
+}
+
+TEST(BudgetCli, MirrorSceneIsBadInputAndWritesNothing) {
+    const std::string dir = test::make_temp_dir("budget_cli");
+    test::write_file(dir + "/mirror.json", R"({"environment": {"constant": [1, 1, 1]}, "material": {"kind": "mirror"}})");
+    fs::create_directories(dir + "/out");
+    const auto r = test::run_glassbench({"budget", "--scene", dir + "/mirror.json", "-o", dir + "/out"});
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("material.kind"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(dir + "/out"));
+    fs::remove_all(dir);
+}

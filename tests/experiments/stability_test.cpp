@@ -1,0 +1,66 @@
+// The stability sweep: TIR is counted for a bubble (ior < ior_outside) and not for glass, the
+// seed's unguarded refract is reported broken there, failure maps and the summary are written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "experiment_scenes.h"
+#include "glassbench/error.h"
+#include "glassbench/stability.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+TEST(StabilityPoints, OneAxisAtATimePerMethod) {
+    StabilityOptions options;
+    options.methods = {"refract", "fresnel"};
+    options.iors = {0.8, 1.5};
+    options.segments = {8};
+    const auto points = stability_points(test::tiny_glass_scene(), options);
+    ASSERT_EQ(points.size(), 2u * (2 + 2 + 1));  // per method: 2 IORs, 2 rim views, 1 tessellation
+    EXPECT_EQ(points[2].params["axis"], "view");
+    EXPECT_NE(points[2].scene.camera.target, points[0].scene.camera.target);
+    EXPECT_EQ(points[4].scene.sphere.segments, 8);
+    EXPECT_EQ(points[4].scene.sphere.rings, 4);
+    options.methods = {"nonsense"};
+    EXPECT_THROW(stability_points(test::tiny_glass_scene(), options), InputError);
+}
+
+TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
+    const std::string dir = test::make_temp_dir("stability");
+    StabilityOptions options;
+    options.out_dir = dir;
+    options.methods = {"refract"};
+    options.iors = {0.8, 1.5};
+    options.grazing = false;
+    options.segments = {};
+    options.size = 32;
+    options.truth_spp = 1;
+    options.error_threshold = 10.0;  // far above any error under the sky: only the pixel flags decide
+    const auto doc = run_stability(test::tiny_glass_scene(), options);
+    ASSERT_EQ(doc["points"].size(), 2u);
+    // Air into a 0.8 bubble: the refracted ray meets TIR where sin(theta) > 0.8 / 1.0003, a rim
+    // of the disc's outer 40 % in radius, many pixels even at 32².
+    EXPECT_GT(doc["points"][0]["counts"]["tir"].get<int>(), 20);
+    EXPECT_EQ(doc["points"][1]["counts"]["tir"].get<int>(), 0);  // entering denser glass never meets TIR
+    // The seed's refract does not guard TIR: a cube lookup with the zero vector, undefined.
+    const auto& ranges = doc["summary"]["refract"]["ior"];
+    ASSERT_EQ(ranges.size(), 1u);
+    EXPECT_EQ(ranges[0]["from"].get<double>(), 0.8);
+    EXPECT_EQ(ranges[0]["to"].get<double>(), 0.8);
+    EXPECT_TRUE(fs::exists(fs::path(dir) / "failures" / "00000.png"));
+    EXPECT_NE(stability_table(doc).find("0.8 (undefined directions"), std::string::npos) << stability_table(doc);
+    fs::remove_all(dir);
+}
+
+TEST(StabilityCli, UnknownMethodIsBadInput) {
+    const std::string dir = test::make_temp_dir("stability_cli");
+    test::write_file(dir + "/scene.json", R"({"environment": {"constant": [1, 1, 1]}})");
+    fs::create_directories(dir + "/out");
+    const auto r = test::run_glassbench({"stability", "--scene", dir + "/scene.json", "-o", dir + "/out", "--method", "bogus"});
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(dir + "/out"));
+    fs::remove_all(dir);
+}

@@ -1,0 +1,130 @@
+// Chart selection from a synthetic results document: which charts the axes call for, what their
+// series hold, where failures are shaded, and that the files land in DIR/charts/.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "glassbench/sweep_charts.h"
+
+using namespace glassbench;
+using ojson = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+namespace {
+
+ojson row(const std::string& method, ojson params, double ms, double error, ojson scene, int undefined = 0) {
+    return ojson{{"method", method},
+                 {"params", std::move(params)},
+                 {"scene", std::move(scene)},
+                 {"timings", {{"approx_ms", ms}}},
+                 {"counts", {{"nan", 0}, {"inf", 0}, {"undefined", undefined}}},
+                 {"stats", {{"object", {{"abs", {{"mean", error}}}}}}}};
+}
+
+ojson glass(double ior) { return ojson{{"ior", ior}, {"ior_outside", 1.0}, {"geometry", "mesh"}, {"triangles", 16128}}; }
+
+const ChartSeries* find_series(const Chart& chart, const std::string& title) {
+    for (const auto& s : chart.series)
+        if (s.title == title) return &s;
+    return nullptr;
+}
+
+const Chart* find_chart(const std::vector<std::pair<std::string, Chart>>& charts, const std::string& stem) {
+    for (const auto& [name, chart] : charts)
+        if (name == stem) return &chart;
+    return nullptr;
+}
+
+ojson ior_results() {
+    ojson rows = ojson::array();
+    for (double ior : {0.9, 1.33, 1.52, 2.0}) {
+        // refract has undefined directions below 1 (TIR at the bubble's rim); fresnel never fails.
+        rows.push_back(row("refract", {{"raster.method", "refract"}, {"material.ior", ior}}, 2.0, 0.02 * ior, glass(ior),
+                           ior < 1 ? 40 : 0));
+        rows.push_back(row("fresnel", {{"raster.method", "fresnel"}, {"material.ior", ior}}, 3.0, 0.01 * ior, glass(ior)));
+    }
+    return ojson{{"spec", {{"thresholds", {0.01, 0.05, 0.1}}}}, {"rows", rows}};
+}
+
+}  // namespace
+
+TEST(SweepCharts, OnlySpeedAccuracyWhenNothingButTheMethodVaries) {
+    ojson rows = ojson::array({row("fresnel", {{"raster.method", "fresnel"}}, 3.0, 0.02, glass(1.5)),
+                               row("refract", {{"raster.method", "refract"}}, 2.0, 0.05, glass(1.5))});
+    const auto charts = sweep_charts(ojson{{"rows", rows}});
+    ASSERT_EQ(charts.size(), 1u);
+    EXPECT_EQ(charts[0].first, "01_speed_accuracy");
+    EXPECT_TRUE(charts[0].second.options.pareto_front);
+    EXPECT_EQ(charts[0].second.series.size(), 2u);
+}
+
+TEST(SweepCharts, ErrorVsIorPerMethodWithTheFailingRangeShaded) {
+    const auto charts = sweep_charts(ior_results());
+    const Chart* chart = find_chart(charts, "02_error_vs_ior");
+    ASSERT_NE(chart, nullptr);
+    const ChartSeries* refract = find_series(*chart, "refract");
+    ASSERT_NE(refract, nullptr);
+    ASSERT_EQ(refract->points.size(), 4u);
+    EXPECT_DOUBLE_EQ(refract->points.front().x, 0.9);  // sorted by the relative index
+    // Only ior 0.9 fails (undefined pixels): shaded from its left edge to halfway to 1.33.
+    ASSERT_EQ(chart->options.shaded.size(), 1u);
+    EXPECT_EQ(chart->options.shaded[0].label, "refract fail");
+    EXPECT_LT(chart->options.shaded[0].x_min, 0.9);
+    EXPECT_DOUBLE_EQ(chart->options.shaded[0].x_max, 0.5 * (0.9 + 1.33));
+}
+
+TEST(SweepCharts, ConvergenceForReferenceSppWithTheJitteredSlope) {
+    ojson rows = ojson::array();
+    for (int spp : {1, 4, 16, 64})
+        rows.push_back(row("reference", {{"raster.method", "reference"}, {"reference.spp", spp}}, spp * 10.0,
+                           0.1 / spp, glass(1.5)));
+    const auto charts = sweep_charts(ojson{{"rows", rows}});
+    const Chart* chart = find_chart(charts, "03_convergence");
+    ASSERT_NE(chart, nullptr);
+    ASSERT_TRUE(chart->options.reference_slope.has_value());
+    EXPECT_DOUBLE_EQ(chart->options.reference_slope->slope, -0.75);
+    EXPECT_DOUBLE_EQ(chart->options.reference_slope->x0, 1.0);  // anchored at the first point
+    EXPECT_EQ(find_chart(charts, "04_tessellation"), nullptr);
+}
+
+TEST(SweepCharts, TessellationAgainstTrianglesWithTheAnalyticLevel) {
+    ojson rows = ojson::array();
+    for (int tris : {500, 2000, 8000}) {
+        ojson scene = glass(1.5);
+        scene["triangles"] = tris;
+        rows.push_back(row("fresnel", {{"sphere.tessellation.segments", tris / 10}}, 3.0, 10.0 / tris, scene));
+    }
+    ojson analytic = glass(1.5);
+    analytic["geometry"] = "analytic";
+    analytic["triangles"] = nullptr;
+    rows.push_back(row("fresnel", {{"raster.geometry", "analytic"}}, 3.0, 0.001, analytic));
+    const auto charts = sweep_charts(ojson{{"rows", rows}});
+    const Chart* chart = find_chart(charts, "04_tessellation");
+    ASSERT_NE(chart, nullptr);
+    const ChartSeries* level = find_series(*chart, "fresnel, analytic silhouette");
+    ASSERT_NE(level, nullptr);
+    ASSERT_EQ(level->points.size(), 2u);
+    EXPECT_DOUBLE_EQ(level->points[0].x, 500);
+    EXPECT_DOUBLE_EQ(level->points[1].x, 8000);
+    EXPECT_DOUBLE_EQ(level->points[1].y, 0.001);
+}
+
+TEST(FailureRanges, RunsOfFailingSamplesReachHalfwayToPassingNeighbours) {
+    const auto ranges = failure_ranges({{3, false}, {1, true}, {2, true}, {4, true}}, "x");
+    ASSERT_EQ(ranges.size(), 2u);
+    EXPECT_DOUBLE_EQ(ranges[0].x_min, 0.75);  // first sample widened by a quarter spacing
+    EXPECT_DOUBLE_EQ(ranges[0].x_max, 2.5);
+    EXPECT_DOUBLE_EQ(ranges[1].x_min, 3.5);
+    EXPECT_DOUBLE_EQ(ranges[1].x_max, 4.25);
+}
+
+TEST(SweepCharts, WritesTheChosenChartsIntoDirCharts) {
+    const fs::path dir = fs::temp_directory_path() / "glassbench_sweep_charts_test";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto written = write_sweep_charts(ior_results(), dir.string());
+    ASSERT_EQ(written.size(), 2u);
+    for (const auto& svg : written) EXPECT_GT(fs::file_size(svg), 0u);
+    EXPECT_TRUE(fs::exists(dir / "charts" / "02_error_vs_ior.png"));
+    fs::remove_all(dir);
+}
