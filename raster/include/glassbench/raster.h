@@ -58,6 +58,10 @@ public:
     // The same frame written into `image`, reusing its storage when it already has the frame's
     // size and channels (for repeated frames, as in benchmarks).
     void render_into(Image& image);
+    // Changes the empirical Fresnel parameters used from the next frame on (the fit evaluates many
+    // without a new context and shader compile). Throws InputError if power is negative or any
+    // value is not finite.
+    void set_fresnel_approx(const FresnelApprox& approx);
     // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     std::string gl_renderer() const;
 
