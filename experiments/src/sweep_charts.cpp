@@ -164,38 +164,6 @@ Chart tessellation(const ojson& rows) {
 
 }  // namespace
 
-std::vector<ChartSeries> series_from_rows(const ojson& rows, const std::string& x_pointer, const std::string& y_pointer) {
-    std::vector<ChartSeries> out;
-    std::map<std::string, std::size_t> slot;
-    for (const auto& row : rows) {
-        const ChartPoint p{number_at(row, x_pointer), number_at(row, y_pointer)};
-        if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-        const std::string method = row.value("method", std::string("?"));
-        auto it = slot.emplace(method, out.size()).first;
-        if (it->second == out.size()) out.push_back({method, {}, true});
-        out[it->second].points.push_back(p);
-    }
-    return out;
-}
-
-std::vector<ShadedRange> failure_ranges(std::vector<std::pair<double, bool>> samples, const std::string& label) {
-    std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<ShadedRange> out;
-    const std::size_t n = samples.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!samples[i].second) continue;
-        std::size_t j = i;
-        while (j + 1 < n && samples[j + 1].second) ++j;
-        const double spacing = n > 1 ? (i > 0 ? samples[i].first - samples[i - 1].first : samples[1].first - samples[0].first) : 1.0;
-        const double end_spacing = n > 1 ? (j + 1 < n ? samples[j + 1].first - samples[j].first : samples[j].first - samples[j - 1].first) : 1.0;
-        const double lo = i > 0 ? 0.5 * (samples[i - 1].first + samples[i].first) : samples[i].first - 0.25 * spacing;
-        const double hi = j + 1 < n ? 0.5 * (samples[j].first + samples[j + 1].first) : samples[j].first + 0.25 * end_spacing;
-        if (lo < hi) out.push_back({lo, hi, label});
-        i = j;
-    }
-    return out;
-}
-
 bool row_fails(const ojson& row, double threshold) {
     for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
         if (number_at(row, key) > 0) return true;
@@ -206,7 +174,7 @@ std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     const ojson& rows = results.at("rows");
     std::vector<std::pair<std::string, Chart>> charts;
     std::vector<ChartSeries> speed;
-    for (auto& s : series_from_rows(rows, "/timings/approx_ms", sweep_error_pointer())) {
+    for (auto& s : series_from_rows(nlohmann::json::parse(rows.dump()), "/timings/approx_ms", sweep_error_pointer())) {
         s.lines = false;  // points of one method differ in other axes, not along a curve
         speed.push_back(std::move(s));
     }

@@ -66,10 +66,11 @@ TEST(SweepCharts, ErrorVsIorPerMethodWithTheFailingRangeShaded) {
     ASSERT_NE(refract, nullptr);
     ASSERT_EQ(refract->points.size(), 4u);
     EXPECT_DOUBLE_EQ(refract->points.front().x, 0.9);  // sorted by the relative index
-    // Only ior 0.9 fails (undefined pixels): shaded from its left edge to halfway to 1.33.
+    // Only ior 0.9 fails (undefined pixels): shaded from that sample (the data's edge) to halfway
+    // to 1.33 (charts.h failure_ranges).
     ASSERT_EQ(chart->options.shaded.size(), 1u);
     EXPECT_EQ(chart->options.shaded[0].label, "refract fail");
-    EXPECT_LT(chart->options.shaded[0].x_min, 0.9);
+    EXPECT_DOUBLE_EQ(chart->options.shaded[0].x_min, 0.9);
     EXPECT_DOUBLE_EQ(chart->options.shaded[0].x_max, 0.5 * (0.9 + 1.33));
 }
 
@@ -107,15 +108,6 @@ TEST(SweepCharts, TessellationAgainstTrianglesWithTheAnalyticLevel) {
     EXPECT_DOUBLE_EQ(level->points[0].x, 500);
     EXPECT_DOUBLE_EQ(level->points[1].x, 8000);
     EXPECT_DOUBLE_EQ(level->points[1].y, 0.001);
-}
-
-TEST(FailureRanges, RunsOfFailingSamplesReachHalfwayToPassingNeighbours) {
-    const auto ranges = failure_ranges({{3, false}, {1, true}, {2, true}, {4, true}}, "x");
-    ASSERT_EQ(ranges.size(), 2u);
-    EXPECT_DOUBLE_EQ(ranges[0].x_min, 0.75);  // first sample widened by a quarter spacing
-    EXPECT_DOUBLE_EQ(ranges[0].x_max, 2.5);
-    EXPECT_DOUBLE_EQ(ranges[1].x_min, 3.5);
-    EXPECT_DOUBLE_EQ(ranges[1].x_max, 4.25);
 }
 
 TEST(SweepCharts, WritesTheChosenChartsIntoDirCharts) {

@@ -17,16 +17,6 @@ namespace glassbench {
 // The error every sweep chart plots, as a JSON pointer into a row.
 inline const char* sweep_error_pointer() { return "/stats/object/abs/mean"; }
 
-// One series per method (rows without a number at either pointer are skipped), points in row
-// order; JSON pointers, since parameter names hold dots ("/params/material.ior").
-std::vector<ChartSeries> series_from_rows(const nlohmann::ordered_json& rows, const std::string& x_pointer,
-                                          const std::string& y_pointer);
-
-// Shaded ranges over the failing samples (x, failing): each run of consecutive failing samples
-// (sorted by x) becomes one range reaching halfway to the neighbouring passing samples (or the
-// sample itself at either end, widened by a quarter of the nearest spacing).
-std::vector<ShadedRange> failure_ranges(std::vector<std::pair<double, bool>> samples, const std::string& label);
-
 // A row fails when it has NaN, Inf or undefined-direction pixels, or its error exceeds `threshold`.
 bool row_fails(const nlohmann::ordered_json& row, double threshold);
 
