@@ -21,6 +21,7 @@ add_subdirectory(experiments)
 add_subdirectory(raster)
 add_subdirectory(compare)
 add_subdirectory(raytrace)
+add_subdirectory(live)
 add_subdirectory(apps)
 
 if(GLASSBENCH_BUILD_TESTS)

@@ -9,9 +9,11 @@ add_executable(glassbench
   compare_options.cpp
   cmd_sweep.cpp
   cmd_report.cpp
+  cmd_live.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
 target_link_libraries(glassbench PRIVATE glassbench::raster)
 target_link_libraries(glassbench PRIVATE glassbench::raytrace)
 target_link_libraries(glassbench PRIVATE glassbench::compare)
 target_link_libraries(glassbench PRIVATE glassbench::experiments)
+target_link_libraries(glassbench PRIVATE glassbench::live)

@@ -15,5 +15,6 @@ void add_reference_command(CLI::App& root);
 void add_check_command(CLI::App& root);
 void add_report_command(CLI::App& root);
 void add_sweep_command(CLI::App& root);
+void add_live_command(CLI::App& root);
 
 }  // namespace glassbench::app

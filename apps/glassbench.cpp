@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     glassbench::app::add_check_command(app);
     glassbench::app::add_report_command(app);
     glassbench::app::add_sweep_command(app);
+    glassbench::app::add_live_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

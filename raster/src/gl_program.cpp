@@ -11,8 +11,6 @@
 
 namespace glassbench::raster_detail {
 
-namespace {
-
 std::string assemble(const StageSource& stage) {
     std::string text(shader_source(stage.prelude));
     text += stage.defines;
@@ -22,6 +20,8 @@ std::string assemble(const StageSource& stage) {
     }
     return text;
 }
+
+namespace {
 
 // The info log of a shader or program (glGetShaderInfoLog / glGetProgramInfoLog).
 template <typename GetLog>

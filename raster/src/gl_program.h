@@ -19,6 +19,9 @@ struct StageSource {
     std::vector<std::string> files;  // names of embedded shader files
 };
 
+// The stage's full text: prelude, defines, then each file under a "// ---- name" line.
+std::string assemble(const StageSource& stage);
+
 class GlProgram {
 public:
     // Compiles and links; throws BackendError with the compiler log and `name` on failure.

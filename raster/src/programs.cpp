@@ -21,6 +21,13 @@ void check_raster_method(const std::string& method, const std::string& where) {
         throw InputError(fmt::format("{}: unknown raster method \"{}\" (valid: {})", where, method, fmt::join(names, ", ")));
 }
 
+ShaderProgramSource raster_program_source_es300(const Scene& scene) {
+    using namespace raster_detail;
+    if (scene.raster.method == "background")
+        return {assemble(background_vertex(ShaderTarget::es300)), assemble(background_fragment(ShaderTarget::es300))};
+    return {assemble(sphere_vertex(ShaderTarget::es300)), assemble(sphere_fragment(scene, ShaderTarget::es300))};
+}
+
 }  // namespace glassbench
 
 namespace glassbench::raster_detail {

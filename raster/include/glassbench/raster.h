@@ -38,6 +38,17 @@ struct RasterStats {
 };
 RasterStats raster_stats(const Image& image);
 
+// A program's two stages as GLSL ES 3.00 text for WebGL2 (the live page): the same embedded files
+// and #define switches the OSMesa renderer compiles, headed by the ES prelude instead of GL 4.5's.
+struct ShaderProgramSource {
+    std::string vertex;
+    std::string fragment;
+};
+// The background pass for scene.raster.method "background", else the method's sphere program with
+// the scene's switches (normal map, analytic silhouette, guarded TIR, dispersion, polarisation).
+// Throws InputError for an unknown method.
+ShaderProgramSource raster_program_source_es300(const Scene& scene);
+
 class RasterRenderer {
 public:
     // Creates the OpenGL context (BackendError if OSMesa cannot), then checks scene.raster and the

@@ -1,0 +1,53 @@
+// `glassbench live SCENE -o DIR`: writes DIR/live.html, the self-contained WebGL2 page with the
+// raster programs, the reference grid and a live error heatmap (docs/live.md).
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app_common.h"
+#include "commands.h"
+#include "glassbench/error.h"
+#include "glassbench/live.h"
+#include "glassbench/scene_file.h"
+
+namespace glassbench::app {
+
+namespace {
+
+struct LiveCommandOptions {
+    std::string scene;
+    std::string dir;
+    LiveOptions live;
+};
+
+void run_live(LiveCommandOptions& o) {
+    validate_live_options(o.live);
+    std::error_code ec;
+    std::filesystem::create_directories(o.dir, ec);
+    if (ec) throw OutputError(fmt::format("-o {}: cannot create the directory: {}", o.dir, ec.message()));
+    const Scene scene = load_scene(o.scene);
+    o.live.progress = progress_bar("references");
+    const LivePageSummary s = write_live_page(scene, o.live, o.dir);
+    fmt::print("{}\n", (std::filesystem::path(o.dir) / "live.html").string());
+    note(fmt::format("{} environments, {} reference images, {:.1f} MB", s.environments, s.references, s.bytes / 1e6));
+}
+
+}  // namespace
+
+void add_live_command(CLI::App& root) {
+    auto o = std::make_shared<LiveCommandOptions>();
+    CLI::App* cmd = root.add_subcommand("live", "Write the live WebGL2 page: raster programs, references, error map");
+    cmd->add_option("scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
+    cmd->add_option("-o,--output", o->dir, "Output directory (created if missing); the page is DIR/live.html")->required();
+    cmd->add_option("--size", o->live.size, "Page image width and height, pixels [16, 1024]");
+    cmd->add_option("--face-size", o->live.face_size, "Cube-map face size of the embedded environments, texels");
+    cmd->add_option("--ior-grid", o->live.ior_grid, "IORs with a reference image (the scene's is added)")->delimiter(',');
+    cmd->add_option("--spp", o->live.spp, "Reference samples per pixel (a perfect square)");
+    cmd->add_option("--env", o->live.environments, "Another equirect environment (EXR/HDR) to offer; repeatable");
+    cmd->callback([o] { run_live(*o); });
+}
+
+}  // namespace glassbench::app

@@ -1,0 +1,117 @@
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "glassbench/atomic_file.h"
+#include "glassbench/error.h"
+#include "glassbench/html_report.h"
+#include "glassbench/live.h"
+#include "glassbench/normal_map.h"
+#include "live_data.h"
+#include "page_files.h"
+
+namespace glassbench {
+
+using namespace live_detail;
+
+namespace {
+
+// The cube map after the page's RGBE round trip (encode_rgbe, then decode_rgbe as the script does).
+CubeMap rgbe_round_trip(const CubeMap& cube) {
+    CubeMap out(cube.size());
+    for (int f = 0; f < 6; ++f) {
+        Image face(cube.size(), cube.size(), {"R", "G", "B"});
+        face.pixels = cube.face_data(f);
+        const RgbeImage rgbe = encode_rgbe(face, cube.size());
+        std::vector<float>& dst = out.face_data(f);
+        for (std::size_t p = 0; p < dst.size() / 3; ++p) decode_rgbe(&rgbe.bytes[4 * p], &dst[3 * p]);
+    }
+    return out;
+}
+
+nlohmann::json vec_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
+    const auto& m = s.material;
+    nlohmann::json rotation;  // column-major, as glUniformMatrix3fv takes it
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) rotation.push_back(world_to_env[c][r]);
+    return {{"world_to_env", rotation}, {"bounces", s.raster.bounces},
+            {"camera", {{"eye", vec_json(s.camera.eye)}, {"target", vec_json(s.camera.target)}, {"up", vec_json(s.camera.up)},
+                        {"fov_y", s.camera.fov_y}, {"orbit_deg", s.camera.orbit_deg}}},
+            {"sphere", {{"center", vec_json(s.sphere.center)}, {"radius", s.sphere.radius},
+                        {"segments", s.sphere.segments}, {"rings", s.sphere.rings}}},
+            {"method", s.raster.method == "background" ? "fresnel" : s.raster.method},
+            {"ior", m.ior}, {"ior_outside", m.ior_outside}, {"dispersion_offsets", vec_json(dispersion_offsets(s))},
+            {"bias", m.fresnel_approx.bias}, {"scale", m.fresnel_approx.scale}, {"power", m.fresnel_approx.power},
+            {"normal_map", m.normal_map.builtin}, {"normal_strength", m.normal_map.strength},
+            {"rotation_deg", s.environment.rotation_deg}};
+}
+
+std::string replace_all(std::string text, const std::string& key, const std::string& value) {
+    for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+        text.replace(at, key.size(), value);
+    return text;
+}
+
+// JSON inside <script type="application/json">: "</" must not appear literally.
+std::string script_safe(const std::string& json) { return replace_all(json, "</", "<\\/"); }
+
+}  // namespace
+
+void validate_live_options(const LiveOptions& o) {
+    if (o.size < 16 || o.size > 1024) throw InputError(fmt::format("--size: must be in [16, 1024], got {}", o.size));
+    if (o.face_size < 8 || o.face_size > 1024)
+        throw InputError(fmt::format("--face-size: must be in [8, 1024], got {}", o.face_size));
+    for (double ior : o.ior_grid)
+        if (!(ior > 1.0 && ior <= 4.0)) throw InputError(fmt::format("--ior-grid: {} is not in (1, 4]", ior));
+    const int root = static_cast<int>(std::lround(std::sqrt(o.spp)));
+    if (o.spp < 1 || root * root != o.spp) throw InputError(fmt::format("--spp: must be a perfect square, got {}", o.spp));
+    for (const auto& path : o.environments)
+        if (!std::filesystem::is_regular_file(path)) throw InputError("--env " + path + ": no such file");
+}
+
+Scene live_scene(const Scene& scene, const LiveOptions& o) {
+    Scene s = scene;
+    s.camera.width = s.camera.height = o.size;
+    s.environment.face_size = o.face_size;
+    s.raster.msaa = 1;
+    s.raster.geometry = GeometryMode::mesh;
+    s.reference.spp = o.spp;
+    if (!s.material.normal_map.image.empty())
+        throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
+    return s;
+}
+
+Environment live_environment(const Scene& scene, const LiveOptions& o) {
+    const Environment env = Environment::load(live_scene(scene, o));
+    return Environment(rgbe_round_trip(env.cube()), env.rotation_deg());
+}
+
+LivePageSummary write_live_page(const Scene& scene, const LiveOptions& options, const std::string& dir) {
+    validate_live_options(options);
+    const std::string path = (std::filesystem::path(dir) / "live.html").string();
+    check_output_path(path);
+    LiveOptions o = options;
+    if (std::find(o.ior_grid.begin(), o.ior_grid.end(), scene.material.ior) == o.ior_grid.end() && scene.material.ior > 1.0)
+        o.ior_grid.push_back(scene.material.ior);
+    std::sort(o.ior_grid.begin(), o.ior_grid.end());
+    const Scene s = live_scene(scene, o);
+    const auto envs = page_environments(s, o);
+    nlohmann::json data{{"size", o.size}, {"scene", scene_json(s, envs.front().environment.world_to_env())}, {"programs", page_programs(s)},
+                        {"normal_maps", normal_maps_json()}, {"colormap", {{"name", "magma"}, {"lut", colormap_lut("magma")}}}};
+    for (const auto& e : envs) data["environments"].push_back(environment_json(e));
+    std::string coverage;
+    data["references"] = references_json(s, o, envs, coverage);
+    data["coverage"] = coverage;
+    std::string html(page_file("live.html"));
+    html = replace_all(html, "@STYLE@", std::string(page_file("live.css")));
+    html = replace_all(html, "@SCRIPT@", std::string(page_file("live.js")));
+    html = replace_all(html, "@DATA@", script_safe(data.dump()));
+    write_text_file(path, html);
+    return {html.size(), static_cast<int>(data["references"].size()), static_cast<int>(envs.size())};
+}
+
+}  // namespace glassbench
