@@ -291,7 +291,7 @@ void main() {
   const methods = Object.keys(D.programs).filter((m) => m !== 'background');
   const state = {
     env: D.environments[0].name, method: S.method, normal_map: S.normal_map || 'none', bias: S.bias, scale: S.scale,
-    power: S.power, ior: S.ior, strength: S.normal_strength, exposure: 0, heat_max: 0.1, orbit: S.camera.orbit_deg,
+    power: S.power, ior: S.ior, strength: S.normal_strength, exposure: 0, heat_max: 1, orbit: S.camera.orbit_deg,
   };
   const numeric = ['bias', 'scale', 'power', 'ior', 'strength', 'exposure', 'orbit'];
   for (const [k, v] of params) if (k in state) state[k] = numeric.includes(k) || k === 'heat_max' ? parseFloat(v) : v;
