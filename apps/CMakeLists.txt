@@ -12,9 +12,11 @@ add_executable(glassbench
   cmd_budget.cpp
   cmd_fit.cpp
   cmd_stability.cpp
+  cmd_live.cpp
 )
 target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
 target_link_libraries(glassbench PRIVATE glassbench::raster)
 target_link_libraries(glassbench PRIVATE glassbench::raytrace)
 target_link_libraries(glassbench PRIVATE glassbench::compare)
 target_link_libraries(glassbench PRIVATE glassbench::experiments)
+target_link_libraries(glassbench PRIVATE glassbench::live)

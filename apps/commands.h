@@ -18,5 +18,6 @@ void add_sweep_command(CLI::App& root);
 void add_budget_command(CLI::App& root);
 void add_fit_command(CLI::App& root);
 void add_stability_command(CLI::App& root);
+void add_live_command(CLI::App& root);
 
 }  // namespace glassbench::app

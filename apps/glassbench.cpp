@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     glassbench::app::add_budget_command(app);
     glassbench::app::add_fit_command(app);
     glassbench::app::add_stability_command(app);
+    glassbench::app::add_live_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

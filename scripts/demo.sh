@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make demo: renders the default scene (courtyard, crown glass) with the reference and every raster
-# method, compares them, runs a small sweep and writes the HTML report into the output directory.
+# method, compares them, runs a small sweep, writes the HTML report and the live page.
 # Usage: scripts/demo.sh GLASSBENCH_BINARY OUT_DIR
 set -euo pipefail
 bin="$1"
@@ -20,6 +20,9 @@ step "reference (Embree, exact Fresnel, every internal bounce) and the seed's fr
 step "sweep: every raster method x 4 IORs against the reference (assets/sweeps/demo.json)"
 "$bin" sweep assets/sweeps/demo.json -o "$out/sweep" > /dev/null
 
+step "live page (references for both shipped environments)"
+"$bin" live "$scene" -o "$out/live" --env assets/env/courtyard.exr --env assets/env/forest.exr > /dev/null
+
 step "report"
 "$bin" report "$out/sweep" -o "$out/report.html" --max-image-size 256 > /dev/null
-echo "demo: open $out/report.html" >&2
+echo "demo: open $out/report.html (and $out/live/live.html in a browser with WebGL2)" >&2
