@@ -90,7 +90,6 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
     spec.base_scene = base_scene_document(top, base_dir, spec.base_dir);
     parse_axes(top, spec);
     spec.raster_frames = static_cast<int>(top.integer("raster_frames", spec.raster_frames, 1, 1000));
-    spec.reference_repeats = static_cast<int>(top.integer("reference_repeats", spec.reference_repeats, 1, 100));
     if (top.has("thresholds")) {
         const auto& t = top.raw("thresholds");
         if (!t.is_array()) top.fail("thresholds", "expected an array of numbers > 0");

@@ -28,7 +28,6 @@ struct SweepSpec {
     nlohmann::json base_scene;          // the base scene document (before axes are applied)
     std::vector<SweepAxis> axes;        // varied in order; the first varies slowest
     int raster_frames = 5;              // frames timed per raster point (median reported), [1, 1000]
-    int reference_repeats = 1;          // timed reference renders per distinct scene, [1, 100]
     std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
     nlohmann::json truth = nlohmann::json::object();  // reference settings of the ground truth, over the scene's
     std::uint64_t hash = 0;             // hash of the whole spec: shards of one sweep share it
