@@ -17,6 +17,7 @@ option(GLASSBENCH_FUZZ "Build the libFuzzer targets (clang; tests/fuzz)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GlassbenchDependencies)
 include(GlassbenchWarnings)
+include(GlassbenchEmbed)
 include(GlassbenchSanitize)
 
 add_subdirectory(scene)

@@ -1,15 +1,10 @@
 # glassbench_live: the live WebGL2 page (docs/live.md). The page's template, style and script under
-# page/ are embedded as text at build time (cmake/embed_page.cmake).
+# page/ are embedded as text at build time (cmake/embed_text_files.cmake).
 set(_page_files live.html live.css live.js)
 list(TRANSFORM _page_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/page/ OUTPUT_VARIABLE _page_paths)
-set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/page_files.cpp)
-add_custom_command(
-  OUTPUT ${_embedded}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} "-DFILES=${_page_paths}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_page.cmake
-  DEPENDS ${_page_paths} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_page.cmake
-  COMMENT "Embedding the live page"
-  VERBATIM)
+glassbench_embed_text_files(_embedded page_files FILES ${_page_paths}
+  HEADER page_files.h NAMESPACE glassbench::live_detail FUNCTION page_file
+  WHAT "live: no embedded page file named" COMMENT "Embedding the live page")
 
 add_library(glassbench_live STATIC
   src/live_page.cpp

@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 
-# The shader files, embedded into the library as text at build time (cmake/embed_shaders.cmake).
+# The shader files, embedded into the library as text at build time (cmake/embed_text_files.cmake).
 set(GLASSBENCH_SHADERS
   prelude_gl45.glsl
   prelude_es300.glsl
@@ -25,14 +25,9 @@ set(GLASSBENCH_SHADERS
   method_sphere_exact.glsl
 )
 list(TRANSFORM GLASSBENCH_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE _shader_paths)
-set(_embedded ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
-add_custom_command(
-  OUTPUT ${_embedded}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} "-DSHADERS=${_shader_paths}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${_shader_paths} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  COMMENT "Embedding raster shaders"
-  VERBATIM)
+glassbench_embed_text_files(_embedded shader_sources FILES ${_shader_paths}
+  HEADER shader_sources.h NAMESPACE glassbench::raster_detail FUNCTION shader_source
+  WHAT "raster: no embedded shader named" COMMENT "Embedding raster shaders")
 
 add_library(glassbench_raster STATIC
   src/gl_context.cpp

@@ -1,5 +1,5 @@
 // The page's template, stylesheet and script (live/page/), embedded at build time by
-// cmake/embed_page.cmake. Depends on the standard library only.
+// cmake/embed_text_files.cmake. Depends on the standard library only.
 #pragma once
 
 #include <string>

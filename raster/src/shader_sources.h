@@ -1,5 +1,5 @@
 // The shader files of raster/shaders/, embedded into the library at build time by
-// cmake/embed_shaders.cmake. Depends on the standard library only.
+// cmake/embed_text_files.cmake. Depends on the standard library only.
 #pragma once
 
 #include <string>
