@@ -1,8 +1,10 @@
 # Optional instrumented builds (docs/testing.md).
 # GLASSBENCH_SANITIZE: every target with AddressSanitizer + UndefinedBehaviorSanitizer; the first
 # error aborts the process (-fno-sanitize-recover), so a finding can never pass as a warning.
+# float-cast-overflow (a float out of the target integer's range, e.g. NaN to int) is UB that
+# GCC's -fsanitize=undefined leaves out; clang's includes it.
 if(GLASSBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # GLASSBENCH_FUZZ: coverage instrumentation for libFuzzer on every target, with the same
