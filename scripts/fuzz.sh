@@ -9,6 +9,8 @@ seconds=${2:-20}
 src=$(cd "$(dirname "$0")/.." && pwd)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+# The third-party leaks `make test-asan` suppresses (tests/sanitizers/lsan.supp) are not findings here either.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/tests/sanitizers/lsan.supp:print_suppressions=0}
 status=0
 for exe in "$build_dir"/tests/fuzz/fuzz_*; do
   [ -x "$exe" ] || continue
