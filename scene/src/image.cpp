@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 
 #include <OpenImageIO/imageio.h>
 
@@ -65,10 +67,48 @@ void check_readable(const std::string& path) {
     if (fs::file_size(path, ec) == 0) throw InputError(path + ": file is empty");
 }
 
+// OpenEXR 3.1 allocates and clears an attribute's declared size before reading it, so a few bytes
+// declaring a 2 GB string cost gigabytes and seconds (found by fuzz_image_reader). An attribute
+// (name, type, int32 little-endian size, value: OpenEXR file layout, "Header Attributes") can never
+// be larger than the rest of the file, so such a header is refused before OpenEXR sees it.
+void check_exr_header(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char head[8] = {};
+    if (!in.read(reinterpret_cast<char*>(head), 8) || head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 ||
+        head[3] != 0x01)
+        return;
+    const bool multipart = head[5] & 0x10;
+    const auto file_size = static_cast<long long>(fs::file_size(path));
+    const auto read_name = [&](std::string& name) {
+        name.clear();
+        for (char c; in.get(c) && c != '\0' && name.size() < 256;) name.push_back(c);
+        return static_cast<bool>(in);
+    };
+    std::string name, type;
+    for (bool header_empty = true; read_name(name);) {
+        if (name.empty()) {
+            if (!multipart || header_empty) return;
+            header_empty = true;
+            continue;
+        }
+        header_empty = false;
+        unsigned char size_bytes[4] = {};
+        if (!read_name(type) || !in.read(reinterpret_cast<char*>(size_bytes), 4)) return;
+        const std::int32_t size = static_cast<std::int32_t>(size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
+                                                            static_cast<std::uint32_t>(size_bytes[3]) << 24);
+        const long long rest = file_size - static_cast<long long>(in.tellg());
+        if (size < 0 || size > rest)
+            throw InputError(path + ": EXR header attribute '" + name + "' declares " + std::to_string(size) +
+                             " bytes, more than the " + std::to_string(rest) + " left in the file");
+        in.seekg(size, std::ios::cur);
+    }
+}
+
 }  // namespace
 
 Image read_image(const std::string& path, const ReadOptions& options) {
     check_readable(path);
+    check_exr_header(path);
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         std::string why = OIIO::geterror();
