@@ -97,9 +97,12 @@ void check_exr_header(const std::string& path) {
         const std::int32_t size = static_cast<std::int32_t>(size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
                                                             static_cast<std::uint32_t>(size_bytes[3]) << 24);
         const long long rest = file_size - static_cast<long long>(in.tellg());
-        if (size < 0 || size > rest)
+        if (size < 0 || size > rest) {
+            // The name is file bytes: keep the message one printable line.
+            std::replace_if(name.begin(), name.end(), [](char c) { return c < 0x20 || c > 0x7e; }, '?');
             throw InputError(path + ": EXR header attribute '" + name + "' declares " + std::to_string(size) +
                              " bytes, more than the " + std::to_string(rest) + " left in the file");
+        }
         in.seekg(size, std::ios::cur);
     }
 }
