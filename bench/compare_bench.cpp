@@ -18,8 +18,10 @@ constexpr int size = 1024;
 
 // A sphere-like pair: a smooth, detailed pattern inside a disc (with a coverage channel) on a
 // background; the test is shifted by a fraction of a pixel inside the disc, as an approximation
-// that gets refraction slightly wrong would be.
-Image pair_image(float shift, float scale) {
+// that gets refraction slightly wrong would be. The HDR pair's brightness grows by 22 stops from
+// left to right, so that max/median luminance is about 2^11 and HDR-FLIP evaluates 11 exposures,
+// as on the courtyard environment.
+Image pair_image(float shift, float scale, float stops = 0) {
     Image img(size, size, {"R", "G", "B", "coverage"});
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
@@ -27,9 +29,10 @@ Image pair_image(float shift, float scale) {
             const bool inside = d < size * 0.35f;
             const float u = x + (inside ? shift : 0.0f);
             const float v = 0.5f + 0.4f * std::sin(u * 0.05f) * std::cos(y * 0.031f);
-            img.at(x, y, 0) = scale * v;
-            img.at(x, y, 1) = scale * v * 0.8f;
-            img.at(x, y, 2) = scale * (1.0f - v) * 0.6f;
+            const float s = scale * std::exp2(stops * x / size);
+            img.at(x, y, 0) = s * v;
+            img.at(x, y, 1) = s * v * 0.8f;
+            img.at(x, y, 2) = s * (1.0f - v) * 0.6f;
             img.at(x, y, 3) = std::clamp(size * 0.35f - d + 0.5f, 0.0f, 1.0f);
         }
     return img;
@@ -42,7 +45,7 @@ struct Pair {
 
 const Pair& pair(bool hdr) {
     static const Pair ldr{pair_image(0, 1), pair_image(1.5f, 1), {}, {}};
-    static const Pair high{pair_image(0, 8), pair_image(1.5f, 8), {}, {}};
+    static const Pair high{pair_image(0, 8, 22), pair_image(1.5f, 8, 22), {}, {}};
     Pair& p = const_cast<Pair&>(hdr ? high : ldr);
     if (p.ref_c.size() == 0) {
         p.ref_c = colour_planes(p.ref, "ref");

@@ -16,3 +16,7 @@ target_include_directories(glassbench_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(glassbench_compare
   PUBLIC glassbench::scene nlohmann_json::nlohmann_json
   PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb glassbench_warnings)
+# No fused multiply-add contraction: the SIMD clones of simd_clones.h must round exactly as the
+# baseline code does, so that results do not depend on the CPU. No errno from sqrt (nothing reads
+# it), so that loops over sqrt vectorise.
+target_compile_options(glassbench_compare PRIVATE -ffp-contract=off -fno-math-errno)

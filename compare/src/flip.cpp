@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <cstring>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "separable_filter.h"
+#include "simd_clones.h"
 
 namespace glassbench {
 
@@ -62,7 +64,7 @@ const Colour& colour() {
 // Cube root for t > 0: an exponent-thirding bit estimate refined by two Halley steps (cubic
 // convergence; relative error below 1e-7, under float precision). std::cbrt was the single most
 // expensive call of LDR-FLIP.
-float cube_root(float t) {
+[[gnu::always_inline]] inline float cube_root(float t) {
     std::uint32_t bits;
     std::memcpy(&bits, &t, sizeof bits);
     bits = bits / 3 + 709921077u;
@@ -77,8 +79,7 @@ float cube_root(float t) {
 
 // CIELAB of linear RGB (CIE 15), relative to the D65 white, then the Hunt adjustment of the FLIP
 // paper (Eq. 2): a and b scaled by 0.01 L.
-Vec3 hunt_lab(const Vec3& rgb) {
-    const Colour& c = colour();
+[[gnu::always_inline]] inline Vec3 hunt_lab(const Vec3& rgb, const Colour& c = colour()) {
     const Vec3 xyz = mul(c.to_xyz, rgb);
     constexpr float delta = 6.0f / 29.0f;
     auto f = [&](float t) {
@@ -89,9 +90,27 @@ Vec3 hunt_lab(const Vec3& rgb) {
     return {l, 0.01f * l * 500 * (fx - fy), 0.01f * l * 200 * (fy - fz)};
 }
 
+// v clamped to [0, 1] as min/max, which vectorises (std::clamp's branches do not).
+float unit(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
+
+// sqrt(a^2 + b^2) in double, rounded once: what std::hypot gives for the bounded values here
+// (Lab components, filter responses), in a form that vectorises.
+float length(float a, float b) {
+    return static_cast<float>(std::sqrt(static_cast<double>(a) * a + static_cast<double>(b) * b));
+}
+
+// Narkowicz's ACES fit (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) of 0.6 x, as in HDR-FLIP,
+// clamped to [0, 1]. Evaluated in double with x capped at 1e30 (where the fit is 1 after clamping)
+// so that x^2 cannot overflow; NaN and x <= 0 give 0. Branch-free, so that loops over it vectorise.
+float aces(float x) {
+    constexpr double k0 = 0.6 * 0.6 * 2.51, k1 = 0.6 * 0.03, k3 = 0.6 * 0.6 * 2.43, k4 = 0.6 * 0.59, k5 = 0.14;
+    const double d = x > 0 ? std::min(static_cast<double>(x), 1e30) : 0.0;
+    return unit(static_cast<float>((k0 * d * d + k1 * d) / (k3 * d * d + k4 * d + k5)));
+}
+
 // HyAB distance (FLIP paper, Eq. 3): |dL| + ||(da, db)||.
 float hyab(const Vec3& p, const Vec3& q) {
-    return std::abs(p[0] - q[0]) + std::hypot(p[1] - q[1], p[2] - q[2]);
+    return std::abs(p[0] - q[0]) + length(p[1] - q[1], p[2] - q[2]);
 }
 
 // The contrast sensitivity filters of the FLIP paper (Eq. 1 and Table 1) for the achromatic,
@@ -126,14 +145,14 @@ CsfChannel csf_channel(double a1, double b1, double a2, double b2, double ppd) {
     return ch;
 }
 
-// Filters `plane` in place; tmp and part are scratch planes of the same size.
-void apply_csf(Plane& plane, Plane& tmp, Plane& part, int w, int h, const CsfChannel& ch) {
+// Filters `plane` in place; tmp, part and sum are scratch planes of the same size.
+void apply_csf(Plane& plane, Plane& tmp, Plane& part, Plane& sum, int w, int h, const CsfChannel& ch) {
     if (ch.kernels.size() == 1) {  // weight 1: one separable pass
         detail::filter_separable(plane.data(), part.data(), tmp.data(), w, h, ch.kernels[0], ch.kernels[0]);
         plane.swap(part);
         return;
     }
-    Plane sum = detail::plane(plane.size());
+    std::fill(sum.begin(), sum.end(), 0.0f);
     for (std::size_t t = 0; t < ch.kernels.size(); ++t) {
         detail::filter_separable(plane.data(), part.data(), tmp.data(), w, h, ch.kernels[t], ch.kernels[t]);
         for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += ch.weights[t] * part[i];
@@ -180,59 +199,89 @@ Filters make_filters(double ppd) {
 }
 
 // One image after both FLIP pipelines: Hunt-adjusted Lab of the CSF-filtered image, and the
-// magnitudes of its edge and point responses.
+// magnitudes of its edge and point responses, with the scratch planes that produce them. HDR-FLIP
+// reuses one Prepared per image across its exposures: faulting in fresh pages for every exposure
+// cost more than the filtering itself (kernel page clearing was a third of the profile).
 struct Prepared {
+    explicit Prepared(std::size_t n)
+        : yy(detail::plane(n)), cx(detail::plane(n)), cz(detail::plane(n)), lum(detail::plane(n)),
+          tmp(detail::plane(n)), part(detail::plane(n)), sum(detail::plane(n)), gy(detail::plane(n)), lab(n),
+          edge(detail::plane(n)), point(detail::plane(n)) {}
+    Plane yy, cx, cz, lum, tmp, part, sum, gy;  // scratch
     std::vector<Vec3, detail::HugePageAllocator<Vec3>> lab;
     Plane edge, point;
 };
 
-// Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)) into out; rows is scratch.
-void feature_magnitude(const Plane& y, const Plane& y_gauss_rows, Plane& rows, Plane& out, int w, int h,
-                       const FeatureKernels& f, const Kernel& d) {
-    Plane gy = detail::plane(y.size());
-    detail::filter_rows(y.data(), rows.data(), w, h, d);
-    detail::filter_columns(rows.data(), out.data(), w, h, f.gauss);
-    detail::filter_columns(y_gauss_rows.data(), gy.data(), w, h, d);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::hypot(out[i], gy[i]);
+// How an input value becomes a display value in [0, 1]: LDR-FLIP clamps; HDR-FLIP first scales by
+// 2^exposure and tone-maps.
+struct Display {
+    bool tone_map = false;
+    float gain = 1.0f;
+};
+
+// Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)) into out; p.lum holds the
+// luminance and p.tmp its Gaussian-filtered rows.
+void feature_magnitude(Prepared& p, Plane& out, int w, int h, const FeatureKernels& f, const Kernel& d) {
+    detail::filter_rows(p.lum.data(), p.part.data(), w, h, d);
+    detail::filter_columns(p.part.data(), out.data(), w, h, f.gauss);
+    detail::filter_columns(p.tmp.data(), p.gy.data(), w, h, d);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = length(out[i], p.gy[i]);
 }
 
-Prepared prepare(const ColourPlanes& img, const Filters& filters) {
+// The per-pixel steps of prepare() over pixels [begin, end), as functions of their own so that
+// they get SIMD clones. YCxCz opponent space (FLIP paper, Section 3.1): Y' = 116 Y/Yn - 16,
+// Cx = 500 (X/Xn - Y/Yn), Cz = 200 (Y/Yn - Z/Zn); the feature pipeline uses (Y' + 16)/116 = Y/Yn.
+template <bool ToneMap>
+[[gnu::always_inline]] inline void to_opponent_loop(const ColourPlanes& img, float gain, const Colour& c, Prepared& p,
+                                                    std::size_t begin, std::size_t end) {
+    const auto display = [gain](float v) { return ToneMap ? aces(gain * v) : unit(v); };
+    for (std::size_t i = begin; i < end; ++i) {
+        const Vec3 xyz = mul(c.to_xyz, {display(img.r[i]), display(img.g[i]), display(img.b[i])});
+        const float x = xyz[0] / c.white[0], y = xyz[1] / c.white[1], z = xyz[2] / c.white[2];
+        p.lum[i] = y;
+        p.yy[i] = 116 * y - 16;
+        p.cx[i] = 500 * (x - y);
+        p.cz[i] = 200 * (y - z);
+    }
+}
+
+GLASSBENCH_SIMD_CLONES
+void to_opponent(const ColourPlanes& img, const Display& display, const Colour& c, Prepared& p, std::size_t begin,
+                 std::size_t end) {
+    if (display.tone_map) to_opponent_loop<true>(img, display.gain, c, p, begin, end);
+    else to_opponent_loop<false>(img, display.gain, c, p, begin, end);
+}
+
+// Back from filtered YCxCz to linear RGB, clamped to the unit cube (the displayable gamut), then Lab.
+GLASSBENCH_SIMD_CLONES
+void to_lab(const Colour& c, Prepared& p, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+        const float y = (p.yy[i] + 16) / 116;
+        const Vec3 xyz{(y + p.cx[i] / 500) * c.white[0], y * c.white[1], (y - p.cz[i] / 200) * c.white[2]};
+        Vec3 rgb = mul(c.to_rgb, xyz);
+        for (auto& v : rgb) v = unit(v);
+        p.lab[i] = hunt_lab(rgb, c);
+    }
+}
+
+template <class F>
+void for_pixels(std::size_t n, const F& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+}
+
+void prepare(const ColourPlanes& img, const Display& display, const Filters& filters, Prepared& p) {
     const Colour& c = colour();
     const int w = img.width, h = img.height;
-    const std::size_t n = img.size();
-    // YCxCz opponent space (FLIP paper, Section 3.1): Y' = 116 Y/Yn - 16, Cx = 500 (X/Xn - Y/Yn),
-    // Cz = 200 (Y/Yn - Z/Zn). The feature pipeline uses (Y' + 16) / 116 = Y / Yn.
-    Plane yy = detail::plane(n), cx = detail::plane(n), cz = detail::plane(n), lum = detail::plane(n),
-          tmp = detail::plane(n), part = detail::plane(n);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-        const Vec3 xyz = mul(c.to_xyz, {std::clamp(img.r[i], 0.0f, 1.0f), std::clamp(img.g[i], 0.0f, 1.0f),
-                                        std::clamp(img.b[i], 0.0f, 1.0f)});
-        const float x = xyz[0] / c.white[0], y = xyz[1] / c.white[1], z = xyz[2] / c.white[2];
-        lum[i] = y;
-        yy[i] = 116 * y - 16;
-        cx[i] = 500 * (x - y);
-        cz[i] = 200 * (y - z);
-    });
-    apply_csf(yy, tmp, part, w, h, filters.achromatic);
-    apply_csf(cx, tmp, part, w, h, filters.red_green);
-    apply_csf(cz, tmp, part, w, h, filters.blue_yellow);
-    Prepared p;
-    p.lab.resize(n);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-        // Back to linear RGB, clamped to the unit cube (the displayable gamut), then Lab.
-        const float y = (yy[i] + 16) / 116;
-        const Vec3 xyz{(y + cx[i] / 500) * c.white[0], y * c.white[1], (y - cz[i] / 200) * c.white[2]};
-        Vec3 rgb = mul(c.to_rgb, xyz);
-        for (auto& v : rgb) v = std::clamp(v, 0.0f, 1.0f);
-        p.lab[i] = hunt_lab(rgb);
-    });
-    // tmp holds the Gaussian-filtered rows shared by both detectors; part is scratch.
-    detail::filter_rows(lum.data(), tmp.data(), w, h, filters.features.gauss);
-    p.edge = detail::plane(n);
-    p.point = detail::plane(n);
-    feature_magnitude(lum, tmp, part, p.edge, w, h, filters.features, filters.features.edge);
-    feature_magnitude(lum, tmp, part, p.point, w, h, filters.features, filters.features.point);
-    return p;
+    for_pixels(img.size(), [&](std::size_t b, std::size_t e) { to_opponent(img, display, c, p, b, e); });
+    apply_csf(p.yy, p.tmp, p.part, p.sum, w, h, filters.achromatic);
+    apply_csf(p.cx, p.tmp, p.part, p.sum, w, h, filters.red_green);
+    apply_csf(p.cz, p.tmp, p.part, p.sum, w, h, filters.blue_yellow);
+    for_pixels(img.size(), [&](std::size_t b, std::size_t e) { to_lab(c, p, b, e); });
+    // tmp holds the Gaussian-filtered rows shared by both detectors.
+    detail::filter_rows(p.lum.data(), p.tmp.data(), w, h, filters.features.gauss);
+    feature_magnitude(p, p.edge, w, h, filters.features, filters.features.edge);
+    feature_magnitude(p, p.point, w, h, filters.features, filters.features.point);
 }
 
 // Colour error redistribution (FLIP paper, Eq. 4): HyAB^qc with qc = 0.7, mapped so that the
@@ -249,31 +298,44 @@ double pixels_per_degree(double distance_m, double width_m, double width_px) {
     return distance_m * width_px / width_m * pi / 180;
 }
 
+namespace {
+
+// Colour error (Eq. 4), feature error (Eq. 5) and their combination dE_c^(1 - dE_f) (Eq. 6)
+// over pixels [begin, end): out = value when first, else max(out, value).
+GLASSBENCH_SIMD_CLONES
+void combine(const Prepared& pr, const Prepared& pt, float cmax, bool first, std::vector<float>& out, std::size_t begin,
+             std::size_t end) {
+    constexpr float qc = 0.7f;
+    const float inv_sqrt2 = 1 / std::sqrt(2.0f);
+    for (std::size_t i = begin; i < end; ++i) {
+        const float colour_error = redistribute(std::pow(hyab(pr.lab[i], pt.lab[i]), qc), cmax);
+        const float feature = std::max(std::abs(pr.edge[i] - pt.edge[i]), std::abs(pr.point[i] - pt.point[i]));
+        const float feature_error = std::sqrt(feature * inv_sqrt2);  // q_f = 0.5
+        const float value = std::pow(colour_error, 1 - feature_error);
+        out[i] = first ? value : std::max(out[i], value);
+    }
+}
+
+// LDR-FLIP of the displayed pair into out (see combine).
+void flip_into(const ColourPlanes& ref, const ColourPlanes& test, const Display& display, const Filters& filters,
+               Prepared& pr, Prepared& pt, bool first, std::vector<float>& out) {
+    prepare(ref, display, filters, pr);
+    prepare(test, display, filters, pt);
+    const float cmax = std::pow(hyab(hunt_lab({0, 1, 0}), hunt_lab({0, 0, 1})), 0.7f);
+    for_pixels(out.size(), [&](std::size_t b, std::size_t e) { combine(pr, pt, cmax, first, out, b, e); });
+}
+
+}  // namespace
+
 std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options) {
     const Filters filters = make_filters(options.pixels_per_degree);
-    const Prepared pr = prepare(ref, filters), pt = prepare(test, filters);
-    constexpr float qc = 0.7f, qf = 0.5f;
-    const float cmax = std::pow(hyab(hunt_lab({0, 1, 0}), hunt_lab({0, 0, 1})), qc);
+    Prepared pr(ref.size()), pt(test.size());
     std::vector<float> out = detail::large_vector<float>(ref.size());
-    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
-        const float colour_error = redistribute(std::pow(hyab(pr.lab[i], pt.lab[i]), qc), cmax);
-        // Feature error (Eq. 5) and the final combination (Eq. 6): dE_c^(1 - dE_f).
-        const float feature = std::max(std::abs(pr.edge[i] - pt.edge[i]), std::abs(pr.point[i] - pt.point[i]));
-        const float feature_error = std::pow(feature / std::sqrt(2.0f), qf);
-        out[i] = std::pow(colour_error, 1 - feature_error);
-    });
+    flip_into(ref, test, Display{}, filters, pr, pt, true, out);
     return out;
 }
 
-float flip_tone_map(float x) {
-    // Narkowicz's ACES fit (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) of 0.6 x, as in HDR-FLIP.
-    // Evaluated in double so that x^2 cannot overflow for any finite float x.
-    constexpr double k0 = 0.6 * 0.6 * 2.51, k1 = 0.6 * 0.03, k3 = 0.6 * 0.6 * 2.43, k4 = 0.6 * 0.59, k5 = 0.14;
-    if (!(x > 0)) return 0.0f;
-    if (!std::isfinite(x)) return 1.0f;
-    const double d = x;
-    return static_cast<float>(std::clamp((k0 * d * d + k1 * d) / (k3 * d * d + k4 * d + k5), 0.0, 1.0));
-}
+float flip_tone_map(float x) { return aces(x); }
 
 FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<unsigned char>& valid) {
     // x_max: the input the tone mapper maps to 0.85 (HDR-FLIP paper, Section 3), the positive root
@@ -308,18 +370,13 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
 
 std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
                             const FlipOptions& options) {
+    const Filters filters = make_filters(options.pixels_per_degree);
+    Prepared pr(ref.size()), pt(test.size());
     std::vector<float> out = detail::large_vector<float>(ref.size());
     const double step = (exposures.stop - exposures.start) / std::max(exposures.count - 1, 1);
-    auto tone_mapped = [](const ColourPlanes& src, float gain) {
-        ColourPlanes t = src;
-        for (auto* plane : {&t.r, &t.g, &t.b})
-            for (auto& v : *plane) v = flip_tone_map(gain * v);
-        return t;
-    };
     for (int k = 0; k < exposures.count; ++k) {
-        const float gain = static_cast<float>(std::exp2(exposures.start + k * step));
-        const auto ldr = flip_ldr(tone_mapped(ref, gain), tone_mapped(test, gain), options);
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = std::max(out[i], ldr[i]);
+        const Display display{true, static_cast<float>(std::exp2(exposures.start + k * step))};
+        flip_into(ref, test, display, filters, pr, pt, k == 0, out);
     }
     return out;
 }
