@@ -19,6 +19,9 @@ void add_compare_options(CLI::App* cmd, CompareCli& o) {
         ->check(CLI::Range(0.0, 1e30));
     cmd->add_option("--ppd", o.ppd, "FLIP viewing condition, pixels per degree (default 67.02)")
         ->check(CLI::Range(1.0, 1000.0));
+    cmd->add_option("--relative-epsilon", o.relative_epsilon,
+                    "Epsilon of the relative difference |t - r| / (|r| + eps), linear units (default 0.01)")
+        ->check(CLI::Range(1e-30, 1e30));
     cmd->add_option("--silhouette-radius", o.silhouette_radius, "Half-width of the silhouette band, pixels")
         ->check(CLI::Range(0, 64));
 }
@@ -31,6 +34,7 @@ CompareOptions compare_options(const CompareCli& o) {
     c.stats.thresholds = o.thresholds;
     if (o.ppd > 0) c.flip.pixels_per_degree = o.ppd;
     c.regions.silhouette_radius = o.silhouette_radius;
+    c.difference.relative_epsilon = static_cast<float>(o.relative_epsilon);
     return c;
 }
 

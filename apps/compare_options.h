@@ -21,6 +21,7 @@ struct CompareCli {
     std::string mask;                   // mask image; default: the coverage channel
     std::vector<double> thresholds{0.01, 0.05, 0.1};
     double ppd = 0;                     // pixels per degree; 0: FLIP's default 67.02
+    double relative_epsilon = 0.01;     // ε of the relative difference |t - r| / (|r| + ε)
     int silhouette_radius = 2;
 };
 

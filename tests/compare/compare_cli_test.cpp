@@ -76,6 +76,21 @@ TEST_F(CompareCli, IdenticalImagesPrintInfinitePsnrAndJsonNull) {
     EXPECT_EQ(j["reference"]["path"], a);
 }
 
+// A constant pair r = 0.2, t = 0.3 gives rel = 0.1 / (0.2 + eps) exactly; the JSON records eps.
+TEST_F(CompareCli, RelativeEpsilonOptionSetsTheDenominatorAndIsRecorded) {
+    const std::string a = write("a.exr", test::grey_rgb(16, 16, [](int, int) { return 0.2f; }));
+    const std::string b = write("b.exr", test::grey_rgb(16, 16, [](int, int) { return 0.3f; }));
+    for (const double eps : {0.01, 0.3}) {
+        const auto r = run_glassbench({"compare", a, b, "--json", path("c.json"), "--relative-epsilon", std::to_string(eps)});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto j = read_json(path("c.json"));
+        // Float arithmetic on values near 0.1-0.5: a few float ulps, far below the 2x change tested.
+        EXPECT_NEAR(j["regions"]["image"]["maps"]["rel"]["mean"].get<double>(), 0.1 / (0.2 + eps), 1e-6);
+        EXPECT_NEAR(j["options"]["relative_epsilon"].get<double>(), eps, 1e-7);
+    }
+    expect_one_line_error(run_glassbench({"compare", a, b, "--relative-epsilon", "0"}), 3, "--relative-epsilon");
+}
+
 TEST_F(CompareCli, CoverageChannelGivesFourRegionsInJsonAndCsv) {
     auto cov = [](int x, int y) { return std::hypot(x - 31.5, y - 31.5) < 20 ? 1.0f : 0.0f; };
     const std::string a = write("a.exr", test::with_channel(pattern(0), "coverage", cov));
