@@ -20,12 +20,15 @@ namespace glassbench {
 
 namespace {
 
+constexpr int kPacket = 16;  // rays per rtcIntersect16 call
+
 // Embree hands the context pointer back to the geometry callbacks, so extending it carries the
-// double-precision ray to them (rtcIntersect1 only). `embree` must stay the first member.
+// double-precision rays to them: a ray's Embree id indexes `rays` and `t`. `embree` must stay the
+// first member.
 struct CastContext {
     RTCIntersectContext embree;
-    const CastRay* ray = nullptr;
-    double t = std::numeric_limits<double>::infinity();  // double-precision distance of the accepted hit
+    const CastRay* rays = nullptr;
+    double t[kPacket];  // double-precision distance of each ray's accepted hit
 };
 
 struct AnalyticSphere {
@@ -64,28 +67,41 @@ void sphere_bounds(const RTCBoundsFunctionArguments* args) {
     *args->bounds_o = RTCBounds{float(lo.x), float(lo.y), float(lo.z), 0.0f, float(hi.x), float(hi.y), float(hi.z), 0.0f};
 }
 
+// Any packet width: each valid lane is tested with its double-precision ray.
 void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (args->N != 1 || !args->valid[0]) return;  // only rtcIntersect1 is used: the double ray is in the context
     auto* ctx = reinterpret_cast<CastContext*>(args->context);
-    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    double t = 0.0;
-    if (!sphere_distance(*static_cast<const AnalyticSphere*>(args->geometryUserPtr), *ctx->ray, t)) return;
-    if (t < rh->ray.tnear || t > rh->ray.tfar) return;
-    ctx->t = t;
-    rh->ray.tfar = static_cast<float>(t);
-    rh->hit.u = rh->hit.v = 0.0f;
-    rh->hit.primID = args->primID;
-    rh->hit.geomID = args->geomID;
-    rh->hit.instID[0] = args->context->instID[0];
+    const auto& sphere = *static_cast<const AnalyticSphere*>(args->geometryUserPtr);
+    RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i]) continue;
+        const unsigned id = RTCRayN_id(rays, args->N, i);
+        double t = 0.0;
+        if (!sphere_distance(sphere, ctx->rays[id], t)) continue;
+        if (t < RTCRayN_tnear(rays, args->N, i) || t > RTCRayN_tfar(rays, args->N, i)) continue;
+        ctx->t[id] = t;
+        RTCRayN_tfar(rays, args->N, i) = static_cast<float>(t);
+        RTCHitN_u(hits, args->N, i) = RTCHitN_v(hits, args->N, i) = 0.0f;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_instID(hits, args->N, i, 0) = args->context->instID[0];
+    }
 }
 
 // Mesh mode: a ray leaving a triangle never hits that triangle again (it is planar).
 void reject_leaving_triangle(const RTCFilterFunctionNArguments* args) {
     const auto* ctx = reinterpret_cast<const CastContext*>(args->context);
     for (unsigned i = 0; i < args->N; ++i)
-        if (args->valid[i] && static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ctx->ray->leaving)
+        if (args->valid[i] && static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) ==
+                                  ctx->rays[RTCRayN_id(args->ray, args->N, i)].leaving)
             args->valid[i] = 0;
 }
+
+// Embree's hit record of one ray, whatever the packet it came in.
+struct RawHit {
+    unsigned prim = 0;
+    float tfar = 0.0f, u = 0.0f, v = 0.0f;
+};
 
 }  // namespace
 
@@ -118,7 +134,8 @@ struct RayCaster::Impl {
     }
     void add_analytic();
     void add_mesh(const SphereSettings& settings);
-    SurfaceHit mesh_hit(const CastRay& ray, const RTCRayHit& rh) const;
+    SurfaceHit mesh_hit(const CastRay& ray, const RawHit& raw) const;
+    SurfaceHit analytic_hit(const CastRay& ray, double t) const;
     CastRay offset_from_leaving(const CastRay& ray) const;
 };
 
@@ -168,13 +185,13 @@ void RayCaster::Impl::add_mesh(const SphereSettings& settings) {
 // Embree finds the triangle in float; the distance and barycentrics are recomputed in double
 // (Moller & Trumbore 1997) on the same float-rounded vertices, falling back to Embree's values for a
 // ray in the triangle's plane.
-SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RTCRayHit& rh) const {
-    const auto& tri = triangles[rh.hit.primID];
+SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RawHit& raw) const {
+    const auto& tri = triangles[raw.prim];
     const glm::dvec3 &p0 = positions[tri[0]], &p1 = positions[tri[1]], &p2 = positions[tri[2]];
     const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
     const glm::dvec3 pv = glm::cross(ray.direction, e2);
     const double det = glm::dot(e1, pv);
-    double t = rh.ray.tfar, u = rh.hit.u, v = rh.hit.v;
+    double t = raw.tfar, u = raw.u, v = raw.v;
     if (std::abs(det) > 1e-300) {
         const glm::dvec3 tv = ray.origin - p0, qv = glm::cross(tv, e1);
         u = glm::dot(tv, pv) / det;
@@ -188,7 +205,17 @@ SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RTCRayHit& rh) co
     h.position = ray.origin + h.t * ray.direction;
     h.geometric_normal = glm::normalize(glm::cross(e1, e2));
     h.shading_normal = glm::normalize((1.0 - u - v) * normals[tri[0]] + u * normals[tri[1]] + v * normals[tri[2]]);
-    h.primitive = static_cast<int>(rh.hit.primID);
+    h.primitive = static_cast<int>(raw.prim);
+    return h;
+}
+
+SurfaceHit RayCaster::Impl::analytic_hit(const CastRay& ray, double t) const {
+    SurfaceHit h;
+    h.t = t;
+    const glm::dvec3 n = glm::normalize(ray.origin + t * ray.direction - sphere.center);
+    h.position = sphere.center + sphere.radius * n;  // on the sphere to double precision, so no error accumulates over bounces
+    h.geometric_normal = h.shading_normal = n;
+    h.primitive = 0;
     return h;
 }
 
@@ -228,36 +255,52 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
 GeometryMode RayCaster::mode() const { return m_impl->mode; }
 
-std::optional<SurfaceHit> RayCaster::cast(const CastRay& cast_ray) const {
-    CastRay offset_ray;  // the analytic path reads cast_ray in place (copying it costs a store-forwarding stall)
-    const bool offset = m_impl->mode == GeometryMode::mesh && cast_ray.leaving >= 0;
-    if (offset) offset_ray = m_impl->offset_from_leaving(cast_ray);
-    const CastRay& ray = offset ? offset_ray : cast_ray;
-    CastContext ctx;
-    rtcInitIntersectContext(&ctx.embree);
-    ctx.ray = &ray;
-    RTCRayHit rh;
-    rh.ray.org_x = float(ray.origin.x); rh.ray.org_y = float(ray.origin.y); rh.ray.org_z = float(ray.origin.z);
-    rh.ray.dir_x = float(ray.direction.x); rh.ray.dir_y = float(ray.direction.y); rh.ray.dir_z = float(ray.direction.z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.time = 0.0f;
-    rh.ray.mask = ~0u;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(m_impl->scene, &ctx.embree, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    if (m_impl->mode == GeometryMode::mesh) return m_impl->mesh_hit(ray, rh);
-    const AnalyticSphere& s = m_impl->sphere;
-    SurfaceHit h;
-    h.t = ctx.t;
-    const glm::dvec3 n = glm::normalize(ray.origin + ctx.t * ray.direction - s.center);
-    h.position = s.center + s.radius * n;  // on the sphere to double precision, so no error accumulates over bounces
-    h.geometric_normal = h.shading_normal = n;
-    h.primitive = 0;
-    return h;
+std::optional<SurfaceHit> RayCaster::cast(const CastRay& ray) const {
+    std::optional<SurfaceHit> hit;
+    cast(&ray, 1, &hit);
+    return hit;
+}
+
+// Packets of up to 16 rays; the double-precision rays (offset off their triangle in mesh mode) go
+// to the callbacks through the context, and each lane's Embree id is its index in the packet.
+void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
+    const Impl& m = *m_impl;
+    const bool mesh = m.mode == GeometryMode::mesh;
+    for (std::size_t base = 0; base < n; base += kPacket) {
+        const int count = static_cast<int>(std::min<std::size_t>(kPacket, n - base));
+        CastRay offset[kPacket];
+        const CastRay* packet = rays + base;
+        if (mesh) {
+            for (int k = 0; k < count; ++k) offset[k] = packet[k].leaving >= 0 ? m.offset_from_leaving(packet[k]) : packet[k];
+            packet = offset;
+        }
+        CastContext ctx;
+        rtcInitIntersectContext(&ctx.embree);
+        ctx.rays = packet;
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[kPacket];
+        for (int k = 0; k < kPacket; ++k) {
+            const CastRay& r = packet[k < count ? k : 0];
+            valid[k] = k < count ? -1 : 0;
+            rh.ray.org_x[k] = float(r.origin.x), rh.ray.org_y[k] = float(r.origin.y), rh.ray.org_z[k] = float(r.origin.z);
+            rh.ray.dir_x[k] = float(r.direction.x), rh.ray.dir_y[k] = float(r.direction.y), rh.ray.dir_z[k] = float(r.direction.z);
+            rh.ray.tnear[k] = 0.0f;
+            rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+            rh.ray.time[k] = 0.0f;
+            rh.ray.mask[k] = ~0u;
+            rh.ray.id[k] = static_cast<unsigned>(k);
+            rh.ray.flags[k] = 0;
+            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, m.scene, &ctx.embree, &rh);
+        for (int k = 0; k < count; ++k) {
+            std::optional<SurfaceHit>& out = hits[base + k];
+            if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) out.reset();
+            else if (mesh) out = m.mesh_hit(packet[k], RawHit{rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
+            else out = m.analytic_hit(packet[k], ctx.t[k]);
+        }
+    }
 }
 
 }  // namespace glassbench

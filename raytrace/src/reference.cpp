@@ -17,9 +17,7 @@
 
 namespace glassbench {
 
-using detail::Branch;
 using detail::CounterRng;
-using detail::TraceCounters;
 
 namespace {
 
@@ -56,29 +54,42 @@ float brightest_texel(const CubeMap& cube) {
     return m;
 }
 
-// Sums the leaves of one pixel's samples: the total and the per-order layers.
-class PixelSink final : public detail::LeafSink {
+// Collects a batch's leaves; their radiance is looked up afterwards, in one pass with prefetching.
+class BatchSink final : public detail::LeafSink {
 public:
-    explicit PixelSink(const Environment& env) : m_env(env) {}
-    void leaf(const PathLeaf& l) override {
-        const glm::dvec3 radiance = l.weight() * glm::dvec3(m_env.radiance(glm::vec3(l.direction)));
-        total += radiance;
-        if (l.order >= 0) orders[std::min(l.order, 3)] += radiance;
-    }
-    glm::dvec3 total{0.0};
-    glm::dvec3 orders[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
-
-private:
-    const Environment& m_env;
+    void leaf(int root, const PathLeaf& l) override { leaves.push_back({root, l}); }
+    struct Entry {
+        int root;
+        PathLeaf leaf;
+    };
+    std::vector<Entry> leaves;
 };
 
 class CollectSink final : public detail::LeafSink {
 public:
     explicit CollectSink(std::vector<PathLeaf>& leaves) : m_leaves(leaves) {}
-    void leaf(const PathLeaf& l) override { m_leaves.push_back(l); }
+    void leaf(int, const PathLeaf& l) override { m_leaves.push_back(l); }
 
 private:
     std::vector<PathLeaf>& m_leaves;
+};
+
+// A pixel's sums over its samples: the total, the per-order layers and the counters.
+struct PixelSums {
+    glm::dvec3 total{0.0};
+    glm::dvec3 orders[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    glm::dvec3 tail{0.0};
+    long long segments = 0;
+    long long hits = 0;
+};
+
+// Scratch space of one worker, reused between batches.
+struct TileWorkspace {
+    std::vector<detail::Root> roots;
+    detail::TraceCounters counters;
+    detail::TraceWorkspace trace;
+    BatchSink sink;
+    std::vector<PixelSums> pixels;
 };
 
 }  // namespace
@@ -112,7 +123,9 @@ struct ReferenceRenderer::Impl {
           camera(scene.camera), environment(env), transport(scene, scene.reference),
           brightest(brightest_texel(env.cube())) {}
 
-    void render_tile(int tile, int tiles_x, Image& image, std::vector<Branch>& stack, long long& rays) const;
+    void render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const;
+    void render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const;
+    void shade(TileWorkspace& work) const;
 
     ReferenceSettings settings;
     Camera camera;
@@ -122,37 +135,67 @@ struct ReferenceRenderer::Impl {
     double build_seconds = 0.0;
 };
 
-// One pixel = the mean of spp = n*n stratified samples, jittered within their cells by the
-// sample's counter-based RNG; spp = 1 is the pixel centre exactly.
-void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, std::vector<Branch>& stack,
-                                          long long& rays) const {
-    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(settings.spp))));
+void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const {
     const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
     for (int y = y0; y < std::min(y0 + kTile, image.height); ++y)
-        for (int x = x0; x < std::min(x0 + kTile, image.width); ++x) {
-            PixelSink sink(environment);
-            TraceCounters c;
-            long long hits = 0;
-            for (int s = 0; s < settings.spp; ++s) {
-                CounterRng rng(sample_key(settings.seed, x, y, image.width, s));
-                double px = x + 0.5, py = y + 0.5;
-                if (settings.spp > 1) {
-                    px = x + (s % n + rng.next()) / n;
-                    py = y + (s / n + rng.next()) / n;
-                }
-                c.hit = false;
-                transport.trace(camera.ray(px, py), rng, sink, c, stack);
-                hits += c.hit ? 1 : 0;
+        render_row(y, x0, std::min(x0 + kTile, image.width), image, work, rays);
+}
+
+// Adds each leaf's weight x environment radiance to its pixel. Leaves of neighbouring paths point
+// far apart in the environment, so each lookup would wait on memory: the texels of the lookup kPrefetch
+// leaves ahead are requested first.
+void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
+    constexpr std::size_t kPrefetch = 8;
+    const auto& leaves = work.sink.leaves;
+    const int spp = settings.spp;
+    for (std::size_t k = 0; k < leaves.size(); ++k) {
+        if (k + kPrefetch < leaves.size()) environment.prefetch(glm::vec3(leaves[k + kPrefetch].leaf.direction));
+        const PathLeaf& l = leaves[k].leaf;
+        const glm::dvec3 radiance = l.weight() * glm::dvec3(environment.radiance(glm::vec3(l.direction)));
+        PixelSums& p = work.pixels[static_cast<std::size_t>(leaves[k].root / spp)];
+        p.total += radiance;
+        if (l.order >= 0) p.orders[std::min(l.order, 3)] += radiance;
+    }
+}
+
+// One pixel = the mean of spp = n*n stratified samples, jittered within their cells by the
+// sample's counter-based RNG; spp = 1 is the pixel centre exactly. The samples of pixels x0..x1-1 of
+// row y are traced as one batch.
+void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const {
+    const int spp = settings.spp;
+    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp))));
+    work.roots.clear();
+    for (int x = x0; x < x1; ++x)
+        for (int s = 0; s < spp; ++s) {
+            CounterRng rng(sample_key(settings.seed, x, y, image.width, s));
+            double px = x + 0.5, py = y + 0.5;
+            if (spp > 1) {
+                px = x + (s % n + rng.next()) / n;
+                py = y + (s / n + rng.next()) / n;
             }
-            const double inv = 1.0 / settings.spp;
-            const glm::dvec3 tail = c.tail * inv;
-            const double values[6] = {sink.total.x * inv, sink.total.y * inv, sink.total.z * inv, hits * inv,
-                                      static_cast<double>(c.segments), std::max(tail.x, std::max(tail.y, tail.z))};
-            for (int k = 0; k < 6; ++k) image.at(x, y, k) = static_cast<float>(values[k]);
-            for (int o = 0; o < 4; ++o)
-                for (int k = 0; k < 3; ++k) image.at(x, y, kOrderBase + 3 * o + k) = static_cast<float>(sink.orders[o][k] * inv);
-            rays += c.segments;
+            work.roots.push_back(detail::Root{camera.ray(px, py), rng});
         }
+    work.sink.leaves.clear();
+    transport.trace(work.roots, work.sink, work.counters, work.trace);
+    work.pixels.assign(static_cast<std::size_t>(x1 - x0), PixelSums{});
+    for (std::size_t r = 0; r < work.roots.size(); ++r) {
+        PixelSums& p = work.pixels[r / static_cast<std::size_t>(spp)];
+        p.segments += work.counters.segments[r];
+        p.tail += work.counters.tail[r];
+        p.hits += work.counters.hit[r];
+    }
+    shade(work);
+    const double inv = 1.0 / spp;
+    for (int x = x0; x < x1; ++x) {
+        const PixelSums& p = work.pixels[static_cast<std::size_t>(x - x0)];
+        const glm::dvec3 tail = p.tail * inv;
+        const double values[6] = {p.total.x * inv, p.total.y * inv, p.total.z * inv, p.hits * inv,
+                                  static_cast<double>(p.segments), std::max(tail.x, std::max(tail.y, tail.z))};
+        for (int k = 0; k < 6; ++k) image.at(x, y, k) = static_cast<float>(values[k]);
+        for (int o = 0; o < 4; ++o)
+            for (int k = 0; k < 3; ++k) image.at(x, y, kOrderBase + 3 * o + k) = static_cast<float>(p.orders[o][k] * inv);
+        rays += p.segments;
+    }
 }
 
 ReferenceRenderer::ReferenceRenderer(const Scene& scene, const Environment& environment) {
@@ -172,14 +215,14 @@ double ReferenceRenderer::build_seconds() const { return m_impl->build_seconds; 
 RayTree ReferenceRenderer::trace(const Ray& ray, std::uint64_t path_key) const {
     RayTree tree;
     CollectSink sink(tree.leaves);
-    CounterRng rng(path_key);
-    TraceCounters c;
-    std::vector<Branch> stack;
+    const std::vector<detail::Root> roots{detail::Root{ray, CounterRng(path_key)}};
+    detail::TraceCounters c;
+    detail::TraceWorkspace work;
     const detail::FlushDenormalsScope ftz;
-    m_impl->transport.trace(ray, rng, sink, c, stack);
-    tree.tail = c.tail;
-    tree.segments = c.segments;
-    tree.hit = c.hit;
+    m_impl->transport.trace(roots, sink, c, work);
+    tree.tail = c.tail[0];
+    tree.segments = c.segments[0];
+    tree.hit = c.hit[0] != 0;
     return tree;
 }
 
@@ -201,11 +244,10 @@ ReferenceImage ReferenceRenderer::render(const RenderOptions& options) const {
     const auto start = std::chrono::steady_clock::now();
     const auto body = [&](const tbb::blocked_range<int>& range) {
         const detail::FlushDenormalsScope ftz;
-        std::vector<Branch> stack;
-        stack.reserve(static_cast<std::size_t>(m.settings.max_depth) + 2);
+        TileWorkspace work;
         long long local = 0;
         for (int t = range.begin(); t != range.end(); ++t) {
-            m.render_tile(t, tiles_x, out.image, stack, local);
+            m.render_tile(t, tiles_x, out.image, work, local);
             if (options.progress) {
                 const std::lock_guard<std::mutex> lock(progress_mutex);
                 options.progress(++done, tiles);

@@ -54,7 +54,7 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
 // light is totally internally reflected, the transmitted one, weighted by the Fresnel reflectance
 // R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the two
 // refractions of a path cancel (camera and environment are both outside) and are left out.
-int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch out[2]) const {
+int Transport::scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) const {
     const glm::dvec3& d = b.direction;
     const glm::dvec3& ng = h.geometric_normal;
     const bool entering = glm::dot(d, ng) < 0.0;
@@ -70,12 +70,11 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch 
         cos_i = -cos_i;
     }
     const auto child = [&](const glm::dvec3& dir, double fs, double fp) {
-        Branch c;
+        Branch c = b;
         c.origin = h.position;
         c.direction = dir;
         c.ws = b.ws * fs;
         c.wp = b.wp * fp;
-        c.probability = b.probability;
         c.inside = glm::dot(dir, ng) < 0.0;
         c.order = b.order + (c.inside ? 1 : 0);
         c.depth = b.depth + 1;
@@ -87,6 +86,7 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch 
         out[0] = child(r, 1.0, 1.0);
         return 1;
     }
+    const double ior = m_groups[static_cast<std::size_t>(b.group)].ior;
     const double n_i = entering ? m_ior_outside : ior, n_t = entering ? ior : m_ior_outside;
     FresnelTerms f = fresnel_dielectric(cos_i, n_i, n_t);
     if (m_average) f.rs = f.rp = f.average();
@@ -101,60 +101,86 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, double ior, Branch 
 // a Monte Carlo tracer makes with q = F, and divides by q: its expectation is the split tree. It cuts
 // a path where the split tree would cut the same branch, so the expectation equals the split result
 // including the truncation.
-void Transport::interface(const Branch& b, const SurfaceHit& h, double ior, CounterRng& rng, std::vector<Branch>& stack,
-                          TraceCounters& counters) const {
+void Transport::interface(Branch b, const SurfaceHit& h, std::vector<Branch>& queue, glm::dvec3& tail) const {
     // Absorption along the segment may have taken the branch below the cut-off (or to 0, where path
     // mode's choice probability would be 0/0).
     if (b.depth >= m_settings.max_depth || max_component(0.5 * (b.ws + b.wp)) * b.probability < m_settings.min_weight) {
-        counters.tail += 0.5 * (b.ws + b.wp);
+        tail += 0.5 * (b.ws + b.wp);
         return;
     }
     Branch children[2];
-    int n = scatter(b, h, ior, children);
+    int n = scatter(b, h, children);
     if (m_settings.mode == TransportMode::path && n == 2) {
         const double reflected = sum(children[0].ws + children[0].wp);
         const double q = reflected / (reflected + sum(children[1].ws + children[1].wp));
-        const bool pick_reflection = rng.next() < q;
+        const bool pick_reflection = b.rng.next() < q;
         Branch& c = children[pick_reflection ? 0 : 1];
         const double p = pick_reflection ? q : 1.0 - q;
         c.ws /= p;
         c.wp /= p;
         c.probability *= p;
+        c.rng = b.rng;
         children[0] = c;
         n = 1;
     }
     for (int k = 0; k < n; ++k) {
         if (max_component(0.5 * (children[k].ws + children[k].wp)) * children[k].probability < m_settings.min_weight)
-            counters.tail += 0.5 * (children[k].ws + children[k].wp);
+            tail += 0.5 * (children[k].ws + children[k].wp);
         else
-            stack.push_back(children[k]);
+            queue.push_back(children[k]);
     }
 }
 
-void Transport::trace(const Ray& ray, CounterRng& rng, LeafSink& sink, TraceCounters& counters,
-                      std::vector<Branch>& stack) const {
-    const std::optional<SurfaceHit> first = m_caster.cast(CastRay{ray.origin, ray.direction, -1});
-    ++counters.segments;
-    if (!first) {
-        sink.leaf(PathLeaf{ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1});
-        return;
+// Casts every branch of work.current into work.hits.
+void Transport::cast_generation(TraceWorkspace& work) const {
+    work.rays.resize(work.current.size());
+    work.hits.resize(work.current.size());
+    for (std::size_t k = 0; k < work.current.size(); ++k)
+        work.rays[k] = CastRay{work.current[k].origin, work.current[k].direction, work.current[k].leaving};
+    m_caster.cast(work.rays.data(), work.rays.size(), work.hits.data());
+}
+
+void Transport::trace(const std::vector<Root>& roots, LeafSink& sink, TraceCounters& counters, TraceWorkspace& work) const {
+    const std::size_t n = roots.size();
+    counters.segments.assign(n, 0);
+    counters.tail.assign(n, glm::dvec3(0.0));
+    counters.hit.assign(n, 0);
+    // Generation 0: the camera rays, shared by every channel group.
+    work.current.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        work.current[k] = Branch{};
+        work.current[k].origin = roots[k].ray.origin;
+        work.current[k].direction = roots[k].ray.direction;
     }
-    counters.hit = true;
+    cast_generation(work);
+    work.next.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+        ++counters.segments[k];
+        if (!work.hits[k]) {
+            sink.leaf(static_cast<int>(k), PathLeaf{roots[k].ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1});
+            continue;
+        }
+        counters.hit[k] = 1;
+        for (std::size_t g = 0; g < m_groups.size(); ++g) {
+            Branch b = work.current[k];
+            b.ws = b.wp = m_groups[g].mask;
+            b.rng = roots[k].rng.stream(g);
+            b.root = static_cast<int>(k);
+            b.group = static_cast<int>(g);
+            interface(b, *work.hits[k], work.next, counters.tail[k]);
+        }
+    }
     const bool absorbing = max_component(m_absorption) > 0.0;
-    for (const Group& g : m_groups) {
-        Branch root;
-        root.origin = ray.origin;
-        root.direction = ray.direction;
-        root.ws = root.wp = g.mask;
-        stack.clear();
-        interface(root, *first, g.ior, rng, stack, counters);
-        while (!stack.empty()) {
-            Branch b = stack.back();
-            stack.pop_back();
-            const std::optional<SurfaceHit> h = m_caster.cast(CastRay{b.origin, b.direction, b.leaving});
-            ++counters.segments;
+    while (!work.next.empty()) {
+        work.current.swap(work.next);
+        cast_generation(work);
+        work.next.clear();
+        for (std::size_t i = 0; i < work.current.size(); ++i) {
+            Branch& b = work.current[i];
+            ++counters.segments[static_cast<std::size_t>(b.root)];
+            const std::optional<SurfaceHit>& h = work.hits[i];
             if (!h) {
-                sink.leaf(PathLeaf{b.direction, b.ws, b.wp, b.order});
+                sink.leaf(b.root, PathLeaf{b.direction, b.ws, b.wp, b.order});
                 continue;
             }
             if (b.inside && absorbing) {  // Beer-Lambert: exp(-sigma * length) per channel
@@ -163,7 +189,7 @@ void Transport::trace(const Ray& ray, CounterRng& rng, LeafSink& sink, TraceCoun
                 b.ws *= a;
                 b.wp *= a;
             }
-            interface(b, *h, g.ior, rng, stack, counters);
+            interface(b, *h, work.next, counters.tail[static_cast<std::size_t>(b.root)]);
         }
     }
 }

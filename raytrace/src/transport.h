@@ -23,6 +23,8 @@ class CounterRng {
 public:
     explicit CounterRng(std::uint64_t key) : m_key(key) {}
     double next();  // uniform in [0, 1), 53 random bits
+    // An independent generator for sub-stream k (one per channel group of a sample).
+    CounterRng stream(std::uint64_t k) const { return CounterRng(mix(m_key ^ mix(~k))); }
     static std::uint64_t mix(std::uint64_t z);
 
 private:
@@ -37,25 +39,42 @@ struct Branch {
     glm::dvec3 ws{0.0}, wp{0.0};  // estimator throughput, s and p (split mode: the tree throughput)
     double probability = 1.0;     // product of the path mode's choice probabilities (split mode: 1);
                                   // the split tree's throughput is w * probability, which the cut uses
+    CounterRng rng{0};            // path mode's generator for this path (split mode: unused)
+    int root = 0;                 // index of the camera ray in its batch
+    int group = 0;                // index of the channel group (one index of refraction)
     int order = 0;                // internal segments so far (including the one about to be cast)
     int depth = 0;                // interfaces met so far
     int leaving = -1;             // primitive the origin lies on
     bool inside = false;          // the segment about to be cast runs inside the sphere
 };
 
-// Receives every path that leaves to the environment.
+// A camera ray of a batch and its sample's generator (already advanced past the pixel jitter).
+struct Root {
+    Ray ray;
+    CounterRng rng{0};
+};
+
+// Receives every path that leaves to the environment, with the index of its camera ray.
 class LeafSink {
 public:
-    virtual void leaf(const PathLeaf& leaf) = 0;
+    virtual void leaf(int root, const PathLeaf& leaf) = 0;
 
 protected:
     ~LeafSink() = default;
 };
 
+// Per camera ray of a batch: what tracing it cost and cut.
 struct TraceCounters {
-    long long segments = 0;  // rays cast
-    glm::dvec3 tail{0.0};    // estimator throughput of the cut branches
-    bool hit = false;        // the primary ray hit the sphere
+    std::vector<long long> segments;  // rays cast
+    std::vector<glm::dvec3> tail;     // estimator throughput of the cut branches
+    std::vector<char> hit;            // the primary ray hit the sphere
+};
+
+// Scratch space reused between batches.
+struct TraceWorkspace {
+    std::vector<Branch> current, next;
+    std::vector<CastRay> rays;
+    std::vector<std::optional<SurfaceHit>> hits;
 };
 
 class Transport {
@@ -63,17 +82,19 @@ public:
     Transport(const Scene& scene, const ReferenceSettings& settings);
 
     const RayCaster& caster() const { return m_caster; }
-    // Traces one camera ray; `stack` is scratch space reused between calls.
-    void trace(const Ray& ray, CounterRng& rng, LeafSink& sink, TraceCounters& counters, std::vector<Branch>& stack) const;
+    // Traces a batch of camera rays breadth first: every branch of one generation of the ray trees
+    // is cast together, in Embree packets. Leaves reach the sink in a fixed order (by generation,
+    // then by camera ray), so results are independent of threads and timing.
+    void trace(const std::vector<Root>& roots, LeafSink& sink, TraceCounters& counters, TraceWorkspace& work) const;
 
 private:
     struct Group {
         double ior;        // index of the sphere for these channels
         glm::dvec3 mask;   // 1 for the channels traced with this index
     };
-    int scatter(const Branch& b, const SurfaceHit& h, double ior, Branch out[2]) const;
-    void interface(const Branch& b, const SurfaceHit& h, double ior, CounterRng& rng, std::vector<Branch>& stack,
-                   TraceCounters& counters) const;
+    int scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) const;
+    void interface(Branch b, const SurfaceHit& h, std::vector<Branch>& queue, glm::dvec3& tail) const;
+    void cast_generation(TraceWorkspace& work) const;
 
     RayCaster m_caster;
     ReferenceSettings m_settings;

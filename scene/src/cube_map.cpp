@@ -140,6 +140,17 @@ glm::vec3 CubeMap::sample(const glm::vec3& direction) const {
     return result;
 }
 
+void CubeMap::prefetch(const glm::vec3& direction) const {
+    const FaceCoord fc = select_face(direction);
+    // The two rows of the bilinear footprint on the direction's own face (its edge texels, which
+    // come from neighbouring faces, are rare and left to the lookup).
+    const int i = std::clamp(static_cast<int>(std::floor(fc.s * m_size - 0.5f)), 0, m_size - 1);
+    const int j = std::clamp(static_cast<int>(std::floor(fc.t * m_size - 0.5f)), 0, m_size - 1);
+    const float* face = m_faces[fc.face].data();
+    __builtin_prefetch(face + (static_cast<std::size_t>(j) * m_size + i) * 3);
+    __builtin_prefetch(face + (static_cast<std::size_t>(std::min(j + 1, m_size - 1)) * m_size + i) * 3);
+}
+
 glm::vec3 CubeMap::sample_nearest(const glm::vec3& direction) const {
     const FaceCoord fc = select_face(direction);
     const int i = std::clamp(static_cast<int>(std::floor(fc.s * m_size)), 0, m_size - 1);

@@ -5,6 +5,7 @@
 // mesh). Embree's device, scene and errors stay behind the pimpl. Depends on Embree (hidden), GLM.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 
@@ -39,6 +40,9 @@ public:
     GeometryMode mode() const;
     // The nearest hit along the ray, or none. Thread-safe.
     std::optional<SurfaceHit> cast(const CastRay& ray) const;
+    // The same for rays[k], k < n, into hits[k], traced as packets of 16 (Embree's rtcIntersect16):
+    // what one ray gets does not depend on the others. Thread-safe.
+    void cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 
 private:
     struct Impl;

@@ -45,6 +45,9 @@ public:
 
     // Bilinear, seamless lookup (no mipmaps), as GL_LINEAR with GL_TEXTURE_CUBE_MAP_SEAMLESS.
     glm::vec3 sample(const glm::vec3& direction) const;
+    // Asks the CPU to fetch the texels sample(direction) will read into cache, without waiting:
+    // batched lookups issue this a few lookups ahead. Changes no result.
+    void prefetch(const glm::vec3& direction) const;
     // Nearest-texel lookup (GL_NEAREST), used by tests.
     glm::vec3 sample_nearest(const glm::vec3& direction) const;
 

@@ -37,6 +37,8 @@ public:
     glm::mat3 world_to_env() const { return m_world_to_env; }
     // Radiance arriving from world direction `direction` (not necessarily normalised).
     glm::vec3 radiance(const glm::vec3& direction) const { return m_cube.sample(m_world_to_env * direction); }
+    // Prefetches the texels radiance(direction) reads (CubeMap::prefetch).
+    void prefetch(const glm::vec3& direction) const { m_cube.prefetch(m_world_to_env * direction); }
 
 private:
     CubeMap m_cube;
