@@ -16,12 +16,15 @@ namespace {
 struct ReportCommandOptions {
     std::string dir;
     std::string output;  // default DIR/report.html
+    std::string live;    // live page to link, empty for none
     ReportOptions report;
 };
 
 void run_report(const ReportCommandOptions& o) {
     const std::string output = o.output.empty() ? (std::filesystem::path(o.dir) / "report.html").string() : o.output;
-    write_report(o.dir, output, o.report);
+    ReportOptions report = o.report;
+    if (!o.live.empty()) report.live_link = live_page_link(o.live, output);
+    write_report(o.dir, output, report);
     fmt::print("{}\n", output);
 }
 
@@ -36,6 +39,7 @@ void add_report_command(CLI::App& root) {
                     "Embedded images are box-filtered down to at most this many pixels per side")
         ->check(CLI::Range(16, 4096));
     cmd->add_option("--title", o->report.title, "Page title");
+    cmd->add_option("--live", o->live, "Live page (glassbench live's live.html) to link; the link is relative to the report");
     cmd->callback([o] { run_report(*o); });
 }
 

@@ -24,5 +24,5 @@ step "live page (references for both shipped environments)"
 "$bin" live "$scene" -o "$out/live" --env assets/env/courtyard.exr --env assets/env/forest.exr > /dev/null
 
 step "report"
-"$bin" report "$out/sweep" -o "$out/report.html" --max-image-size 256 > /dev/null
+"$bin" report "$out/sweep" -o "$out/report.html" --max-image-size 256 --live "$out/live/live.html" > /dev/null
 echo "demo: open $out/report.html (and $out/live/live.html in a browser with WebGL2)" >&2

@@ -1,7 +1,9 @@
 #include "glassbench/html_report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -186,6 +188,13 @@ std::string optional_tables(const std::string& dir, const char* file, const char
     return fmt::format("<h2>{}</h2>\n", title) + json_tables(read_json_file(path), 3);
 }
 
+std::string live_section(const ReportOptions& options) {
+    if (options.live_link.empty()) return {};
+    return "<p id=\"live-link\"><a href=\"" + html_escape(options.live_link) +
+           "\">Live view</a>: the seed's application in the browser (WebGL2), with the reference and a live error map "
+           "beside it.</p>\n";
+}
+
 std::string controls(const json& rows) {
     std::vector<std::string> methods;
     for (const auto& row : rows)
@@ -246,7 +255,8 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
                        html_escape(options.title) + "</title>\n<style>" + std::string(report_style()) +
                        "</style></head>\n<body>\n<h1>" + html_escape(options.title) + "</h1>\n";
-    html += fmt::format("<p>{} points from {}.</p>\n<h2>Images</h2>\n", rows.size(), html_escape(dir));
+    html += fmt::format("<p>{} points from {}.</p>\n", rows.size(), html_escape(dir)) + live_section(options);
+    html += "<h2>Images</h2>\n";
     html += controls(rows) + row_details(rows, page.rows);
     html += "<h2>All points</h2>\n" + overview_table(rows) + "<h2>Charts</h2>\n" + charts + extra;
     if (results.contains("spec"))
@@ -256,6 +266,19 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
     html += "<script type=\"application/json\" id=\"gb-data\">" + script_json(data) + "</script>\n<script>" +
             std::string(report_script()) + "</script>\n</body></html>\n";
     return html;
+}
+
+std::string live_page_link(const std::string& live_page, const std::string& report_path) {
+    std::error_code ec;
+    if (!fs::is_regular_file(live_page, ec)) throw InputError(live_page + ": live page does not exist (write it with glassbench live)");
+    fs::path base = fs::path(report_path).parent_path();
+    if (base.empty()) base = ".";
+    const std::string relative = fs::relative(live_page, base, ec).generic_string();
+    if (ec || relative.empty()) throw InputError(live_page + ": cannot be reached by a relative link from " + base.string());
+    std::string url;
+    for (const unsigned char c : relative)
+        url += std::isalnum(c) || std::strchr("-._~/", c) ? std::string(1, static_cast<char>(c)) : fmt::format("%{:02X}", c);
+    return url;
 }
 
 void write_report(const std::string& dir, const std::string& output, const ReportOptions& options) {

@@ -219,3 +219,42 @@ TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
     EXPECT_EQ(html.find("<!--flect"), std::string::npos);
     EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
 }
+
+TEST(LivePageLink, IsRelativeToTheReportsDirectoryAndPercentEncoded) {
+    const std::string dir = test::make_temp_dir("report_live_link");
+    fs::create_directories(dir + "/live view");
+    test::write_file(dir + "/live view/live.html", "<html></html>");
+    EXPECT_EQ(live_page_link(dir + "/live view/live.html", dir + "/report.html"), "live%20view/live.html");
+    EXPECT_EQ(live_page_link(dir + "/live view/live.html", dir + "/sub/report.html"), "../live%20view/live.html");
+    EXPECT_THROW(live_page_link(dir + "/live view/missing.html", dir + "/report.html"), InputError);
+    EXPECT_THROW(live_page_link(dir + "/live view", dir + "/report.html"), InputError);  // a directory is not a page
+    fs::remove_all(dir);
+}
+
+// The demo's layout (out/report.html beside out/live/live.html): the report links the live page
+// by a relative URL that resolves, from the report's directory, to the page itself.
+TEST_F(ReportTest, CliLinksTheLivePageRelativelyAndTheLinkResolves) {
+    const fs::path out = fs::path(fixture.dir) / "out";
+    fs::create_directories(out / "live");
+    test::write_file((out / "live" / "live.html").string(), "<!DOCTYPE html><title>live</title>");
+    const auto r = test::run_glassbench({"report", fixture.dir, "-o", (out / "report.html").string(), "--live",
+                                         (out / "live" / "live.html").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string html = test::read_file((out / "report.html").string());
+    const std::string marker = "<p id=\"live-link\"><a href=\"";
+    const auto at = html.find(marker);
+    ASSERT_NE(at, std::string::npos);
+    const std::string href = html.substr(at + marker.size(), html.find('"', at + marker.size()) - at - marker.size());
+    EXPECT_EQ(href, "live/live.html");
+    EXPECT_TRUE(fs::path(href).is_relative()) << href;
+    EXPECT_TRUE(fs::is_regular_file(out / href)) << href;
+}
+
+TEST_F(ReportTest, WithoutALivePageThereIsNoLiveLink) {
+    EXPECT_EQ(build_report(fixture.dir).find("live-link"), std::string::npos);
+    const std::string out = fixture.dir + "/page.html";
+    const auto r = test::run_glassbench({"report", fixture.dir, "-o", out, "--live", fixture.dir + "/no/live.html"});
+    EXPECT_EQ(r.exit_code, 4);
+    EXPECT_EQ(r.err, "glassbench: error: " + fixture.dir + "/no/live.html: live page does not exist (write it with glassbench live)\n");
+    EXPECT_FALSE(fs::exists(out));  // no report with a dead link
+}

@@ -16,7 +16,13 @@ namespace glassbench {
 struct ReportOptions {
     int max_image_size = 512;      // embedded images are box-filtered down so neither side exceeds this, pixels
     std::string title = "glassbench report";  // page title and heading
+    std::string live_link;         // URL of a live page (`glassbench live`) to link, relative to the report (live_page_link); empty: no link
 };
+
+// The URL of `live_page` relative to the directory of `report_path` (forward slashes, characters
+// outside RFC 3986's unreserved set and '/' percent-encoded), so the report and the live page can
+// be moved or served together. Throws InputError if `live_page` is not an existing file.
+std::string live_page_link(const std::string& live_page, const std::string& report_path);
 
 // An image as the page embeds it: Radiance RGBE, 4 bytes per pixel, rows from the top.
 struct RgbeImage {
