@@ -39,6 +39,7 @@ void add_budget_command(CLI::App& root) {
     cmd->add_option("-o,--output", o->budget.out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--bounces", o->budget.bounces, "Internal bounces of the sphere-exact rung, [1, 16]")->capture_default_str();
     cmd->add_option("--truth-spp", o->budget.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
+    cmd->add_option("--size", o->budget.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
     cmd->add_option("--frames", o->budget.raster_frames, "Timed frames per rung (median)")->capture_default_str()->check(CLI::Range(1, 1000));
     cmd->callback([o] { run_budget_command(*o); });
 }

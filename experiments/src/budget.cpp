@@ -75,11 +75,14 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
     if (options.bounces < 1 || options.bounces > 16)
         throw InputError(fmt::format("budget: --bounces must be in [1, 16], got {}", options.bounces));
     sweep_detail::check_truth_spp(options.truth_spp, "budget: --truth-spp");
-    Scene truth = scene;
+    if (options.size < 0 || options.size > 4096) throw InputError(fmt::format("budget: --size must be in [0, 4096], got {}", options.size));
+    Scene sized = scene;
+    if (options.size > 0) sized.camera.width = sized.camera.height = options.size;
+    Scene truth = sized;
     truth.reference.spp = options.truth_spp;
     truth.reference.geometry = GeometryMode::analytic;
     // Rungs before the dispersion step use one index for all channels: the middle (G) channel's.
-    Scene mono = scene;
+    Scene mono = sized;
     if (mono.material.dispersion) mono.material.ior = mono.material.dispersion->y;
     mono.material.dispersion.reset();
     mono.raster.msaa = 1;
@@ -97,7 +100,7 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
     add("second refraction", with(mono, "sphere-exact", GeometryMode::analytic, 0));
     add(fmt::format("internal bounces ({})", options.bounces), with(mono, "sphere-exact", GeometryMode::analytic, options.bounces));
     if (scene.material.dispersion) {
-        Scene dispersed = scene;
+        Scene dispersed = sized;
         dispersed.raster.msaa = 1;
         add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));
     }

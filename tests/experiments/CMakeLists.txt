@@ -8,6 +8,7 @@ glassbench_add_test(experiments_tests
   stability_test.cpp
   report_test.cpp
   report_fixture.cpp
+  tessellation_sweep_test.cpp
 )
 target_link_libraries(experiments_tests PRIVATE glassbench::experiments glassbench::raster)
 

@@ -11,6 +11,20 @@
 using namespace glassbench;
 namespace fs = std::filesystem;
 
+namespace {
+
+// A budget that renders in milliseconds per rung: 4-spp truth, 2 bounces, one timed frame.
+BudgetOptions cheap_budget(const std::string& dir) {
+    BudgetOptions options;
+    options.out_dir = dir;
+    options.truth_spp = 4;
+    options.bounces = 2;
+    options.raster_frames = 1;
+    return options;
+}
+
+}  // namespace
+
 TEST(BudgetShares, StepsAndResidualSumToOneHundred) {
     const std::vector<double> errors{0.08, 0.05, 0.06, 0.02, 0.01};  // one step makes it worse
     const auto shares = budget_shares(errors);
@@ -40,23 +54,23 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     EXPECT_TRUE(dispersed[0].truth.material.dispersion.has_value());  // the truth keeps dispersion
 }
 
-TEST(BudgetLadder, RefusesAMirrorAndBadBounces) {
+TEST(BudgetLadder, RefusesAMirrorBadBouncesAndBadSizes) {
     Scene mirror = test::tiny_glass_scene();
     mirror.material.kind = MaterialKind::mirror;
     EXPECT_THROW(budget_ladder(mirror, {}), InputError);
     BudgetOptions options;
     options.bounces = 0;
     EXPECT_THROW(budget_ladder(test::tiny_glass_scene(), options), InputError);
+    options.bounces = 2;
+    options.size = -1;
+    EXPECT_THROW(budget_ladder(test::tiny_glass_scene(), options), InputError);
+    options.size = 20;
+    EXPECT_EQ(budget_ladder(test::tiny_glass_scene(), options)[0].truth.camera.width, 20);  // --size sets truth and rungs
 }
 
 TEST(RunBudget, SharesSumToTheWholeAndFilesAreWritten) {
     const std::string dir = test::make_temp_dir("budget");
-    BudgetOptions options;
-    options.out_dir = dir;
-    options.truth_spp = 4;
-    options.bounces = 2;
-    options.raster_frames = 1;
-    const auto budget = run_budget(test::tiny_glass_scene(), options);
+    const auto budget = run_budget(test::tiny_glass_scene(), cheap_budget(dir));
     double sum = budget["residual"]["share_percent"].get<double>();
     for (const auto& step : budget["steps"])
         if (!step["share_percent"].is_null()) sum += step["share_percent"].get<double>();
@@ -79,4 +93,40 @@ TEST(BudgetCli, MirrorSceneIsBadInputAndWritesNothing) {
     EXPECT_NE(r.err.find("material.kind"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::is_empty(dir + "/out"));
     fs::remove_all(dir);
+}
+
+namespace {
+
+// The budget of a 48-pixel glass sphere with the given per-channel indices, rendered for real
+// (Embree reference at 4 spp, OSMesa raster).
+nlohmann::ordered_json dispersion_budget(const glm::dvec3& channel_ior) {
+    Scene scene = test::tiny_glass_scene(48);
+    scene.material.ior = channel_ior.y;
+    scene.material.dispersion = channel_ior;
+    const std::string dir = test::make_temp_dir("budget_dispersion");
+    auto budget = run_budget(scene, cheap_budget(dir));
+    fs::remove_all(dir);
+    return budget;
+}
+
+}  // namespace
+
+// Dense flint's spread (n_F - n_C about 0.03) over three channels: the reference splits the colours,
+// so tracing each channel with its own index must remove error the single-index rung leaves
+// (measured: 2.5 % of the seed's error at this size).
+TEST(RunBudget, PerChannelStepRemovesErrorForADispersiveSphere) {
+    const auto budget = dispersion_budget({1.60, 1.62, 1.64});
+    ASSERT_EQ(budget["steps"].size(), 6u);
+    const auto& step = budget["steps"][5];
+    EXPECT_EQ(step["step"], "per-channel paths");
+    EXPECT_GT(step["share_percent"].get<double>(), 0.0);
+}
+
+// Equal indices: the per-channel program traces the single-index path three times, so the rung's
+// image and error are the previous rung's exactly (the raster is deterministic) and its share is 0.
+TEST(RunBudget, PerChannelStepIsExactlyZeroWithoutDispersion) {
+    const auto budget = dispersion_budget({1.52, 1.52, 1.52});
+    ASSERT_EQ(budget["steps"].size(), 6u);
+    EXPECT_EQ(budget["steps"][5]["error"].get<double>(), budget["steps"][4]["error"].get<double>());
+    EXPECT_EQ(budget["steps"][5]["share_percent"].get<double>(), 0.0);
 }

@@ -20,11 +20,12 @@ struct BudgetOptions {
     int bounces = 4;       // internal bounces of the sphere-exact rung, [1, 16]
     int truth_spp = 16;    // samples per pixel of the reference (a perfect square)
     int raster_frames = 3; // timed frames per rung (median), >= 1
+    int size = 0;          // image width and height, pixels, [0, 4096] (0: the scene's)
 };
 
 // The rungs, in order (index = rung), each a point with params {"step": label} and its truth: the
-// scene with the analytic reference at truth_spp. Throws InputError for a mirror (nothing refracts)
-// or bounces outside [1, 16].
+// scene (at `size`) with the analytic reference at truth_spp. Throws InputError for a mirror (nothing
+// refracts), bounces outside [1, 16] or a size outside [0, 4096].
 std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& options);
 
 // Shares (percent) of the total error E_0 from the rung errors E_0..E_n: step k removes

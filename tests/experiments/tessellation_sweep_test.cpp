@@ -1,0 +1,53 @@
+// The shipped tessellation sweep (assets/sweeps/tessellation.json) rendered for real at a small size:
+// the mesh sphere's error against the reference falls with the triangle count towards the analytic
+// silhouette's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "glassbench/sweep.h"
+#include "glassbench/sweep_charts.h"
+#include "glassbench/sweep_spec.h"
+#include "run_binary.h"
+
+using namespace glassbench;
+namespace fs = std::filesystem;
+
+TEST(TessellationSweep, MeshErrorFallsWithTrianglesTowardsTheAnalyticSilhouettes) {
+    SweepSpec spec = load_sweep_spec(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/sweeps/tessellation.json");
+    // 32 pixels, 4-spp truth, 64-texel faces: milliseconds per point; the trend is the spec's own.
+    spec.base_scene["camera"]["width"] = spec.base_scene["camera"]["height"] = 32;
+    spec.base_scene["environment"]["face_size"] = 64;
+    spec.truth = {{"spp", 4}};
+    std::vector<SweepPoint> points;
+    for (auto& p : sweep_points(spec))
+        if (p.scene.raster.method == "sphere-exact") points.push_back(std::move(p));
+    ASSERT_EQ(points.size(), 7u);
+    const std::string dir = test::make_temp_dir("tessellation_sweep");
+    EvaluationSettings settings;
+    settings.raster_frames = 1;
+    const auto rows = evaluate_points(points, dir, settings);
+    fs::remove_all(dir);
+    const nlohmann::ordered_json::json_pointer error(sweep_error_pointer());
+    double analytic = NAN;
+    std::map<long long, double> mesh;  // triangles -> error
+    for (const auto& row : rows) {
+        if (row["scene"]["geometry"] == "analytic") analytic = row[error].get<double>();
+        else mesh[row["scene"]["triangles"].get<long long>()] = row[error].get<double>();
+    }
+    ASSERT_TRUE(std::isfinite(analytic));
+    ASSERT_EQ(mesh.size(), 6u);
+    // Measured: 0.321, 0.134, 0.0874, 0.0834, 0.0833, 0.0831 for 24 ... 36480 triangles against
+    // 0.0831 analytic. Facets of the 6-segment mesh bend the refraction visibly (error 3.9x the
+    // analytic's); every refinement must close the gap, and the finest mesh (dozens of triangles
+    // per pixel) must be within 1% of the analytic silhouette (measured 0.1%).
+    EXPECT_GT(mesh.begin()->second, 2.0 * analytic);
+    double gap = INFINITY;
+    for (const auto& [triangles, e] : mesh) {
+        EXPECT_LT(std::abs(e - analytic), gap) << triangles << " triangles";
+        gap = std::abs(e - analytic);
+    }
+    EXPECT_LT(gap, 0.01 * analytic);
+}
