@@ -90,7 +90,10 @@
     const view = look_at(eye, c.target, c.up);
     const proj = perspective(radians(c.fov_y), 1, near, far);
     const rot = [view[0], view[4], view[8], 0, view[1], view[5], view[9], 0, view[2], view[6], view[10], 0, 0, 0, 0, 1];
-    return {eye: eye, view_projection: mat_mul(proj, view), tex: mat_mul(rot, mat_inverse(proj))};
+    const tex = mat_mul(rot, mat_inverse(proj));
+    // Window coordinates (gl_FragCoord) to clip coordinates, as window_to_clip() in raster_renderer.cpp.
+    const window_to_clip = [2 / N, 0, 0, 0, 0, 2 / N, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1];
+    return {eye: eye, view_projection: mat_mul(proj, view), tex: tex, fragcoord_to_ray: mat_mul(tex, window_to_clip)};
   }
   function uv_sphere() {
     const sp = S.sphere, verts = [], idx = [];
@@ -106,7 +109,16 @@
         if (j > 0) idx.push(id(i, j), id(i + 1, j), id(i, j + 1));
         if (j < sp.rings - 1) idx.push(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
       }
-    return {vertices: new Float32Array(verts), indices: new Uint32Array(idx)};
+    // Unindexed, as corner_vertices() in raster/: each vertex holds its position, then its
+    // triangle's three corner positions and normals (21 floats), read by sphere.vert.
+    const v32 = new Float32Array(verts), out = new Float32Array(21 * idx.length);
+    for (let t = 0, o = 0; t < idx.length; t += 3)
+      for (let k = 0; k < 3; ++k) {
+        out.set(v32.subarray(6 * idx[t + k], 6 * idx[t + k] + 3), o); o += 3;
+        for (let c = 0; c < 3; ++c) { out.set(v32.subarray(6 * idx[t + c], 6 * idx[t + c] + 3), o); o += 3; }
+        for (let c = 0; c < 3; ++c) { out.set(v32.subarray(6 * idx[t + c] + 3, 6 * idx[t + c] + 6), o); o += 3; }
+      }
+    return {vertices: out, count: idx.length};
   }
 
   // ---- WebGL2 set-up --------------------------------------------------------------------------
@@ -238,12 +250,10 @@
   gl.bindVertexArray(sphere_vao);
   gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
   gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
-  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, gl.createBuffer());
-  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
-  gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 24, 0);
-  gl.vertexAttribPointer(1, 3, gl.FLOAT, false, 24, 12);
-  gl.enableVertexAttribArray(0);
-  gl.enableVertexAttribArray(1);
+  for (let a = 0; a < 7; ++a) {
+    gl.vertexAttribPointer(a, 3, gl.FLOAT, false, 84, 12 * a);
+    gl.enableVertexAttribArray(a);
+  }
   gl.bindVertexArray(null);
 
   // The page's own passes (not raster programs): the error map and the display.
@@ -345,7 +355,7 @@ void main() {
     const channel = state.method === 'dispersion' ? S.dispersion_offsets.map((o) => ior + o) : [ior, ior, ior];
     gl.useProgram(sp);
     const u = {
-      u_view_projection: m.view_projection, u_eye: m.eye, u_center: S.sphere.center, u_radius: S.sphere.radius,
+      u_view_projection: m.view_projection, u_fragcoord_to_ray: m.fragcoord_to_ray, u_eye: m.eye, u_center: S.sphere.center, u_radius: S.sphere.radius,
       u_world_to_env: S.world_to_env, u_env: {int: UNIT.env}, u_normal_map: {int: UNIT.normal_map},
       u_normal_strength: state.strength, u_fresnel_approx: [state.bias, state.scale, state.power],
       u_eta_ratio: S.ior_outside / ior, u_eta_ratios: channel.map((c) => S.ior_outside / c), u_channel_ior: channel,
@@ -357,7 +367,7 @@ void main() {
     gl.enable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
     gl.bindVertexArray(sphere_vao);
-    gl.drawElements(gl.TRIANGLES, mesh.indices.length, gl.UNSIGNED_INT, 0);
+    gl.drawArrays(gl.TRIANGLES, 0, mesh.count);
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.DEPTH_TEST);
   }

@@ -1,9 +1,25 @@
-// The visible sphere point of a fragment. Mesh geometry: the interpolated world position and the
-// normalised interpolated normal (seed section 2.3). Analytic silhouette (GB_ANALYTIC): the eye ray
-// through the proxy fragment is intersected with the exact sphere, fragments that miss are
-// discarded and the depth of the true hit is written.
-in vec3 v_position;
-in vec3 v_normal;
+// The visible sphere point of a fragment, from the eye ray through the fragment's own pixel (or
+// sample) position: gl_FragCoord times u_fragcoord_to_ray (the background's M_tex after the
+// window-to-clip mapping, seed section 2.2). Nothing comes from an interpolated varying, because
+// rasterisers interpolate varyings from vertices snapped to their own sub-pixel grids: llvmpipe
+// and SwiftShader (the live page) gave normals differing by up to ~1e-3, several 8-bit levels
+// where the environment has contrast (docs/live.md).
+// Mesh geometry: the ray meets the fragment's triangle, and the normal is the corners' normals
+// interpolated with that hit's barycentrics and normalised (seed section 2.3; the same as a
+// perspective-correct rasteriser's interpolation at the pixel centre). Analytic silhouette
+// (GB_ANALYTIC): the ray is intersected with the exact sphere, fragments that miss are discarded
+// and the depth of the true hit is written.
+uniform mat4 u_fragcoord_to_ray;
+flat in vec3 v_p0;
+flat in vec3 v_p1;
+flat in vec3 v_p2;
+flat in vec3 v_n0;
+flat in vec3 v_n1;
+flat in vec3 v_n2;
+
+vec3 pixel_ray() {
+    return normalize((u_fragcoord_to_ray * vec4(gl_FragCoord.xy, 1.0, 1.0)).xyz);
+}
 
 #ifdef GB_ANALYTIC
 // Nearest hit of the ray o + t d (d unit) with the sphere, in the form that keeps precision when
@@ -20,7 +36,7 @@ float hit_sphere(vec3 o, vec3 d) {
 }
 
 void sphere_surface(out vec3 position, out vec3 normal) {
-    vec3 d = normalize(v_position - u_eye);
+    vec3 d = pixel_ray();
     float t = hit_sphere(u_eye, d);
     if (t < 0.0) discard;
     position = u_eye + t * d;
@@ -29,8 +45,19 @@ void sphere_surface(out vec3 position, out vec3 normal) {
     gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
 }
 #else
+// Moller and Trumbore, "Fast, minimum storage ray/triangle intersection" (1997): distance and
+// barycentrics (b1, b2) of the ray's hit with the triangle's plane.
 void sphere_surface(out vec3 position, out vec3 normal) {
-    position = v_position;
-    normal = normalize(v_normal);
+    vec3 d = pixel_ray();
+    vec3 e1 = v_p1 - v_p0;
+    vec3 e2 = v_p2 - v_p0;
+    vec3 pv = cross(d, e2);
+    float det = dot(e1, pv);
+    vec3 tv = u_eye - v_p0;
+    vec3 qv = cross(tv, e1);
+    float b1 = dot(tv, pv) / det;
+    float b2 = dot(d, qv) / det;
+    position = u_eye + (dot(e2, qv) / det) * d;
+    normal = normalize((1.0 - b1 - b2) * v_n0 + b1 * v_n1 + b2 * v_n2);
 }
 #endif

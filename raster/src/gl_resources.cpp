@@ -44,19 +44,20 @@ unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filte
     return texture;
 }
 
-void upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+int upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned& vbo) {
+    const std::vector<float> vertices = corner_vertices(mesh);
     glGenVertexArrays(1, &vao);
-    glGenBuffers(2, buffers);
+    glGenBuffers(1, &vbo);
     glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned)), mesh.indices.data(), GL_STATIC_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(0);
-    glEnableVertexAttribArray(1);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+    for (unsigned a = 0; a < 7; ++a) {
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, kCornerVertexFloats * sizeof(float),
+                              reinterpret_cast<void*>(3 * a * sizeof(float)));
+        glEnableVertexAttribArray(a);
+    }
     glBindVertexArray(0);
+    return static_cast<int>(vertices.size() / kCornerVertexFloats);
 }
 
 void upload_background_quad(unsigned& vao, unsigned& vbo) {

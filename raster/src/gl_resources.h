@@ -19,9 +19,9 @@ enum class Filter { linear, nearest };
 // texture bound to `unit`: s repeats when repeat_s (else clamps), t clamps to edge.
 unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filter, bool repeat_s, int unit);
 
-// Uploads interleaved position/normal vertices (attributes 0 and 1) and indices into a new
-// vertex array; buffers receives the vertex and index buffer names.
-void upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
+// Uploads the mesh unindexed (corner_vertices: attribute 0 the position, 1-3 the triangle's corner
+// positions, 4-6 their normals) into a new vertex array and buffer; returns the vertex count.
+int upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned& vbo);
 
 // The background quad in clip coordinates at the far plane (z = w = 1), attribute 0, drawn as a
 // 4-vertex triangle strip.

@@ -51,6 +51,17 @@ void check_limits(const Scene& s, const GlLimits& l) {
     check_raster_method(s.raster.method, s.source + ": raster.method");
 }
 
+// Window coordinates (gl_FragCoord: pixel centres at half-integers, row 0 at the bottom) to clip
+// coordinates, so u_fragcoord_to_ray = M_tex * this turns a fragment position into its eye ray.
+glm::dmat4 window_to_clip(int width, int height) {
+    glm::dmat4 m(1.0);
+    m[0][0] = 2.0 / width;
+    m[1][1] = 2.0 / height;
+    m[3][0] = -1.0;
+    m[3][1] = -1.0;
+    return m;
+}
+
 std::optional<NormalMap> load_normal_map(const Scene& s) {
     const auto& n = s.material.normal_map;
     if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
@@ -67,9 +78,9 @@ struct RasterRenderer::Impl {
     std::optional<NormalMap> normal_map;
     std::unique_ptr<RenderTarget> target;
     std::unique_ptr<GlProgram> background, sphere;
-    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_buffers[2] = {0, 0};
+    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_vbo = 0;
     unsigned env_texture = 0, normal_texture = 0;
-    int sphere_indices = 0;
+    int sphere_vertices = 0;
     glm::mat3 world_to_env{1.0f};
     bool has_environment = false;
 
@@ -90,7 +101,7 @@ RasterRenderer::Impl::~Impl() {
     glDeleteVertexArrays(1, &bg_vao);
     glDeleteBuffers(1, &bg_vbo);
     glDeleteVertexArrays(1, &sphere_vao);
-    glDeleteBuffers(2, sphere_buffers);
+    glDeleteBuffers(1, &sphere_vbo);
     glDeleteTextures(1, &env_texture);
     glDeleteTextures(1, &normal_texture);
 }
@@ -99,8 +110,7 @@ void RasterRenderer::Impl::upload_geometry() {
     upload_background_quad(bg_vao, bg_vbo);
     const TriangleMesh mesh = scene.raster.geometry == GeometryMode::mesh ? uv_sphere_mesh(scene.sphere)
                                                                            : silhouette_proxy(scene.sphere, camera.eye());
-    upload_mesh(mesh, sphere_vao, sphere_buffers);
-    sphere_indices = static_cast<int>(mesh.indices.size());
+    sphere_vertices = upload_mesh(mesh, sphere_vao, sphere_vbo);
     check_gl("geometry upload");
 }
 
@@ -136,6 +146,7 @@ void RasterRenderer::Impl::set_uniforms() {
     const auto& m = scene.material;
     const glm::dvec3 ior = scene.channel_ior();
     sphere->set("u_view_projection", glm::mat4(projection * view));
+    sphere->set("u_fragcoord_to_ray", glm::mat4(m_tex * window_to_clip(camera.width(), camera.height())));
     sphere->set("u_eye", glm::vec3(camera.eye()));
     sphere->set("u_center", glm::vec3(scene.sphere.center));
     sphere->set("u_radius", static_cast<float>(scene.sphere.radius));
@@ -167,7 +178,7 @@ void RasterRenderer::Impl::draw_sphere() {
     }
     sphere->use();
     glBindVertexArray(sphere_vao);
-    glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
+    glDrawArrays(GL_TRIANGLES, 0, sphere_vertices);
     if (per_sample) glDisable(GL_SAMPLE_SHADING);
     glDisable(GL_CULL_FACE);
     glDisable(GL_DEPTH_TEST);

@@ -37,6 +37,19 @@ TriangleMesh uv_sphere_mesh(const SphereSettings& s) {
     return mesh;
 }
 
+std::vector<float> corner_vertices(const TriangleMesh& mesh) {
+    std::vector<float> out;
+    out.reserve(mesh.indices.size() * kCornerVertexFloats);
+    const auto position = [&](unsigned v) { return &mesh.vertices[6 * static_cast<std::size_t>(v)]; };
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            out.insert(out.end(), position(mesh.indices[t + k]), position(mesh.indices[t + k]) + 3);
+            for (int c = 0; c < 3; ++c) out.insert(out.end(), position(mesh.indices[t + c]), position(mesh.indices[t + c]) + 3);
+            for (int c = 0; c < 3; ++c) out.insert(out.end(), position(mesh.indices[t + c]) + 3, position(mesh.indices[t + c]) + 6);
+        }
+    return out;
+}
+
 TriangleMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
     const glm::dvec3 axis = s.center - eye;
     const double d = glm::length(axis);

@@ -28,6 +28,11 @@ TriangleMesh uv_sphere_mesh(const SphereSettings& sphere);
 // rays tangent to the sphere (half-angle asin(r/d)), enlarged by 1%.
 TriangleMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
 
+// The mesh unindexed, as sphere.vert takes it: per triangle three vertices of 21 floats, the
+// vertex's position, then the triangle's three corner positions and their three normals.
+std::vector<float> corner_vertices(const TriangleMesh& mesh);
+constexpr int kCornerVertexFloats = 21;
+
 struct DepthRange {
     double near_plane;
     double far_plane;

@@ -105,6 +105,18 @@ Scene page_scene(const std::string& method, double bias) {
     return s;
 }
 
+// Whether the sphere covers pixel (x, y) and its eight neighbours: away from the silhouette, where
+// the two rasterisers' coverage rules cannot differ.
+bool interior(const Image& raster, int x, int y) {
+    const int cov = raster.channel_index("coverage");
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= raster.width || yy >= raster.height || raster.at(xx, yy, cov) <= 0.0f) return false;
+        }
+    return true;
+}
+
 // 8-bit sRGB as the page's display pass writes it (exposure 0, clamped).
 std::vector<std::uint8_t> to_srgb8(const Image& image) {
     std::vector<std::uint8_t> out;
@@ -115,16 +127,20 @@ std::vector<std::uint8_t> to_srgb8(const Image& image) {
     return out;
 }
 
-// Fraction of pixels whose three 8-bit channels are all within `levels` of the raster's.
-double agreement(const Capture& page, const std::vector<std::uint8_t>& raster, int levels = 1) {
+// Fraction of pixels whose three 8-bit channels are all within `levels` of the raster's; with
+// `interior_of`, only the pixels whose 3 x 3 neighbourhood that image's sphere covers entirely.
+double agreement(const Capture& page, const std::vector<std::uint8_t>& raster, int levels = 1, const Image* interior_of = nullptr) {
     const std::size_t n = raster.size() / 3;
-    std::size_t close = 0;
+    std::size_t close = 0, counted = 0;
     for (std::size_t p = 0; p < n; ++p) {
+        if (interior_of && !interior(*interior_of, static_cast<int>(p) % interior_of->width, static_cast<int>(p) / interior_of->width))
+            continue;
         bool ok = true;
         for (int c = 0; c < 3; ++c) ok = ok && std::abs(int{page.rgba[4 * p + c]} - int{raster[3 * p + c]}) <= levels;
         close += ok;
+        ++counted;
     }
-    return static_cast<double>(close) / static_cast<double>(n);
+    return static_cast<double>(close) / static_cast<double>(counted);
 }
 
 // The page's error statistic on the CPU: mean over R, G, B of |raster - reference| (reference
@@ -165,26 +181,31 @@ std::string* LivePage::s_dir = nullptr;
 
 }  // namespace
 
-// Issue 8 asks for every channel within 1/255 on 99% of pixels. Measured at this test's 128 x 128
-// with 64-texel faces: 96.1-99.3% within one level and 99.2-99.8% within four, by method and
-// environment (docs/live.md). SwiftShader and llvmpipe both compute in float32 but not
-// bit-identically; the mismatches are all on the sphere, none in the background, and grow where
-// the normal is bent twice (reflect), which points at the interpolated normals (sub-pixel vertex
-// snapping with triangles of 1-2 pixels) rather than the texture path. So the test asserts what is
-// met with a margin: 95% within one level and 99% within four.
-constexpr double kWithinOneLevel = 0.95;
-constexpr double kWithinFourLevels = 0.99;
+// Issue 8: every channel within 1/255 on 99% of pixels. The sphere shaders take the eye ray from
+// gl_FragCoord and interpolate the mesh normal themselves (surface.glsl), so SwiftShader and
+// llvmpipe agree off the silhouette: measured at this test's 128 x 128 with 64-texel faces, 100% of
+// the interior pixels within one level for every program and both environments, 99.93-99.95% of
+// all pixels (99.82-99.93% exactly equal); the 8-12 pixels that differ by more all lie on the
+// silhouette, where the two rasterisers' coverage rules differ for pixels whose centre the edge
+// passes closely (docs/live.md).
+constexpr double kWithinOneLevel = 0.99;          // the issue's bound, over the whole image
+constexpr double kInteriorWithinOneLevel = 0.999; // off the silhouette: at most ~6 of ~6100 pixels
+
+// The page's first frame against the raster, whole image and interior, printed for docs/live.md.
+void expect_agreement(const Capture& page, const Image& raster, const std::string& what) {
+    const auto raster8 = to_srgb8(raster);
+    const double all = agreement(page, raster8), inner = agreement(page, raster8, 1, &raster), exact = agreement(page, raster8, 0);
+    std::printf("agreement %s: %.4f within 1 level (%.4f exactly), interior %.4f\n", what.c_str(), all, exact, inner);
+    EXPECT_GE(all, kWithinOneLevel) << what;
+    EXPECT_GE(inner, kInteriorWithinOneLevel) << what;
+}
 
 TEST_F(LivePage, FirstFrameMatchesTheRasterWithinOneLevelOn99PercentOfPixels) {
-    for (const std::string method : {"fresnel", "reflect", "refract", "sphere-exact"}) {
+    for (const std::string method : {"normal", "reflect", "refract", "fresnel", "fresnel-exact", "sphere-exact"}) {
         const PageLoad p = load(page(), "capture=1&method=" + method);
         ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
         const Scene s = page_scene(method, 0.1);
-        const Image raster = render_raster(s, live_environment(s, test_options()));
-        const double a = agreement(p.captures[0], to_srgb8(raster)), a4 = agreement(p.captures[0], to_srgb8(raster), 4);
-        std::printf("agreement %s: %.4f within 1 level, %.4f within 4\n", method.c_str(), a, a4);
-        EXPECT_GE(a, kWithinOneLevel) << method;
-        EXPECT_GE(a4, kWithinFourLevels) << method;
+        expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), method);
     }
 }
 
@@ -193,10 +214,7 @@ TEST_F(LivePage, TheSecondEnvironmentMatchesTheRasterToo) {
     ASSERT_EQ(p.captures.size(), 1u);
     Scene s = page_scene("fresnel", 0.1);
     s.environment.equirect = kForest;
-    const auto raster = to_srgb8(render_raster(s, live_environment(s, test_options())));
-    std::printf("agreement forest: %.4f within 1 level, %.4f within 4\n", agreement(p.captures[0], raster), agreement(p.captures[0], raster, 4));
-    EXPECT_GE(agreement(p.captures[0], raster), kWithinOneLevel);
-    EXPECT_GE(agreement(p.captures[0], raster, 4), kWithinFourLevels);
+    expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), "fresnel, forest");
 }
 
 // Moving the bias slider (a scripted input event) redraws the image as the raster draws it with the
@@ -240,3 +258,4 @@ TEST(LiveCli, RejectsAnSppThatIsNotAPerfectSquareBeforeRendering) {
     EXPECT_FALSE(fs::exists(dir + "/live.html"));
     fs::remove_all(dir);
 }
+
