@@ -11,7 +11,10 @@ mkdir -p "$out/tessellation" "$out/budget_dispersion"
 echo "docs: tessellation sweep (assets/sweeps/tessellation.json)" >&2
 "$bin" sweep assets/sweeps/tessellation.json -o "$out/tessellation" > /dev/null
 cp "$out/tessellation/charts/04_tessellation.png" docs/experiments/04_tessellation.png
-grep -E '^(index|[0-9]+),' "$out/tessellation/results.csv" | grep -E '^index|,object,' || true
+# One line per point: method, geometry, segments and the object region's mean |error|.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         $col["region"] == "object" { print $col["method"], $col["raster.geometry"], $col["sphere.tessellation.segments"], $col["abs_mean"] }' \
+    "$out/tessellation/results.csv"
 
 echo "docs: error budget of the dispersive courtyard scene at 64 x 64" >&2
 "$bin" budget --scene assets/scenes/courtyard_dispersion.json --size 64 -o "$out/budget_dispersion"

@@ -290,19 +290,28 @@ std::string results_csv(const ojson& results) {
     for (const auto& a : axes) out += "," + a;
     out += ",method,raster_ms,raster_first_frame_ms,approx_ms,reference_ms,nan,inf,undefined,region,pixels,"
            "abs_mean,abs_p95,abs_p99,abs_max,rmse,psnr,flip_mean,flip_weighted_median,ssim_mean\n";
-    const auto cell = [](const ojson& v) { return v.is_null() ? std::string() : v.is_string() ? v.get<std::string>() : v.dump(); };
+    // A member that may be absent (a parameter another row's axis sets, a timing only raster rows
+    // have) is an empty cell: const operator[] on a missing key would be undefined behaviour.
+    const auto cell = [](const ojson& object, std::initializer_list<const char*> path) {
+        const ojson* v = &object;
+        for (const char* key : path) {
+            if (!v->is_object() || !v->contains(key)) return std::string();
+            v = &(*v)[key];
+        }
+        return v->is_null() ? std::string() : v->is_string() ? v->get<std::string>() : v->dump();
+    };
     for (const auto& row : results["rows"]) {
         for (const auto& [region, s] : row["stats"].items()) {
-            out += cell(row["index"]);
-            for (const auto& a : axes) out += "," + cell(row["params"][a]);
-            const auto& t = row["timings"];
-            const auto& c = row["counts"];
-            out += fmt::format(",{},{},{},{},{},{},{},{},{},{}", cell(row["method"]), cell(t["raster_ms"]),
-                               cell(t["raster_first_frame_ms"]), cell(t["approx_ms"]), cell(t["reference_ms"]),
-                               cell(c["nan"]), cell(c["inf"]), cell(c["undefined"]), region, cell(s["pixels"]));
-            out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", cell(s["abs"]["mean"]), cell(s["abs"]["p95"]),
-                               cell(s["abs"]["p99"]), cell(s["abs"]["max"]), cell(s["rmse"]), cell(s["psnr"]),
-                               cell(s["flip"]["mean"]), cell(s["flip"]["weighted_median"]), cell(s["ssim"]["mean"]));
+            out += cell(row, {"index"});
+            for (const auto& a : axes) out += "," + cell(row["params"], {a.c_str()});
+            const auto& t = row.value("timings", ojson::object());
+            const auto& c = row.value("counts", ojson::object());
+            out += fmt::format(",{},{},{},{},{},{},{},{},{},{}", cell(row, {"method"}), cell(t, {"raster_ms"}),
+                               cell(t, {"raster_first_frame_ms"}), cell(t, {"approx_ms"}), cell(t, {"reference_ms"}),
+                               cell(c, {"nan"}), cell(c, {"inf"}), cell(c, {"undefined"}), region, cell(s, {"pixels"}));
+            out += fmt::format(",{},{},{},{},{},{},{},{},{}\n", cell(s, {"abs", "mean"}), cell(s, {"abs", "p95"}),
+                               cell(s, {"abs", "p99"}), cell(s, {"abs", "max"}), cell(s, {"rmse"}), cell(s, {"psnr"}),
+                               cell(s, {"flip", "mean"}), cell(s, {"flip", "weighted_median"}), cell(s, {"ssim", "mean"}));
         }
     }
     return out;

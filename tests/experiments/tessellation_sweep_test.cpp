@@ -51,3 +51,18 @@ TEST(TessellationSweep, MeshErrorFallsWithTrianglesTowardsTheAnalyticSilhouettes
     }
     EXPECT_LT(gap, 0.01 * analytic);
 }
+
+// A parameter only some rows set (the tessellation of mesh points, absent from the analytic one)
+// leaves the other rows' cells empty.
+TEST(SweepCsv, AParameterARowDoesNotSetIsAnEmptyCell) {
+    const nlohmann::ordered_json stats{{"object", {{"pixels", 10}, {"abs", {{"mean", 0.5}}}}}};
+    const nlohmann::ordered_json results{
+        {"rows",
+         {{{"index", 0}, {"params", {{"raster.geometry", "analytic"}}}, {"method", "fresnel"}, {"stats", stats}},
+          {{"index", 1}, {"params", {{"raster.geometry", "mesh"}, {"sphere.tessellation.segments", 6}}}, {"method", "fresnel"},
+           {"timings", {{"raster_ms", 2.5}}}, {"stats", stats}}}}};
+    const std::string csv = results_csv(results);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("index,raster.geometry,sphere.tessellation.segments,method,raster_ms,", 0), 0u) << csv;
+    EXPECT_NE(csv.find("\n0,analytic,,fresnel,,,,,,,,object,10,0.5,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("\n1,mesh,6,fresnel,2.5,,,,,,,object,10,0.5,"), std::string::npos) << csv;
+}
