@@ -93,6 +93,23 @@ GLuint bare_program() {
     return p;
 }
 
+// The bare program's mesh as a plain GL program would upload it: indexed, position and normal
+// interleaved (attributes 0 and 1), the normal interpolated by the rasteriser.
+void upload_indexed_mesh(const raster_detail::TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(2, buffers);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned)), mesh.indices.data(), GL_STATIC_DRAW);
+    for (unsigned a = 0; a < 2; ++a) {
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * a * sizeof(float)));
+        glEnableVertexAttribArray(a);
+    }
+    glBindVertexArray(0);
+}
+
 void BM_BareGlFresnelFrame(benchmark::State& state) {
     const int size = static_cast<int>(state.range(0)), samples = static_cast<int>(state.range(1));
     const Scene s = scene_for("fresnel", size, samples);
@@ -103,7 +120,7 @@ void BM_BareGlFresnelFrame(benchmark::State& state) {
     unsigned bg_vao, bg_vbo, vao, buffers[2];
     const auto mesh = raster_detail::uv_sphere_mesh(s.sphere);
     raster_detail::upload_background_quad(bg_vao, bg_vbo);
-    raster_detail::upload_mesh(mesh, vao, buffers);
+    upload_indexed_mesh(mesh, vao, buffers);
     raster_detail::upload_cube_map(environment().cube(), 0, 0);
     const GLuint program = bare_program();
     glUseProgram(program);
