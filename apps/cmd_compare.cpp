@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "commands.h"
 #include "compare_options.h"
@@ -19,6 +20,8 @@ namespace glassbench::app {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct CompareArgs {
     std::string reference, test;
     std::string out_dir, json, csv, maps, heatmap, sheet;
@@ -27,24 +30,30 @@ struct CompareArgs {
     CompareCli common;
 };
 
-// -o DIR fills in every output not given explicitly.
-void apply_out_dir(CompareArgs& a) {
-    if (a.out_dir.empty()) return;
-    std::error_code ec;
-    std::filesystem::create_directories(a.out_dir, ec);
-    if (ec) throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
+// -o DIR fills in every output not given explicitly. A missing DIR is only created once the
+// comparison has succeeded, so bad input leaves no empty directory behind; until then its nearest
+// existing ancestor must be a writable directory.
+bool apply_out_dir(CompareArgs& a) {
+    if (a.out_dir.empty()) return false;
     for (auto [path, name] : {std::pair{&a.json, "compare.json"}, {&a.maps, "maps.exr"}, {&a.heatmap, "heatmap.png"},
                               {&a.sheet, "sheet.png"}})
         if (path->empty()) *path = a.out_dir + "/" + name;
+    if (fs::is_directory(a.out_dir)) return false;
+    fs::path p = fs::absolute(a.out_dir);
+    while (!fs::exists(p)) p = p.parent_path();
+    if (!fs::is_directory(p)) throw OutputError(a.out_dir + ": " + p.string() + " is not a directory");
+    if (access(p.c_str(), W_OK) != 0) throw OutputError(a.out_dir + ": directory " + p.string() + " is not writable");
+    return true;
 }
 
 void run_compare(CompareArgs a) {
     map_index(a.metric);
     heatmap_options(a.heat, a.metric, false);
     const double exposure = a.exposure == "auto" ? 0 : parse_number("--exposure", a.exposure);
-    apply_out_dir(a);
+    const bool create_out_dir = apply_out_dir(a);
     for (const auto* path : {&a.json, &a.csv, &a.maps, &a.heatmap, &a.sheet})
-        if (!path->empty()) check_output_path(*path);
+        if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0))
+            check_output_path(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
@@ -53,6 +62,9 @@ void run_compare(CompareArgs a) {
     const Image heat = render_heatmap(values, c.maps.width, c.maps.height, c.valid,
                                       heatmap_range(values, c.valid, a.metric, ho), ho);
     const double ev = a.exposure == "auto" ? automatic_exposure(c.reference_colour) : exposure;
+    std::error_code ec;
+    if (create_out_dir && !fs::create_directories(a.out_dir, ec))
+        throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
     if (!a.json.empty()) write_text_file(a.json, comparison_json(c).dump(2) + "\n");
     if (!a.maps.empty()) write_exr(a.maps, maps_image(c.maps));
     if (!a.heatmap.empty()) write_image(a.heatmap, heat);

@@ -1,10 +1,15 @@
 #include "glassbench/image.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
 
 #include "glassbench/atomic_file.h"
 #include "glassbench/error.h"
@@ -65,10 +70,58 @@ void check_readable(const std::string& path) {
     if (fs::file_size(path, ec) == 0) throw InputError(path + ": file is empty");
 }
 
+// CRC-32 of PNG chunks (ISO 3309 polynomial, PNG specification section 5.5).
+std::uint32_t png_crc(const unsigned char* data, std::size_t size) {
+    static const std::array<std::uint32_t, 256> table = [] {
+        std::array<std::uint32_t, 256> t{};
+        for (std::uint32_t n = 0; n < 256; ++n) {
+            std::uint32_t c = n;
+            for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            t[n] = c;
+        }
+        return t;
+    }();
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFF] ^ (c >> 8);
+    return c ^ 0xFFFFFFFFu;
+}
+
+std::uint32_t big_endian(const unsigned char* p) {
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+// libpng reports a truncated or corrupt file by printing "libpng error: ..." on stderr itself
+// before OIIO sees the failure, so such files are refused here first: every chunk must lie inside
+// the file with a matching CRC, and the last must be IEND. Files without the PNG signature are
+// left to OIIO, which names the format problem.
+void check_png_structure(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    static const char signature[] = "\x89PNG\r\n\x1a\n";
+    if (bytes.size() < 8 || bytes.compare(0, 8, signature, 8) != 0) return;
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    const auto fail = [&](const std::string& why) {
+        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
+    };
+    std::size_t at = 8;
+    std::string type;
+    while (type != "IEND") {
+        if (bytes.size() - at < 12) fail(fmt::format("the file ends inside a chunk header at byte {}", at));
+        const std::size_t length = big_endian(b + at);
+        type = bytes.substr(at + 4, 4);
+        if (length > bytes.size() - at - 12)
+            fail(fmt::format("PNG chunk at byte {} needs {} bytes, the file ends {} bytes later", at, length + 12, bytes.size() - at));
+        if (png_crc(b + at + 4, length + 4) != big_endian(b + at + 8 + length))
+            fail(fmt::format("PNG chunk at byte {} has a wrong CRC", at));
+        at += length + 12;
+    }
+}
+
 }  // namespace
 
 Image read_image(const std::string& path, const ReadOptions& options) {
     check_readable(path);
+    check_png_structure(path);
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         std::string why = OIIO::geterror();

@@ -86,8 +86,10 @@ std::vector<float> parse_values(const JsonReader& r, const std::string& key, std
 
 // {"width", "height", "channels", "value": [...], "texel": {"x", "y", "value"}}, written by extension.
 void write_generated_image(const std::string& path, const JsonReader& r) {
-    const int w = static_cast<int>(r.integer("width", 4, 1, 4096));
-    const int h = static_cast<int>(r.integer("height", 4, 1, 4096));
+    // Up to 32768 on a side, for images beyond GL_MAX_TEXTURE_SIZE (16384); at most 2^24 pixels.
+    const int w = static_cast<int>(r.integer("width", 4, 1, 32768));
+    const int h = static_cast<int>(r.integer("height", 4, 1, 32768));
+    if (static_cast<long long>(w) * h > (1LL << 24)) r.fail("width", "the image may have at most 2^24 pixels");
     std::vector<std::string> channels = string_list(r, "channels");
     if (channels.empty()) channels = {"R", "G", "B"};
     Image img(w, h, channels);

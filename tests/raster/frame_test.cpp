@@ -1,9 +1,8 @@
-// Frame-level properties of the renderer: determinism, MSAA coverage against the sphere's exact
-// projected area, the mesh silhouette inside the true one, limits rejected up front.
+// Frame-level properties of the renderer: MSAA coverage against the sphere's exact projected area,
+// the mesh silhouette inside the true one, limits rejected up front (determinism: tests/determinism/).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
@@ -29,21 +28,6 @@ double silhouette_area(const Scene& s) {
     const double tan_alpha = std::tan(std::asin(s.sphere.radius / 4.0));
     const double rho = tan_alpha / std::tan(glm::radians(s.camera.fov_y) / 2.0) * s.camera.height / 2.0;
     return glm::pi<double>() * rho * rho;
-}
-
-TEST(RasterFrame, IsBitwiseIdenticalRunToRun) {
-    Scene s = small_scene(64, "dispersion");
-    s.material.dispersion = glm::dvec3(1.50, 1.52, 1.55);
-    s.material.normal_map.builtin = "bumps";
-    s.raster.msaa = 4;
-    const Environment env = Environment::load(s);
-    RasterRenderer renderer(s);
-    renderer.set_environment(env);
-    const Image a = renderer.render(), b = renderer.render();
-    const Image c = render_raster(s, env);  // a fresh context
-    ASSERT_EQ(a.pixels.size(), c.pixels.size());
-    EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(float)), 0);
-    EXPECT_EQ(std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(float)), 0);
 }
 
 TEST(RasterFrame, AnalyticMsaaCoverageMatchesTheProjectedDisc) {

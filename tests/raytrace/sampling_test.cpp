@@ -1,6 +1,6 @@
-// Pixel sampling and the stochastic mode: spp 1 is the pixel centre, images are bitwise identical
-// for any thread count, stratified error falls at the stratified rate, and the path mode's
-// expectation equals the split ray tree.
+// Pixel sampling and the stochastic mode: spp 1 is the pixel centre, the seed changes the jitter,
+// stratified error falls at the stratified rate, and the path mode's expectation equals the split
+// ray tree. Bitwise identity across runs and thread counts: tests/determinism/.
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -37,28 +37,6 @@ TEST(Sampling, OneSampleIsExactlyThePixelCentre) {
             const glm::dvec3 l = renderer.radiance(renderer.trace(renderer.camera().ray(x + 0.5, y + 0.5)));
             for (int c = 0; c < 3; ++c) ASSERT_EQ(image.at(x, y, c), static_cast<float>(l[c])) << x << "," << y;
         }
-}
-
-TEST(Sampling, ImageIsBitwiseIdenticalForOneAndTwoThreads) {
-    Scene scene = test::small_scene(40, 24);
-    scene.reference.spp = 9;
-    scene.reference.seed = 12345;
-    const Environment env = Environment::load(scene);
-    EXPECT_TRUE(bitwise_equal(render_with_threads(scene, env, 1), render_with_threads(scene, env, 2)));
-    scene.reference.mode = TransportMode::path;
-    EXPECT_TRUE(bitwise_equal(render_with_threads(scene, env, 1), render_with_threads(scene, env, 2)));
-}
-
-TEST(Sampling, ThreadsOptionDoesNotChangeTheImage) {
-    Scene scene = test::small_scene(24, 24);
-    scene.reference.spp = 4;
-    scene.reference.mode = TransportMode::path;
-    const Environment env = Environment::load(scene);
-    const ReferenceRenderer renderer(scene, env);
-    RenderOptions one, two;
-    one.threads = 1;
-    two.threads = 2;
-    EXPECT_TRUE(bitwise_equal(renderer.render(one).image, renderer.render(two).image));
 }
 
 TEST(Sampling, SeedChangesTheJitter) {
