@@ -15,8 +15,9 @@ for exe in "$build_dir"/tests/fuzz/fuzz_*; do
   target=$(basename "$exe"); target=${target#fuzz_}
   work="$build_dir/fuzz-corpus/$target"; artifacts="$build_dir/fuzz-artifacts"
   mkdir -p "$work" "$artifacts"
+  dict=(); [ -f "$src/tests/fuzz/$target.dict" ] && dict=(-dict="$src/tests/fuzz/$target.dict")
   echo "fuzz: $target for ${seconds} s" >&2
-  if ! "$exe" "$work" "$src/tests/fuzz/corpus/$target" -max_total_time="$seconds" -timeout=10 \
+  if ! "$exe" "$work" "$src/tests/fuzz/corpus/$target" -max_total_time="$seconds" -timeout=10 "${dict[@]}" \
        -rss_limit_mb=2048 -artifact_prefix="$artifacts/$target-" -print_final_stats=1 \
        > "$build_dir/fuzz-$target.log" 2>&1; then
     echo "fuzz: $target FOUND A PROBLEM, log: $build_dir/fuzz-$target.log, inputs: $artifacts/$target-*" >&2
