@@ -27,6 +27,11 @@ test: build
 bench: build
 	@scripts/bench.sh $(BUILD_DIR) $(OUT)
 
+# Rewrites the error-bound suite's bounds from fresh renders and shows the diff (docs/testing.md).
+.PHONY: bounds
+bounds: build
+	@scripts/regenerate-bounds.sh $(BUILD_DIR)
+
 # The whole suite under AddressSanitizer + UBSan in its own build tree (docs/testing.md).
 ASAN_DIR ?= build-asan
 test-asan: deps
