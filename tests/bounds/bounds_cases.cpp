@@ -31,6 +31,8 @@ std::string binary_identity() {
 
 }  // namespace
 
+void PrintTo(const BoundsCase& c, std::ostream* out) { *out << c.name; }
+
 std::string bounds_suite_dir() { return std::string(GLASSBENCH_SOURCE_DIR) + "/tests/bounds"; }
 
 std::vector<BoundsCase> load_bounds_cases(const std::string& suite_dir) {
@@ -72,6 +74,17 @@ std::string cached_reference(const std::string& scene_path, const std::string& c
     run_or_throw({"reference", "--scene", scene_path, "-o", fresh});
     fs::rename(fresh, path);
     return path;
+}
+
+void write_scene_variant(const std::string& scene_path, const nlohmann::json& patch, const std::string& out_path) {
+    nlohmann::json scene = read_json_file(scene_path);
+    const fs::path dir = fs::path(scene_path).parent_path();
+    nlohmann::json& env = scene["environment"];
+    if (env.contains("equirect")) env["equirect"] = fs::absolute(dir / env["equirect"].get<std::string>()).lexically_normal().string();
+    if (env.contains("faces"))
+        for (auto& face : env["faces"]) face = fs::absolute(dir / face.get<std::string>()).lexically_normal().string();
+    scene.merge_patch(patch);
+    write_file(out_path, scene.dump(2));
 }
 
 void render_raster(const std::string& scene_path, const std::vector<std::string>& raster_args, const std::string& out) {

@@ -4,8 +4,11 @@
 // rewrites them on purpose. Depends on the foundation's JSON reader and tests/cli/run_binary.h.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace glassbench::test {
 
@@ -14,6 +17,9 @@ struct BoundsCase {
     std::string scene;                // the scene file is scenes/SCENE.json
     std::vector<std::string> raster;  // arguments after `glassbench raster --scene S -o OUT`
 };
+
+// GoogleTest prints a case (and CTest names its test) by the case's name.
+void PrintTo(const BoundsCase& c, std::ostream* out);
 
 // The suite's directory in the source tree (GLASSBENCH_SOURCE_DIR/tests/bounds).
 std::string bounds_suite_dir();
@@ -30,6 +36,10 @@ std::string bounds_file(const std::string& suite_dir, const BoundsCase& c);
 // renamed, so tests running in parallel never read half a file. Throws std::runtime_error with
 // the binary's stderr when rendering fails.
 std::string cached_reference(const std::string& scene_path, const std::string& cache_dir);
+
+// Writes the scene file with `patch` merged into it (RFC 7386 merge patch) to out_path; the
+// environment's file paths are made absolute so the copy still finds them from anywhere.
+void write_scene_variant(const std::string& scene_path, const nlohmann::json& patch, const std::string& out_path);
 
 // `glassbench raster --scene SCENE -o OUT` plus the case's arguments; throws like above.
 void render_raster(const std::string& scene_path, const std::vector<std::string>& raster_args,

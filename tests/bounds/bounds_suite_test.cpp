@@ -45,18 +45,6 @@ RunResult check(const BoundsCase& bounds_of, const std::string& ref, const std::
     return run_glassbench({"check", "--bounds", bounds_file(suite(), bounds_of), ref, test});
 }
 
-// The case's scene with some material fields replaced, written next to the test's outputs; the
-// environment path is made absolute so the copy still finds it.
-std::string perturbed_scene(const BoundsCase& c, const nlohmann::json& material, const std::string& dir) {
-    nlohmann::json scene = read_json_file(scene_file(suite(), c));
-    const fs::path env = fs::path(scene_file(suite(), c)).parent_path() / scene["environment"]["equirect"].get<std::string>();
-    scene["environment"]["equirect"] = fs::canonical(env).string();
-    scene["material"].merge_patch(material);
-    const std::string path = dir + "/perturbed.json";
-    write_file(path, scene.dump(2));
-    return path;
-}
-
 class BoundsSuite : public ::testing::TestWithParam<BoundsCase> {};
 
 }  // namespace
@@ -142,8 +130,9 @@ TEST(BoundsSuiteCanFail, PerturbedMaterialsFailTheFresnelBounds) {
                                            nlohmann::json{{"fresnel_approx", {{"bias", 0.05}}}}}) {
         SCOPED_TRACE(material.dump());
         const std::string dir = make_temp_dir("bounds-perturbed");
-        const std::string test = dir + "/test.exr";
-        render_raster(perturbed_scene(c, material, dir), c.raster, test);
+        const std::string scene = dir + "/perturbed.json", test = dir + "/test.exr";
+        write_scene_variant(scene_file(suite(), c), {{"material", material}}, scene);
+        render_raster(scene, c.raster, test);
         const RunResult r = check(c, ref, test);
         EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
         EXPECT_NE(r.out.find("FAIL"), std::string::npos) << r.out;

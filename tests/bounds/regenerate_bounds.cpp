@@ -4,6 +4,8 @@
 // glassbench, measures the bounded quantities with `glassbench compare --json`, writes warn and
 // fail limits around them, and prints an old -> new table with the verdict the old limits give.
 // Run through scripts/regenerate-bounds.sh (`make bounds`); margins: docs/testing.md.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,10 +36,19 @@ const std::vector<std::pair<std::string, std::string>> k_quantities = {
     {"object", "flip.mean"}, {"object", "abs.mean"}, {"silhouette", "abs.mean"},
     {"background", "abs.mean"}, {"image", "rmse"}};
 
-// Margins around the measured value v (docs/testing.md, "Margins"): warn outside v·(1 ± 2%), fail
-// outside v·(1 ± 5%); the margin is never below 1e-6 (float resolution of radiances near 1), and
-// a lower limit that would be <= 0 is left out (these quantities cannot be negative).
-constexpr double k_warn = 0.02, k_fail = 0.05, k_floor = 1e-6;
+// Margins (docs/testing.md, "Margins"). The renderers are deterministic, so on one machine the
+// measured value v comes back bit for bit; the margins only absorb what another CPU, compiler or
+// Mesa version may change in the last bits. Their proxy, measured per quantity: d = the largest
+// |v' - v| over renders of the same case with the camera's eye moved by 1e-6 of its distance (two
+// directions), which perturbs every ray by more than an ulp and so also flips the chaotic pixels
+// (total internal reflection, bumpy interiors) a different machine may flip. Warn beyond
+// max(0.5% v, 3 d), fail beyond max(1% v, 6 d), never closer than 1e-6 / 2e-6 (float resolution
+// near 1). A lower limit that would be <= 0 is left out (these quantities cannot be negative).
+constexpr double k_warn_relative = 0.005, k_fail_relative = 0.01;
+constexpr double k_warn_spread = 3, k_fail_spread = 6;
+constexpr double k_warn_floor = 1e-6, k_fail_floor = 2e-6;
+constexpr double k_eye_shift = 1e-6;
+const std::vector<std::array<double, 3>> k_eye_directions = {{1, 2, 1}, {-2, 1, -1}};
 
 double measured(const nlohmann::json& comparison, const std::string& region, const std::string& quantity) {
     const nlohmann::json& r = comparison.at("regions").at(region);
@@ -48,14 +59,15 @@ double measured(const nlohmann::json& comparison, const std::string& region, con
 
 double rounded(double v) { return std::stod(fmt::format("{:.6g}", v)); }
 
-nlohmann::ordered_json make_bound(const std::string& region, const std::string& quantity, double v) {
+nlohmann::ordered_json make_bound(const std::string& region, const std::string& quantity, double v, double spread) {
     nlohmann::ordered_json b{{"region", region}, {"quantity", quantity}};
-    const double warn = std::max(k_warn * v, k_floor), fail = std::max(k_fail * v, k_floor);
+    const double warn = std::max({k_warn_relative * v, k_warn_spread * spread, k_warn_floor});
+    const double fail = std::max({k_fail_relative * v, k_fail_spread * spread, k_fail_floor});
     if (v - fail > 0) b["fail_below"] = rounded(v - fail);
     if (v - warn > 0) b["warn_below"] = rounded(v - warn);
     b["warn_above"] = rounded(v + warn);
     b["fail_above"] = rounded(v + fail);
-    b["note"] = fmt::format("measured {:.9g}", v);
+    b["note"] = fmt::format("measured {:.9g}; moved by up to {:.3g} when the eye moved by {:g} of its distance", v, spread, k_eye_shift);
     return b;
 }
 
@@ -86,35 +98,59 @@ std::string verdict_under(const nlohmann::json& limits, double v) {
     return "PASS";
 }
 
-nlohmann::json compare_json(const std::string& ref, const std::string& test, const std::string& dir) {
+std::vector<double> measure(const std::string& ref, const std::string& test, const std::string& dir) {
     const std::string json = dir + "/compare.json";
     const RunResult r = run_glassbench({"compare", ref, test, "--json", json});
     if (r.exit_code != 0) throw std::runtime_error("glassbench compare: " + r.err);
-    return read_json_file(json);
+    const nlohmann::json comparison = read_json_file(json);
+    std::vector<double> values;
+    for (const auto& [region, quantity] : k_quantities) values.push_back(measured(comparison, region, quantity));
+    return values;
+}
+
+// The case's quantities measured on its scene as is (first) and on each eye-shifted variant.
+std::vector<std::vector<double>> measure_case(const std::string& suite, const BoundsCase& c, const std::string& work) {
+    const std::string scene = scene_file(suite, c), test = work + "/" + c.name + ".exr";
+    std::vector<std::string> scenes{scene};
+    nlohmann::json eye = read_json_file(scene).value("camera", nlohmann::json::object()).value("eye", nlohmann::json::array({0, 0, 4}));
+    const double distance = std::hypot(eye[0].get<double>(), eye[1].get<double>(), eye[2].get<double>());
+    for (std::size_t k = 0; k < k_eye_directions.size(); ++k) {
+        nlohmann::json shifted = nlohmann::json::array();
+        for (int i = 0; i < 3; ++i) shifted.push_back(eye[i].get<double>() + k_eye_shift * distance * k_eye_directions[k][i]);
+        scenes.push_back(fmt::format("{}/{}-eye{}.json", work, c.scene, k));
+        write_scene_variant(scene, {{"camera", {{"eye", shifted}}}}, scenes.back());
+    }
+    std::vector<std::vector<double>> values;
+    for (const auto& s : scenes) {
+        render_raster(s, c.raster, test);
+        values.push_back(measure(cached_reference(s, work + "/references"), test, work));
+    }
+    return values;
 }
 
 // Writes one case's bounds file and prints its table rows.
 void regenerate(const std::string& suite, const BoundsCase& c, const std::string& work) {
-    const std::string ref = cached_reference(scene_file(suite, c), work + "/references");
-    const std::string test = work + "/" + c.name + ".exr";
-    render_raster(scene_file(suite, c), c.raster, test);
-    const nlohmann::json comparison = compare_json(ref, test, work);
+    const auto values = measure_case(suite, c, work);
     const std::string path = bounds_file(suite, c);
     const auto old = old_bounds(path);
     nlohmann::ordered_json doc;
     doc["description"] = fmt::format(
         "{}: glassbench raster {} on scenes/{}.json against glassbench reference of that scene. "
-        "Written by scripts/regenerate-bounds.sh; warn/fail at ±{}%/±{}% of the measured value (docs/testing.md).",
-        c.name, fmt::join(c.raster, " "), c.scene, k_warn * 100, k_fail * 100);
+        "Written by scripts/regenerate-bounds.sh; margins in docs/testing.md.",
+        c.name, fmt::join(c.raster, " "), c.scene);
     doc["bounds"] = nlohmann::ordered_json::array();
-    for (const auto& [region, quantity] : k_quantities) {
-        const double v = measured(comparison, region, quantity);
-        doc["bounds"].push_back(make_bound(region, quantity, v));
+    for (std::size_t q = 0; q < k_quantities.size(); ++q) {
+        const auto& [region, quantity] = k_quantities[q];
+        const double v = values[0][q];
+        double spread = 0;
+        for (std::size_t k = 1; k < values.size(); ++k) spread = std::max(spread, std::abs(values[k][q] - v));
+        doc["bounds"].push_back(make_bound(region, quantity, v, spread));
         const auto o = old.find(region + " " + quantity);
         const bool known = o != old.end() && o->second.value;
-        fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {}\n", c.name, region, quantity,
+        fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {:>9} {}\n", c.name, region, quantity,
                    known ? fmt::format("{:.6g}", *o->second.value) : "-", fmt::format("{:.6g}", v),
                    known && *o->second.value != 0 ? fmt::format("{:+.2f}%", 100 * (v / *o->second.value - 1)) : "-",
+                   v != 0 ? fmt::format("{:.3f}%", 100 * spread / v) : "-",
                    o != old.end() ? verdict_under(o->second.limits, v) : "new");
     }
     write_text_file(path, doc.dump(2) + "\n");
@@ -127,8 +163,8 @@ int main(int argc, char** argv) {
         const std::string suite = argc > 1 ? argv[1] : bounds_suite_dir();
         const auto cases = load_bounds_cases(suite);
         const std::string work = make_temp_dir("bounds-regenerate");
-        fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {}\n", "case", "region", "quantity", "old", "new",
-                   "change", "under old limits");
+        fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {:>9} {}\n", "case", "region", "quantity", "old", "new",
+                   "change", "spread", "under old limits");
         std::vector<std::string> kept;
         for (const auto& c : cases) {
             regenerate(suite, c, work);
