@@ -67,12 +67,18 @@ std::string bounds_file(const std::string& suite_dir, const BoundsCase& c) { ret
 
 std::string cached_reference(const std::string& scene_path, const std::string& cache_dir) {
     const std::size_t key = std::hash<std::string>{}(read_file(scene_path) + binary_identity());
-    const std::string path = fmt::format("{}/{}-{:016x}.exr", cache_dir, fs::path(scene_path).stem().string(), key);
+    const std::string path = fmt::format("{}/{}@{:016x}.exr", cache_dir, fs::path(scene_path).stem().string(), key);
     if (fs::exists(path)) return path;
     fs::create_directories(cache_dir);
-    const std::string fresh = fmt::format("{}/fresh-{}-{:016x}.exr", cache_dir, getpid(), key);
+    const std::string fresh = fmt::format("{}/.fresh-{}-{:016x}.exr", cache_dir, getpid(), key);
     run_or_throw({"reference", "--scene", scene_path, "-o", fresh});
     fs::rename(fresh, path);
+    // Renders of this scene by an older binary or from an older scene text are never read again.
+    const std::string stale_prefix = fs::path(scene_path).stem().string() + "@";
+    for (const auto& entry : fs::directory_iterator(cache_dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(stale_prefix, 0) == 0 && entry.path() != fs::path(path)) fs::remove(entry.path());
+    }
     return path;
 }
 

@@ -33,7 +33,8 @@ std::string bounds_file(const std::string& suite_dir, const BoundsCase& c);
 // `glassbench reference` of a scene file, rendered into cache_dir unless already there. The file
 // is named by the scene and a hash of its text and of the binary's size and modification time, so
 // an edited scene or a rebuilt glassbench renders afresh. It is rendered under a unique name and
-// renamed, so tests running in parallel never read half a file. Throws std::runtime_error with
+// renamed, so tests running in parallel never read half a file; older renders of the scene are
+// removed. Throws std::runtime_error with
 // the binary's stderr when rendering fails.
 std::string cached_reference(const std::string& scene_path, const std::string& cache_dir);
 
