@@ -128,6 +128,11 @@ std::vector<std::vector<double>> measure_case(const std::string& suite, const Bo
     return values;
 }
 
+// "+1.25%"; a change below 0.005% (the note's 9 digits round the old value) prints as "+0.00%".
+std::string percent_change(double old_value, double v) {
+    return fmt::format("{:+.2f}%", std::round(10000 * (v / old_value - 1)) / 100 + 0.0);
+}
+
 // Writes one case's bounds file and prints its table rows.
 void regenerate(const std::string& suite, const BoundsCase& c, const std::string& work) {
     const auto values = measure_case(suite, c, work);
@@ -149,7 +154,7 @@ void regenerate(const std::string& suite, const BoundsCase& c, const std::string
         const bool known = o != old.end() && o->second.value;
         fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {:>9} {}\n", c.name, region, quantity,
                    known ? fmt::format("{:.6g}", *o->second.value) : "-", fmt::format("{:.6g}", v),
-                   known && *o->second.value != 0 ? fmt::format("{:+.2f}%", 100 * (v / *o->second.value - 1)) : "-",
+                   known && *o->second.value != 0 ? percent_change(*o->second.value, v) : "-",
                    v != 0 ? fmt::format("{:.3f}%", 100 * spread / v) : "-",
                    o != old.end() ? verdict_under(o->second.limits, v) : "new");
     }
