@@ -133,11 +133,10 @@ std::string percent_change(double old_value, double v) {
     return fmt::format("{:+.2f}%", std::round(10000 * (v / old_value - 1)) / 100 + 0.0);
 }
 
-// Writes one case's bounds file and prints its table rows.
-void regenerate(const std::string& suite, const BoundsCase& c, const std::string& work) {
+// One case's new bounds file; prints its table rows.
+nlohmann::ordered_json regenerate(const std::string& suite, const BoundsCase& c, const std::string& work) {
     const auto values = measure_case(suite, c, work);
-    const std::string path = bounds_file(suite, c);
-    const auto old = old_bounds(path);
+    const auto old = old_bounds(bounds_file(suite, c));
     nlohmann::ordered_json doc;
     doc["description"] = fmt::format(
         "{}: glassbench raster {} on scenes/{}.json against glassbench reference of that scene. "
@@ -158,7 +157,7 @@ void regenerate(const std::string& suite, const BoundsCase& c, const std::string
                    v != 0 ? fmt::format("{:.3f}%", 100 * spread / v) : "-",
                    o != old.end() ? verdict_under(o->second.limits, v) : "new");
     }
-    write_text_file(path, doc.dump(2) + "\n");
+    return doc;
 }
 
 }  // namespace
@@ -170,10 +169,13 @@ int main(int argc, char** argv) {
         const std::string work = make_temp_dir("bounds-regenerate");
         fmt::print("{:<32} {:<10} {:<10} {:>12} {:>12} {:>9} {:>9} {}\n", "case", "region", "quantity", "old", "new",
                    "change", "spread", "under old limits");
+        // Every case is measured before any file is written: a failed render leaves the old bounds.
+        std::vector<nlohmann::ordered_json> docs;
+        for (const auto& c : cases) docs.push_back(regenerate(suite, c, work));
         std::vector<std::string> kept;
-        for (const auto& c : cases) {
-            regenerate(suite, c, work);
-            kept.push_back(fs::path(bounds_file(suite, c)).filename().string());
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            write_text_file(bounds_file(suite, cases[i]), docs[i].dump(2) + "\n");
+            kept.push_back(fs::path(bounds_file(suite, cases[i])).filename().string());
         }
         for (const auto& entry : fs::directory_iterator(suite + "/expected"))
             if (std::find(kept.begin(), kept.end(), entry.path().filename().string()) == kept.end()) {
