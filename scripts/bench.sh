@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
-# make bench: runs every benchmark binary once and writes their tables to OUT/bench.md.
+# make bench: runs every benchmark binary once and writes their tables, then the ratios issue 7
+# asks for (reference vs bare Embree, each raster program vs the bare GL program at the same size
+# and MSAA, each compare metric vs the 0.5 s budget), to OUT/bench.md.
 # Usage: scripts/bench.sh BUILD_DIR OUT_DIR. Numbers from one run on this machine; compare ratios
 # within the run, not absolute times across runs (the machine is shared and noisy).
 set -euo pipefail
 build="$1"
 out="$2"
 mkdir -p "$out"
-tmp="$(mktemp "$out/.bench.md.XXXXXX")"
-trap 'rm -f "$tmp"' EXIT
+tmp="$(mktemp -d "$out/.bench.XXXXXX")"
+trap 'rm -rf "$tmp"' EXIT
 {
   echo "# glassbench benchmarks"
   echo
-  echo "Run on $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
+  echo "Run on $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg)."
   echo
-} > "$tmp"
+} > "$tmp/bench.md"
 for bench in "$build"/bench/*_bench; do
   [ -x "$bench" ] || continue
   name="$(basename "$bench")"
@@ -22,11 +24,15 @@ for bench in "$build"/bench/*_bench; do
     echo "## $name"
     echo
     echo '```'
-    "$bench" --benchmark_min_time=0.2 2>/dev/null
+    "$bench" --benchmark_min_time=0.2 --benchmark_out="$tmp/$name.json" --benchmark_out_format=json 2>/dev/null
     echo '```'
     echo
-  } >> "$tmp"
+  } >> "$tmp/bench.md"
 done
-mv "$tmp" "$out/bench.md"
-trap - EXIT
+{
+  echo "## Ratios (this run)"
+  echo
+  jq --slurp --raw-output -f "$(dirname "$0")/bench_ratios.jq" "$tmp"/*_bench.json
+} >> "$tmp/bench.md"
+mv "$tmp/bench.md" "$out/bench.md"
 echo "bench: wrote $out/bench.md" >&2

@@ -6,7 +6,7 @@ packages=(
   cmake g++ make pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libglm-dev libosmesa6-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
-  gnuplot-nox fonts-dejavu-core
+  gnuplot-nox fonts-dejavu-core jq
   chromium
   clang libclang-rt-14-dev
 )
