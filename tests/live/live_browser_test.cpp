@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 
+#include "glassbench/glass.h"
 #include "glassbench/html_report.h"
 #include "glassbench/image.h"
 #include "glassbench/live.h"
@@ -31,6 +32,8 @@ namespace {
 const std::string kSource = GLASSBENCH_SOURCE_DIR;
 const std::string kScene = kSource + "/assets/scenes/courtyard_fresnel.json";
 const std::string kForest = kSource + "/assets/env/forest.exr";
+// A shipped scene with dispersion (BK7): the page and the raster both use its per-channel indices.
+const std::string kDispersionScene = kSource + "/assets/scenes/courtyard_dispersion.json";
 
 // Small enough for CI on two cores: 128 x 128 pixels, 64-texel faces, two IORs, one sample.
 LiveOptions test_options() {
@@ -161,15 +164,21 @@ double cpu_mean_error(const Image& raster, const Image& reference) {
     return sum / static_cast<double>(n);
 }
 
+// Writes a page of `scene` by the CLI with test_options() (minus `--env` when `extra_env` is false)
+// into a new temporary directory and returns it.
+std::string write_test_page(const std::string& scene, bool extra_env) {
+    const std::string dir = test::make_temp_dir("live-page");
+    std::vector<std::string> args{"live", scene, "-o", dir, "--size", "128", "--face-size", "64", "--ior-grid", "1.33,1.52", "--spp", "1"};
+    if (extra_env) args.insert(args.end(), {"--env", kForest});
+    const auto r = test::run_glassbench(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, dir + "/live.html\n");
+    return dir;
+}
+
 class LivePage : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        s_dir = new std::string(test::make_temp_dir("live-page"));
-        const auto r = test::run_glassbench({"live", kScene, "-o", *s_dir, "--size", "128", "--face-size", "64", "--ior-grid",
-                                             "1.33,1.52", "--spp", "1", "--env", kForest});
-        ASSERT_EQ(r.exit_code, 0) << r.err;
-        ASSERT_EQ(r.out, *s_dir + "/live.html\n");
-    }
+    static void SetUpTestSuite() { s_dir = new std::string(write_test_page(kScene, true)); }
     static void TearDownTestSuite() {
         fs::remove_all(*s_dir);
         delete s_dir;
@@ -215,6 +224,48 @@ TEST_F(LivePage, TheSecondEnvironmentMatchesTheRasterToo) {
     Scene s = page_scene("fresnel", 0.1);
     s.environment.equirect = kForest;
     expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), "fresnel, forest");
+}
+
+// The dispersion program against a shipped scene with dispersion (BK7 at the scene's wavelengths):
+// the page adds the scene's offsets (its indices minus its ior) to the IOR slider, which starts at
+// the scene's ior, so both renderers refract each channel with the scene's own index. Same bounds.
+TEST(LiveDispersion, FirstFrameMatchesTheRasterWithTheScenesIndices) {
+    const std::string dir = write_test_page(kDispersionScene, false);
+    const PageLoad p = load(dir + "/live.html", "capture=1&method=dispersion");
+    fs::remove_all(dir);
+    ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
+    const Scene s = live_scene(load_scene(kDispersionScene), test_options());
+    ASSERT_EQ(s.raster.method, "dispersion");
+    ASSERT_TRUE(s.material.dispersion.has_value());
+    expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), "dispersion");
+}
+
+// A scene whose own indices are not BK7's (F2, a flint, disperses about 1.7 times as much) must be
+// drawn with them, not with the BK7 offsets the page falls back to without scene dispersion: the
+// frame matches the raster with F2's indices and fails the bound against the one with the BK7
+// fallback (measured 99.93% and 91.5%: the fallback moves about a fifth of the sphere's pixels).
+TEST(LiveDispersion, ThePageTakesTheScenesOwnIndicesNotBk7s) {
+    Scene scene = load_scene(kDispersionScene);
+    scene.material.dispersion_glass = "F2";
+    scene.material.dispersion = sellmeier_indices("F2", scene.material.wavelengths_nm);
+    scene.material.ior = scene.material.dispersion->g;
+    LiveOptions o = test_options();
+    o.environments.clear();
+    o.ior_grid.clear();  // only the scene's ior: three references
+    const std::string dir = test::make_temp_dir("live-f2");
+    write_live_page(scene, o, dir);
+    const PageLoad p = load(dir + "/live.html", "capture=1&method=dispersion");
+    fs::remove_all(dir);
+    ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
+    const Scene own = live_scene(scene, o);
+    Scene fallback = own;
+    const glm::dvec3 bk7 = sellmeier_indices("BK7", scene.material.wavelengths_nm);
+    fallback.material.dispersion = glm::dvec3(scene.material.ior) + bk7 - glm::dvec3(bk7.g);
+    const Environment env = live_environment(own, o);
+    expect_agreement(p.captures[0], render_raster(own, env), "dispersion, F2");
+    const double with_fallback = agreement(p.captures[0], to_srgb8(render_raster(fallback, env)));
+    std::printf("agreement with the BK7 fallback: %.4f\n", with_fallback);
+    EXPECT_LT(with_fallback, kWithinOneLevel);
 }
 
 // Moving the bias slider (a scripted input event) redraws the image as the raster draws it with the
