@@ -107,6 +107,9 @@ void check_exr_header(const std::string& path) {
                              " bytes, more than the " + std::to_string(rest) + " left in the file");
         }
         in.seekg(size, std::ios::cur);
+    }
+}
+
 // CRC-32 of PNG chunks (ISO 3309 polynomial, PNG specification section 5.5).
 std::uint32_t png_crc(const unsigned char* data, std::size_t size) {
     static const std::array<std::uint32_t, 256> table = [] {
