@@ -14,7 +14,6 @@
 #include "glassbench/error.h"
 #include "glassbench/normal_map.h"
 #include "glassbench/raster.h"
-#include "glassbench/scene_file.h"
 #include "programs.h"
 #include "render_target.h"
 #include "sphere_geometry.h"
@@ -61,14 +60,6 @@ glm::dmat4 window_to_clip(int width, int height) {
     m[3][1] = -1.0;
     return m;
 }
-
-std::optional<NormalMap> load_normal_map(const Scene& s) {
-    const auto& n = s.material.normal_map;
-    if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
-    if (!n.image.empty()) return NormalMap::from_image(resolve_path(s, n.image));
-    return std::nullopt;
-}
-
 }  // namespace
 
 struct RasterRenderer::Impl {

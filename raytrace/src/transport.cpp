@@ -6,7 +6,6 @@
 #include <glm/geometric.hpp>
 
 #include "glassbench/fresnel.h"
-#include "glassbench/scene_file.h"
 
 namespace glassbench::detail {
 
@@ -14,14 +13,6 @@ namespace {
 
 double max_component(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 double sum(const glm::dvec3& v) { return v.x + v.y + v.z; }
-
-std::optional<NormalMap> load_normal_map(const Scene& scene) {
-    const NormalMapSettings& n = scene.material.normal_map;
-    if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
-    if (!n.image.empty()) return NormalMap::from_image(resolve_path(scene, n.image));
-    return std::nullopt;
-}
-
 }  // namespace
 
 std::uint64_t CounterRng::mix(std::uint64_t z) {

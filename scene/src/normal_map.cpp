@@ -10,6 +10,7 @@
 
 #include "glassbench/error.h"
 #include "glassbench/image.h"
+#include "glassbench/scene_file.h"
 
 namespace glassbench {
 
@@ -152,6 +153,13 @@ glm::vec3 NormalMap::sample(double u, double v) const {
     const glm::vec3 top = glm::mix(at(i0, j0), at(i0 + 1, j0), a);
     const glm::vec3 bottom = glm::mix(at(i0, j0 + 1), at(i0 + 1, j0 + 1), a);
     return glm::mix(top, bottom, b);
+}
+
+std::optional<NormalMap> load_normal_map(const Scene& scene) {
+    const NormalMapSettings& n = scene.material.normal_map;
+    if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
+    if (!n.image.empty()) return NormalMap::from_image(resolve_path(scene, n.image));
+    return std::nullopt;
 }
 
 }  // namespace glassbench

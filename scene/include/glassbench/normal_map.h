@@ -3,6 +3,7 @@
 // images, sampled bilinearly exactly as OpenGL does (u repeats, v clamps). Depends on GLM, image.h.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,5 +49,11 @@ private:
     int m_height = 0;
     std::vector<float> m_data;
 };
+
+struct Scene;
+
+// The scene's normal map: its built-in, or its image resolved against the scene file; none if the
+// material has neither. Both renderers load it through this, so they sample the same texels.
+std::optional<NormalMap> load_normal_map(const Scene& scene);
 
 }  // namespace glassbench
