@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "glassbench/simd_clones.h"
@@ -17,7 +17,6 @@ namespace glassbench {
 namespace {
 
 using detail::Kernel;
-using detail::Plane;
 using Mat3 = std::array<std::array<double, 3>, 3>;
 
 constexpr double pi = 3.14159265358979323846;
@@ -156,20 +155,6 @@ CsfChannel csf_channel(double a1, double b1, double a2, double b2, double ppd) {
     return ch;
 }
 
-// Filters `plane` in place; tmp and other are scratch planes of the same size. A two-term filter
-// is w0 (G0 * plane) + w1 (G1 * plane), the second term filtered back into plane itself (its rows
-// pass reads plane before the columns pass writes it).
-void apply_csf(Plane& plane, Plane& tmp, Plane& other, int w, int h, const CsfChannel& ch) {
-    detail::filter_separable(plane.data(), other.data(), tmp.data(), w, h, ch.kernels[0], ch.kernels[0]);
-    if (ch.kernels.size() == 1) {  // weight 1: one separable pass
-        plane.swap(other);
-        return;
-    }
-    detail::filter_separable(plane.data(), plane.data(), tmp.data(), w, h, ch.kernels[1], ch.kernels[1]);
-    const float w0 = ch.weights[0], w1 = ch.weights[1];
-    for (std::size_t i = 0; i < plane.size(); ++i) plane[i] = w0 * other[i] + w1 * plane[i];
-}
-
 // Edge and point detectors (FLIP paper, Section 3.2): first and second derivatives of a Gaussian
 // with sigma = 0.5 * 0.082 degrees, radius ceil(3 sigma); positive taps sum to 1 and negative taps
 // to -1. The 2D kernels are d(x) g(y), so they factor into 1D passes exactly.
@@ -199,33 +184,20 @@ FeatureKernels feature_kernels(double ppd) {
 }
 
 struct Filters {
-    CsfChannel achromatic, red_green, blue_yellow;
+    CsfChannel channels[3];  // achromatic, red-green, blue-yellow (the order of Y', Cx, Cz)
     FeatureKernels features;
+    int radius = 0;  // the largest radius of every kernel: how far a row's taps reach
 };
 
 Filters make_filters(double ppd) {
-    return {csf_channel(1, 0.0047, 0, 1e-5, ppd), csf_channel(1, 0.0053, 0, 1e-5, ppd),
-            csf_channel(34.1, 0.04, 13.5, 0.025, ppd), feature_kernels(ppd)};
+    Filters f{{csf_channel(1, 0.0047, 0, 1e-5, ppd), csf_channel(1, 0.0053, 0, 1e-5, ppd),
+               csf_channel(34.1, 0.04, 13.5, 0.025, ppd)},
+              feature_kernels(ppd)};
+    f.radius = f.features.gauss.radius;
+    for (const auto& ch : f.channels)
+        for (const auto& k : ch.kernels) f.radius = std::max(f.radius, k.radius);
+    return f;
 }
-
-// The planes one image leaves for the comparison: Hunt-adjusted Lab of its CSF-filtered version
-// and the magnitudes of its edge and point responses.
-struct Features {
-    explicit Features(std::size_t n)
-        : l(detail::plane(n)), a(detail::plane(n)), b(detail::plane(n)), edge(detail::plane(n)),
-          point(detail::plane(n)) {}
-    Plane l, a, b, edge, point;
-};
-
-// Scratch planes that produce Features, shared by both images. HDR-FLIP keeps one Workspace and
-// the two Features across its exposures: faulting in fresh pages for every exposure cost more than
-// the filtering itself (kernel page clearing was a third of the profile), so both are kept small.
-struct Workspace {
-    explicit Workspace(std::size_t n)
-        : yy(detail::plane(n)), cx(detail::plane(n)), cz(detail::plane(n)), lum(detail::plane(n)),
-          tmp(detail::plane(n)), part(detail::plane(n)) {}
-    Plane yy, cx, cz, lum, tmp, part;
-};
 
 // How an input value becomes a display value in [0, 1]: LDR-FLIP clamps; HDR-FLIP first scales by
 // 2^exposure and tone-maps.
@@ -234,29 +206,18 @@ struct Display {
     float gain = 1.0f;
 };
 
-// Magnitude of the response to the 2D kernel pair (d(x) g(y), g(x) d(y)) of the luminance lum
-// into out; rows holds lum's Gaussian-filtered rows, part and gy are scratch.
-void feature_magnitude(const Plane& lum, const Plane& rows, Plane& part, Plane& gy, Plane& out, int w, int h,
-                       const FeatureKernels& f, const Kernel& d) {
-    detail::filter_rows(lum.data(), part.data(), w, h, d);
-    detail::filter_columns(part.data(), out.data(), w, h, f.gauss);
-    detail::filter_columns(rows.data(), gy.data(), w, h, d);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = length(out[i], gy[i]);
-}
-
-// The per-pixel steps of prepare() over pixels [begin, end), on raw planes and scalars so that
-// GCC vectorises them (the module is built with -fno-trapping-math, which lets it evaluate both
-// sides of the clamps and of the CIELAB branch). YCxCz opponent space (FLIP paper, Section 3.1):
-// Y' = 116 Y/Yn - 16, Cx = 500 (X/Xn - Y/Yn), Cz = 200 (Y/Yn - Z/Zn); the feature pipeline uses
-// (Y' + 16)/116 = Y/Yn.
+// The per-pixel steps of one image row on raw pointers and scalars, so that GCC vectorises them
+// (the module is built with -fno-trapping-math, which lets it evaluate both sides of the clamps
+// and of the CIELAB branch). YCxCz opponent space (FLIP paper, Section 3.1): Y' = 116 Y/Yn - 16,
+// Cx = 500 (X/Xn - Y/Yn), Cz = 200 (Y/Yn - Z/Zn); the feature pipeline uses (Y' + 16)/116 = Y/Yn.
 template <bool ToneMap>
 [[gnu::always_inline]] inline void to_opponent_loop(const float* __restrict r, const float* __restrict g,
                                                     const float* __restrict b, float gain, const Coefficients& c,
                                                     float* __restrict lum, float* __restrict yy,
-                                                    float* __restrict cx, float* __restrict cz, std::size_t n) {
+                                                    float* __restrict cx, float* __restrict cz, int n) {
     const Coefficients k = c;
     const float* m = k.to_norm;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i) {
         const float dr = ToneMap ? aces(gain * r[i]) : unit(r[i]), dg = ToneMap ? aces(gain * g[i]) : unit(g[i]),
                     db = ToneMap ? aces(gain * b[i]) : unit(b[i]);
         const float x = m[0] * dr + m[1] * dg + m[2] * db, y = m[3] * dr + m[4] * dg + m[5] * db,
@@ -269,12 +230,10 @@ template <bool ToneMap>
 }
 
 GLASSBENCH_SIMD_CLONES
-void to_opponent(const ColourPlanes& img, const Display& display, const Coefficients& c, Workspace& s,
-                 std::size_t begin, std::size_t end) {
-    const float *r = img.r.data() + begin, *g = img.g.data() + begin, *b = img.b.data() + begin;
-    float *lum = s.lum.data() + begin, *yy = s.yy.data() + begin, *cx = s.cx.data() + begin, *cz = s.cz.data() + begin;
-    if (display.tone_map) to_opponent_loop<true>(r, g, b, display.gain, c, lum, yy, cx, cz, end - begin);
-    else to_opponent_loop<false>(r, g, b, display.gain, c, lum, yy, cx, cz, end - begin);
+void to_opponent_row(const float* r, const float* g, const float* b, const Display& display, float* lum, float* yy,
+                     float* cx, float* cz, int n) {
+    if (display.tone_map) to_opponent_loop<true>(r, g, b, display.gain, coefficients(), lum, yy, cx, cz, n);
+    else to_opponent_loop<false>(r, g, b, display.gain, coefficients(), lum, yy, cx, cz, n);
 }
 
 // Back from filtered YCxCz to linear RGB, clamped to the unit cube (the displayable gamut), then
@@ -282,10 +241,10 @@ void to_opponent(const ColourPlanes& img, const Display& display, const Coeffici
 [[gnu::always_inline]] inline void to_lab_loop(const Coefficients& c, const float* __restrict yy,
                                                const float* __restrict cx, const float* __restrict cz,
                                                float* __restrict lo, float* __restrict ao, float* __restrict bo,
-                                               std::size_t n) {
+                                               int n) {
     const Coefficients k = c;
     const float* m = k.to_rgb;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i) {
         const float y = (yy[i] + 16) * (1.0f / 116), x = y + cx[i] * (1.0f / 500), z = y - cz[i] * (1.0f / 200);
         const float r = unit(m[0] * x + m[1] * y + m[2] * z), g = unit(m[3] * x + m[4] * y + m[5] * z),
                     b = unit(m[6] * x + m[7] * y + m[8] * z);
@@ -297,29 +256,144 @@ void to_opponent(const ColourPlanes& img, const Display& display, const Coeffici
 }
 
 GLASSBENCH_SIMD_CLONES
-void to_lab(const Coefficients& c, const Workspace& s, Features& f, std::size_t begin, std::size_t end) {
-    to_lab_loop(c, s.yy.data() + begin, s.cx.data() + begin, s.cz.data() + begin, f.l.data() + begin,
-                f.a.data() + begin, f.b.data() + begin, end - begin);
+void to_lab_row(const float* yy, const float* cx, const float* cz, float* l, float* a, float* b, int n) {
+    to_lab_loop(coefficients(), yy, cx, cz, l, a, b, n);
 }
 
-template <class F>
-void for_pixels(std::size_t n, const F& f) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
-                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+// a = w0 a + w1 b: the two terms of a two-Gaussian CSF (FLIP paper, Eq. 1).
+GLASSBENCH_SIMD_CLONES
+void blend_row(float* __restrict a, const float* __restrict b, float w0, float w1, int n) {
+    for (int i = 0; i < n; ++i) a[i] = w0 * a[i] + w1 * b[i];
 }
 
-void prepare(const ColourPlanes& img, const Display& display, const Filters& filters, Workspace& s, Features& out) {
-    const Coefficients& c = coefficients();
-    const int w = img.width, h = img.height;
-    for_pixels(img.size(), [&](std::size_t b, std::size_t e) { to_opponent(img, display, c, s, b, e); });
-    apply_csf(s.yy, s.tmp, s.part, w, h, filters.achromatic);
-    apply_csf(s.cx, s.tmp, s.part, w, h, filters.red_green);
-    apply_csf(s.cz, s.tmp, s.part, w, h, filters.blue_yellow);
-    for_pixels(img.size(), [&](std::size_t b, std::size_t e) { to_lab(c, s, out, b, e); });
-    // tmp holds the Gaussian-filtered rows shared by both detectors; yy and cx are free again.
-    detail::filter_rows(s.lum.data(), s.tmp.data(), w, h, filters.features.gauss);
-    feature_magnitude(s.lum, s.tmp, s.yy, s.cx, out.edge, w, h, filters.features, filters.features.edge);
-    feature_magnitude(s.lum, s.tmp, s.yy, s.cx, out.point, w, h, filters.features, filters.features.point);
+// sqrt(x^2 + y^2) into x: a detector's response to its kernel pair (d(x) g(y), g(x) d(y)).
+GLASSBENCH_SIMD_CLONES
+void magnitude_row(float* __restrict x, const float* __restrict y, int n) {
+    for (int i = 0; i < n; ++i) x[i] = length(x[i], y[i]);
+}
+
+constexpr int kGroup = 8;  // output rows computed together (they share the column taps' input rows)
+
+// Rows of one plane kept while the column pass still reads them: image row j in slot j % size.
+// With size 2R + kGroup, the ring holds every row the column taps of a group of output rows
+// reach. Slots are a cache line longer than a multiple of 64 bytes, so that the rows one pass
+// reads do not all fall into the same cache sets (with 4 KB rows they would: 1024-pixel images).
+class RowRing {
+public:
+    RowRing(int size, int width)
+        : m_size(size), m_stride((width + 15) / 16 * 16 + 16), m_data(static_cast<std::size_t>(size) * m_stride) {}
+    float* row(int j) { return m_data.data() + static_cast<std::size_t>(j % m_size) * m_stride; }
+
+private:
+    int m_size, m_stride;
+    std::vector<float> m_data;
+};
+
+// One image's state in the row-streaming pipeline: a source row in YCxCz and luminance, padded
+// with replicated edges (the padding of FLIP's reference code) for the row pass; the rings of
+// row-filtered rows; and a group of output rows, the Hunt-adjusted Lab of the CSF-filtered image
+// and the magnitudes of its edge and point responses. About a megabyte, so the pipeline runs in
+// cache; full-image planes had made it wait on memory and page faults.
+struct ImageStream {
+    ImageStream(const Filters& f, int width);
+    int width, pad;
+    std::vector<float> padded[4];  // Y', Cx, Cz and Y/Yn of the current source row
+    std::vector<RowRing> csf[3];   // per opponent channel, one ring per CSF term
+    std::vector<RowRing> features;  // luminance filtered by the Gaussian, edge and point kernels
+    std::vector<float> opponent[3], term, response[2];  // column-pass rows (kGroup rows each)
+    std::vector<float> l, a, b, edge, point;          // the output rows (kGroup rows each)
+    std::vector<const float*> taps;                   // input row pointers of one pass
+    std::vector<float*> outputs;                      // output row pointers of one pass
+};
+
+ImageStream::ImageStream(const Filters& f, int w) : width(w), pad(f.radius), taps(2 * f.radius + kGroup) {
+    const int ring = 2 * f.radius + kGroup;
+    const std::size_t group = static_cast<std::size_t>(kGroup) * w;
+    for (auto& p : padded) p.resize(static_cast<std::size_t>(w + 2 * pad));
+    for (int c = 0; c < 3; ++c) csf[c].assign(f.channels[c].kernels.size(), RowRing(ring, w));
+    features.assign(3, RowRing(ring, w));
+    for (auto* row : {&opponent[0], &opponent[1], &opponent[2], &term, &response[0], &response[1], &l, &a, &b, &edge,
+                      &point})
+        row->resize(group);
+}
+
+// dst[i] = kernel k[i] along the padded row (replicated edges), for n <= 3 kernels of one radius
+// <= pad: one pass over the row for all of them.
+void row_pass(ImageStream& s, const std::vector<float>& padded, const Kernel* const* k, int n, float* const* dst) {
+    const int count = 2 * k[0]->radius + 1;
+    const float* taps[3];
+    for (int i = 0; i < n; ++i) taps[i] = k[i]->taps.data();
+    for (int t = 0; t < count; ++t) s.taps[t] = padded.data() + (s.pad - k[0]->radius) + t;
+    detail::weighted_row_sums(s.taps.data(), taps, n, count, dst, 1, s.width);
+}
+
+// Output rows [y, y + rows) of kernels k[i] (n <= 3, one radius) down the ring's columns, rows
+// clamped to the image (replicated edges); kernel i's rows go to dst[i], one row after another.
+void column_pass(ImageStream& s, RowRing& ring, int y, int rows, int height, const Kernel* const* k, int n,
+                 float* const* dst) {
+    const int r = k[0]->radius;
+    const float* taps[3];
+    for (int i = 0; i < n; ++i) taps[i] = k[i]->taps.data();
+    for (int t = 0; t < 2 * r + rows; ++t) s.taps[t] = ring.row(std::clamp(y + t - r, 0, height - 1));
+    s.outputs.clear();
+    for (int i = 0; i < n; ++i)
+        for (int g = 0; g < rows; ++g) s.outputs.push_back(dst[i] + static_cast<std::size_t>(g) * s.width);
+    detail::weighted_row_sums(s.taps.data(), taps, n, 2 * r + 1, s.outputs.data(), rows, s.width);
+}
+
+// Source row j of img through the display into YCxCz and luminance, then through every row kernel.
+// The kernels of a CSF channel share a radius, as do the three detectors.
+void produce_row(const ColourPlanes& img, int j, const Display& display, const Filters& f, ImageStream& s) {
+    const int w = s.width, pad = s.pad;
+    const std::size_t at = static_cast<std::size_t>(j) * w;
+    to_opponent_row(img.r.data() + at, img.g.data() + at, img.b.data() + at, display, s.padded[3].data() + pad,
+                    s.padded[0].data() + pad, s.padded[1].data() + pad, s.padded[2].data() + pad, w);
+    for (auto& p : s.padded) {
+        std::fill(p.begin(), p.begin() + pad, p[pad]);
+        std::fill(p.begin() + pad + w, p.end(), p[pad + w - 1]);
+    }
+    for (int c = 0; c < 3; ++c) {
+        const Kernel* kernels[3] = {};
+        float* rows[3];
+        const int n = static_cast<int>(s.csf[c].size());
+        for (int k = 0; k < n; ++k) {
+            kernels[k] = &f.channels[c].kernels[static_cast<std::size_t>(k)];
+            rows[k] = s.csf[c][static_cast<std::size_t>(k)].row(j);
+        }
+        row_pass(s, s.padded[c], kernels, n, rows);
+    }
+    const Kernel* detectors[3] = {&f.features.gauss, &f.features.edge, &f.features.point};
+    float* rows[3] = {s.features[0].row(j), s.features[1].row(j), s.features[2].row(j)};
+    row_pass(s, s.padded[3], detectors, 3, rows);
+}
+
+// Output rows [y, y + rows): the CSF-filtered opponent channels (a two-term channel is
+// w0 G0 + w1 G1) to Hunt Lab, and each detector's response to (d(x) g(y), g(x) d(y)).
+void consume_rows(int y, int rows, int height, const Filters& f, ImageStream& s) {
+    const int n = rows * s.width;
+    for (int c = 0; c < 3; ++c) {
+        const CsfChannel& ch = f.channels[c];
+        const Kernel* first = &ch.kernels[0];
+        float* out = s.opponent[c].data();
+        column_pass(s, s.csf[c][0], y, rows, height, &first, 1, &out);
+        if (ch.kernels.size() == 1) continue;
+        const Kernel* second = &ch.kernels[1];
+        float* term = s.term.data();
+        column_pass(s, s.csf[c][1], y, rows, height, &second, 1, &term);
+        blend_row(s.opponent[c].data(), s.term.data(), ch.weights[0], ch.weights[1], n);
+    }
+    to_lab_row(s.opponent[0].data(), s.opponent[1].data(), s.opponent[2].data(), s.l.data(), s.a.data(), s.b.data(), n);
+    const FeatureKernels& k = f.features;
+    const Kernel* gauss = &k.gauss;
+    float* edge = s.edge.data();
+    float* point = s.point.data();
+    column_pass(s, s.features[1], y, rows, height, &gauss, 1, &edge);
+    column_pass(s, s.features[2], y, rows, height, &gauss, 1, &point);
+    const Kernel* derivatives[2] = {&k.edge, &k.point};
+    float* responses[2] = {s.response[0].data(), s.response[1].data()};
+    column_pass(s, s.features[0], y, rows, height, derivatives, 2, responses);
+    magnitude_row(edge, responses[0], n);
+    magnitude_row(point, responses[1], n);
 }
 
 // Colour error redistribution (FLIP paper, Eq. 4): HyAB^qc with qc = 0.7, mapped so that the
@@ -330,56 +404,74 @@ float redistribute(float e, float cmax) {
     return e < pccmax ? pt / pccmax * e : pt + (e - pccmax) / (cmax - pccmax) * (1 - pt);
 }
 
-}  // namespace
-
-double pixels_per_degree(double distance_m, double width_m, double width_px) {
-    return distance_m * width_px / width_m * pi / 180;
-}
-
-namespace {
-
-// Colour error (Eq. 4), feature error (Eq. 5) and their combination dE_c^(1 - dE_f) (Eq. 6)
-// over pixels [begin, end): out = value when first, else max(out, value).
+// Colour error (Eq. 4), feature error (Eq. 5) and their combination dE_c^(1 - dE_f) (Eq. 6) of the
+// first n pixels of the output rows: out = value when first, else max(out, value).
 GLASSBENCH_SIMD_CLONES
-void combine(const Features& fr, const Features& ft, float cmax, bool first, std::vector<float>& out,
-             std::size_t begin, std::size_t end) {
+void combine_rows(const ImageStream& r, const ImageStream& t, float cmax, bool first, float* out, int n) {
     constexpr float qc = 0.7f;
     const float inv_sqrt2 = 1 / std::sqrt(2.0f);
-    for (std::size_t i = begin; i < end; ++i) {
-        const float e = hyab(fr.l[i] - ft.l[i], fr.a[i] - ft.a[i], fr.b[i] - ft.b[i]);
+    for (int i = 0; i < n; ++i) {
+        const float e = hyab(r.l[i] - t.l[i], r.a[i] - t.a[i], r.b[i] - t.b[i]);
         const float colour_error = redistribute(std::pow(e, qc), cmax);
-        const float feature = std::max(std::abs(fr.edge[i] - ft.edge[i]), std::abs(fr.point[i] - ft.point[i]));
+        const float feature = std::max(std::abs(r.edge[i] - t.edge[i]), std::abs(r.point[i] - t.point[i]));
         const float feature_error = std::sqrt(feature * inv_sqrt2);  // q_f = 0.5
         const float value = std::pow(colour_error, 1 - feature_error);
         out[i] = first ? value : std::max(out[i], value);
     }
 }
 
-// Everything LDR-FLIP needs besides its inputs, allocated once per map.
-struct FlipState {
-    FlipState(double ppd, std::size_t n) : filters(make_filters(ppd)), scratch(n), ref(n), test(n) {}
-    Filters filters;
-    Workspace scratch;
-    Features ref, test;
+// Both images' streams of one thread.
+struct StreamPair {
+    ImageStream ref, test;
 };
 
-// LDR-FLIP of the displayed pair into out (see combine).
-void flip_into(const ColourPlanes& ref, const ColourPlanes& test, const Display& display, FlipState& st, bool first,
-               std::vector<float>& out) {
-    prepare(ref, display, st.filters, st.scratch, st.ref);
-    prepare(test, display, st.filters, st.scratch, st.test);
+// LDR-FLIP of the pair under each display in turn, max-combined, for output rows [y0, y1), kGroup
+// rows at a time. A group needs the source rows within the filters' radius R, so the chunk starts
+// R rows early and each ring keeps 2R + kGroup row-filtered rows.
+void flip_rows(const ColourPlanes& ref, const ColourPlanes& test, const std::vector<Display>& displays,
+               const Filters& f, StreamPair& s, int y0, int y1, float* out) {
     const Lab green = hunt_lab(0, 1, 0, coefficients()), blue = hunt_lab(0, 0, 1, coefficients());
     const float cmax = std::pow(hyab(green.l - blue.l, green.a - blue.a, green.b - blue.b), 0.7f);
-    for_pixels(out.size(), [&](std::size_t b, std::size_t e) { combine(st.ref, st.test, cmax, first, out, b, e); });
+    const int h = ref.height;
+    for (std::size_t k = 0; k < displays.size(); ++k) {
+        int next = std::max(0, y0 - f.radius);
+        for (int y = y0; y < y1; y += kGroup) {
+            const int rows = std::min(kGroup, y1 - y);
+            for (; next <= std::min(h - 1, y + rows - 1 + f.radius); ++next) {
+                produce_row(ref, next, displays[k], f, s.ref);
+                produce_row(test, next, displays[k], f, s.test);
+            }
+            consume_rows(y, rows, h, f, s.ref);
+            consume_rows(y, rows, h, f, s.test);
+            combine_rows(s.ref, s.test, cmax, k == 0, out + static_cast<std::size_t>(y) * ref.width, rows * ref.width);
+        }
+    }
+}
+
+// FLIP over the whole image in chunks of rows, in parallel; one StreamPair per thread. Chunks of at
+// least 4R rows keep the recomputed rows above each chunk below a third of the row work, about
+// eight chunks keep both cores busy, and whole groups keep the column passes' blocks full.
+std::vector<float> flip_map(const ColourPlanes& ref, const ColourPlanes& test, const std::vector<Display>& displays,
+                            double ppd) {
+    const Filters f = make_filters(ppd);
+    std::vector<float> out = detail::large_vector<float>(ref.size());
+    tbb::enumerable_thread_specific<StreamPair> streams(
+        [&] { return StreamPair{ImageStream(f, ref.width), ImageStream(f, ref.width)}; });
+    const int h = ref.height, rows = (std::max(4 * f.radius, (h + 7) / 8) + kGroup - 1) / kGroup * kGroup;
+    tbb::parallel_for(0, (h + rows - 1) / rows, [&](int c) {
+        flip_rows(ref, test, displays, f, streams.local(), c * rows, std::min(h, (c + 1) * rows), out.data());
+    });
+    return out;
 }
 
 }  // namespace
 
+double pixels_per_degree(double distance_m, double width_m, double width_px) {
+    return distance_m * width_px / width_m * pi / 180;
+}
+
 std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options) {
-    FlipState state(options.pixels_per_degree, ref.size());
-    std::vector<float> out = detail::large_vector<float>(ref.size());
-    flip_into(ref, test, Display{}, state, true, out);
-    return out;
+    return flip_map(ref, test, {Display{}}, options.pixels_per_degree);
 }
 
 float flip_tone_map(float x) { return aces(x); }
@@ -417,14 +509,11 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
 
 std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
                             const FlipOptions& options) {
-    FlipState state(options.pixels_per_degree, ref.size());
-    std::vector<float> out = detail::large_vector<float>(ref.size());
     const double step = (exposures.stop - exposures.start) / std::max(exposures.count - 1, 1);
-    for (int k = 0; k < exposures.count; ++k) {
-        const Display display{true, static_cast<float>(std::exp2(exposures.start + k * step))};
-        flip_into(ref, test, display, state, k == 0, out);
-    }
-    return out;
+    std::vector<Display> displays;
+    for (int k = 0; k < exposures.count; ++k)
+        displays.push_back(Display{true, static_cast<float>(std::exp2(exposures.start + k * step))});
+    return flip_map(ref, test, displays, options.pixels_per_degree);
 }
 
 }  // namespace glassbench
