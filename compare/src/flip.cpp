@@ -120,6 +120,36 @@ float aces(float x) {
     return unit((k0 * d * d + k1 * d) / (k3 * d * d + k4 * d + k5));
 }
 
+// x^y for x >= 0 as 2^(y log2 x), branch-free so that the error loop vectorises (libm's powf, a
+// call per pixel, was a seventh of HDR-FLIP). log2 x = e + ln(m)/ln 2 with the mantissa m in
+// [sqrt(1/2), sqrt(2)) and ln m = 2 atanh((m - 1)/(m + 1)) by its series to s^9 (truncation below
+// 4e-10); 2^z = 2^n 2^f with n = round(z), |f| <= 1/2, 2^f by its Taylor series to degree 7 (below
+// 6e-9). Results below 2^-126 flush to 0; 0^y is 0 for y > 0 and x^0 is 1, as pow.
+[[gnu::always_inline]] inline float pow_nonneg(float x, float y) {
+    const bool subnormal = x < 0x1p-126f;
+    const float xs = subnormal ? x * 0x1p24f : x;
+    std::uint32_t bits;
+    std::memcpy(&bits, &xs, sizeof bits);
+    const std::uint32_t mantissa_bits = (bits & 0x007fffffu) | 0x3f800000u;  // m in [1, 2)
+    float m;
+    std::memcpy(&m, &mantissa_bits, sizeof m);
+    const bool upper = m > 1.41421356f;
+    m = upper ? 0.5f * m : m;
+    const int e = static_cast<int>(bits >> 23) - (subnormal ? 151 : 127) + (upper ? 1 : 0);
+    const float s = (m - 1) / (m + 1), s2 = s * s;
+    const float ln_m = 2 * s * (1 + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9)))));
+    // z = y log2 x in double: in float, e + log2 m would lose log2 m's low bits for large |e|.
+    const double z = std::min(std::max(y * (e + ln_m * 1.4426950408889634), -127.0), 127.0);
+    const double n = (z + 0x1.8p52) - 0x1.8p52;  // round to nearest (|z| <= 127 < 2^51)
+    const float a = static_cast<float>((z - n) * 0.6931471805599453);
+    const float p =
+        1 + a * (1 + a * (0.5f + a * (1.0f / 6 + a * (1.0f / 24 + a * (1.0f / 120 + a * (1.0f / 720 + a * (1.0f / 5040)))))));
+    const std::uint32_t scale_bits = static_cast<std::uint32_t>(static_cast<int>(n) + 127) << 23;  // 2^n; n = -127 gives 0
+    float scale;
+    std::memcpy(&scale, &scale_bits, sizeof scale);
+    return x > 0 ? p * scale : (y == 0 ? 1.0f : 0.0f);
+}
+
 // HyAB distance (FLIP paper, Eq. 3): |dL| + ||(da, db)||.
 float hyab(float dl, float da, float db) { return std::abs(dl) + length(da, db); }
 
@@ -406,18 +436,25 @@ float redistribute(float e, float cmax) {
 
 // Colour error (Eq. 4), feature error (Eq. 5) and their combination dE_c^(1 - dE_f) (Eq. 6) of the
 // first n pixels of the output rows: out = value when first, else max(out, value).
-GLASSBENCH_SIMD_CLONES
-void combine_rows(const ImageStream& r, const ImageStream& t, float cmax, bool first, float* out, int n) {
+[[gnu::always_inline]] inline float flip_value(float dl, float da, float db, float dedge, float dpoint, float cmax) {
     constexpr float qc = 0.7f;
-    const float inv_sqrt2 = 1 / std::sqrt(2.0f);
-    for (int i = 0; i < n; ++i) {
-        const float e = hyab(r.l[i] - t.l[i], r.a[i] - t.a[i], r.b[i] - t.b[i]);
-        const float colour_error = redistribute(std::pow(e, qc), cmax);
-        const float feature = std::max(std::abs(r.edge[i] - t.edge[i]), std::abs(r.point[i] - t.point[i]));
-        const float feature_error = std::sqrt(feature * inv_sqrt2);  // q_f = 0.5
-        const float value = std::pow(colour_error, 1 - feature_error);
-        out[i] = first ? value : std::max(out[i], value);
-    }
+    const float colour_error = redistribute(pow_nonneg(hyab(dl, da, db), qc), cmax);
+    const float feature_error = std::sqrt(std::max(std::abs(dedge), std::abs(dpoint)) * (1 / std::sqrt(2.0f)));  // q_f = 0.5
+    return pow_nonneg(colour_error, 1 - feature_error);
+}
+
+GLASSBENCH_SIMD_CLONES
+void combine_rows(const ImageStream& r, const ImageStream& t, float cmax, bool first, float* __restrict out, int n) {
+    const float *rl = r.l.data(), *ra = r.a.data(), *rb = r.b.data(), *re = r.edge.data(), *rp = r.point.data();
+    const float *tl = t.l.data(), *ta = t.a.data(), *tb = t.b.data(), *te = t.edge.data(), *tp = t.point.data();
+    // Two loops: GCC does not vectorise a select on the loop-invariant `first`.
+    if (first)
+        for (int i = 0; i < n; ++i)
+            out[i] = flip_value(rl[i] - tl[i], ra[i] - ta[i], rb[i] - tb[i], re[i] - te[i], rp[i] - tp[i], cmax);
+    else
+        for (int i = 0; i < n; ++i)
+            out[i] = std::max(out[i], flip_value(rl[i] - tl[i], ra[i] - ta[i], rb[i] - tb[i], re[i] - te[i],
+                                                 rp[i] - tp[i], cmax));
 }
 
 // Both images' streams of one thread.
@@ -475,6 +512,8 @@ std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, c
 }
 
 float flip_tone_map(float x) { return aces(x); }
+
+float flip_pow(float x, float y) { return pow_nonneg(x, y); }
 
 FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<unsigned char>& valid) {
     // x_max: the input the tone mapper maps to 0.85 (HDR-FLIP paper, Section 3), the positive root

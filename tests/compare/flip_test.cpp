@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -98,6 +99,24 @@ TEST(Flip, ToneMapperIsAcesOfPointSixX) {
     EXPECT_EQ(flip_tone_map(1e30f), 1.0f);
     const float x = 0.6f * 1.0f;
     EXPECT_NEAR(flip_tone_map(1.0f), x * (2.51f * x + 0.03f) / (x * (2.43f * x + 0.59f) + 0.14f), 1e-6);
+}
+
+// The error terms' power against double pow over every range FLIP meets: HyAB distances up to a
+// few hundred (Eq. 4's ^0.7), redistributed errors in [0, 1] raised to 1 - dE_f in [0, 1] (Eq. 6),
+// down to subnormal inputs. 1e-6 relative is 8 float ulps: far below what moves a FLIP mean (the
+// NVlabs cross-check asserts 5e-6) and far above the bound the series give (about 3 ulps).
+TEST(Flip, PowerMatchesPowWithinOneInAMillion) {
+    double worst = 0;
+    for (float x = 1e-37f; x < 1e3f; x *= 1.0137f)
+        for (float y : {0.0f, 0.05f, 0.3f, 0.5f, 0.7f, 0.9f, 1.0f}) {
+            const double exact = std::pow(static_cast<double>(x), static_cast<double>(y));
+            if (exact < 0x1p-126) continue;  // results below the normal range flush to 0 (documented)
+            worst = std::max(worst, std::abs(flip_pow(x, y) - exact) / exact);
+        }
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_EQ(flip_pow(0.0f, 0.7f), 0.0f);
+    EXPECT_EQ(flip_pow(0.0f, 0.0f), 1.0f);
+    EXPECT_EQ(flip_pow(1.0f, 0.3f), 1.0f);
 }
 
 TEST(Flip, ExposureRangeMapsMaxAndMedianLuminanceTo085) {

@@ -36,6 +36,10 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
 // The tone mapper of HDR-FLIP: Narkowicz's fit of ACES applied to 0.6 x, clamped to [0, 1].
 float flip_tone_map(float x);
 
+// x^y for x >= 0, as FLIP's error terms (Eq. 4-6) raise to powers: branch-free and vectorised,
+// within 1e-6 of pow relative where the result is a normal float; 0^y = 0 for y > 0, x^0 = 1.
+float flip_pow(float x, float y);
+
 // HDR-FLIP: per pixel, the maximum of LDR-FLIP over the exposures, each image scaled by
 // 2^exposure and tone-mapped by flip_tone_map.
 std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
