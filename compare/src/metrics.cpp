@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "glassbench/error.h"
 #include "glassbench/large_buffer.h"
+#include "glassbench/simd_clones.h"
 
 namespace glassbench {
 
@@ -74,14 +76,46 @@ const std::vector<std::string>& difference_channels() {
 
 namespace {
 
-// The three per-sample differences for one test value t against reference value r.
-struct Diff {
-    float abs, sq, rel;
-};
-
-inline Diff diff(float r, float t, float eps) {
+// Difference of kind Kind (0 absolute, 1 squared, 2 relative) of test value t to reference value r.
+template <int Kind>
+[[gnu::always_inline]] inline float difference(float r, float t, float eps) {
     const float d = t - r;
-    return {std::abs(d), d * d, std::abs(d) / (std::abs(r) + eps)};
+    if constexpr (Kind == 0) return std::abs(d);
+    else if constexpr (Kind == 1) return d * d;
+    else return std::abs(d) / (std::abs(r) + eps);
+}
+
+// One kind's five maps over n pixels: RGB mean, R, G, B, luminance. Restrict-qualified parameters,
+// so that the loop vectorises.
+template <int Kind>
+[[gnu::always_inline]] inline void kind_maps(const float* __restrict rr, const float* __restrict rg,
+                                             const float* __restrict rb, const float* __restrict tr,
+                                             const float* __restrict tg, const float* __restrict tb, float eps,
+                                             float* __restrict mean, float* __restrict mr, float* __restrict mg,
+                                             float* __restrict mb, float* __restrict my, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const float dr = difference<Kind>(rr[i], tr[i], eps), dg = difference<Kind>(rg[i], tg[i], eps),
+                    db = difference<Kind>(rb[i], tb[i], eps);
+        mean[i] = (dr + dg + db) / 3;
+        mr[i] = dr;
+        mg[i] = dg;
+        mb[i] = db;
+        my[i] = difference<Kind>(luminance(rr[i], rg[i], rb[i]), luminance(tr[i], tg[i], tb[i]), eps);
+    }
+}
+
+// The 15 maps of pixels [begin, end): m[kind * 5 + channel], channel 0 the RGB mean, 1..3 R, G,
+// B, 4 luminance.
+GLASSBENCH_SIMD_CLONES
+void difference_block(const ColourPlanes& ref, const ColourPlanes& test, float eps, float* const* m,
+                      std::size_t begin, std::size_t end) {
+    const float *rr = ref.r.data() + begin, *rg = ref.g.data() + begin, *rb = ref.b.data() + begin;
+    const float *tr = test.r.data() + begin, *tg = test.g.data() + begin, *tb = test.b.data() + begin;
+    const std::size_t n = end - begin;
+    kind_maps<0>(rr, rg, rb, tr, tg, tb, eps, m[0] + begin, m[1] + begin, m[2] + begin, m[3] + begin, m[4] + begin, n);
+    kind_maps<1>(rr, rg, rb, tr, tg, tb, eps, m[5] + begin, m[6] + begin, m[7] + begin, m[8] + begin, m[9] + begin, n);
+    kind_maps<2>(rr, rg, rb, tr, tg, tb, eps, m[10] + begin, m[11] + begin, m[12] + begin, m[13] + begin,
+                 m[14] + begin, n);
 }
 
 }  // namespace
@@ -91,21 +125,14 @@ void add_difference_maps(const ColourPlanes& ref, const ColourPlanes& test, cons
     const std::size_t n = ref.size();
     const std::size_t first = out.maps.size();
     for (const auto& kind : difference_kinds())
-        for (const auto& ch : difference_channels())
-            out.maps.push_back({ch.empty() ? kind : kind + "." + ch, detail::large_vector<float>(n)});
-    // Map index = first + kind * 5 + channel, channel 0 the RGB mean, 1..3 R, G, B, 4 luminance.
-    auto at = [&](int kind, int ch) -> float* { return out.maps[first + kind * 5 + ch].values.data(); };
-    const float eps = options.relative_epsilon;
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-        const Diff d[3] = {diff(ref.r[i], test.r[i], eps), diff(ref.g[i], test.g[i], eps),
-                           diff(ref.b[i], test.b[i], eps)};
-        const Diff y = diff(luminance(ref.r[i], ref.g[i], ref.b[i]), luminance(test.r[i], test.g[i], test.b[i]), eps);
-        const float per_kind[3][5] = {
-            {(d[0].abs + d[1].abs + d[2].abs) / 3, d[0].abs, d[1].abs, d[2].abs, y.abs},
-            {(d[0].sq + d[1].sq + d[2].sq) / 3, d[0].sq, d[1].sq, d[2].sq, y.sq},
-            {(d[0].rel + d[1].rel + d[2].rel) / 3, d[0].rel, d[1].rel, d[2].rel, y.rel}};
-        for (int k = 0; k < 3; ++k)
-            for (int c = 0; c < 5; ++c) at(k, c)[i] = per_kind[k][c];
+        for (const auto& ch : difference_channels()) out.maps.push_back({ch.empty() ? kind : kind + "." + ch, {}});
+    // First-touching 15 fresh maps is most of the cost (page faults): done on all cores at once.
+    tbb::parallel_for(std::size_t{0}, std::size_t{15},
+                      [&](std::size_t m) { out.maps[first + m].values = detail::large_vector<float>(n); });
+    float* maps[15];
+    for (std::size_t m = 0; m < 15; ++m) maps[m] = out.maps[first + m].values.data();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+        difference_block(ref, test, options.relative_epsilon, maps, r.begin(), r.end());
     });
 }
 
