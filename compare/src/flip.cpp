@@ -488,10 +488,10 @@ void flip_rows(const ColourPlanes& ref, const ColourPlanes& test, const std::vec
 // FLIP over the whole image in chunks of rows, in parallel; one StreamPair per thread. Chunks of at
 // least 4R rows keep the recomputed rows above each chunk below a third of the row work, about
 // eight chunks keep both cores busy, and whole groups keep the column passes' blocks full.
-std::vector<float> flip_map(const ColourPlanes& ref, const ColourPlanes& test, const std::vector<Display>& displays,
+MapValues flip_map(const ColourPlanes& ref, const ColourPlanes& test, const std::vector<Display>& displays,
                             double ppd) {
     const Filters f = make_filters(ppd);
-    std::vector<float> out = detail::large_vector<float>(ref.size());
+    MapValues out(ref.size());
     tbb::enumerable_thread_specific<StreamPair> streams(
         [&] { return StreamPair{ImageStream(f, ref.width), ImageStream(f, ref.width)}; });
     const int h = ref.height, rows = (std::max(4 * f.radius, (h + 7) / 8) + kGroup - 1) / kGroup * kGroup;
@@ -507,7 +507,7 @@ double pixels_per_degree(double distance_m, double width_m, double width_px) {
     return distance_m * width_px / width_m * pi / 180;
 }
 
-std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options) {
+MapValues flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options) {
     return flip_map(ref, test, {Display{}}, options.pixels_per_degree);
 }
 
@@ -523,7 +523,7 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
     const double a = k0 - t * k3, b = k1 - t * k4, c = -t * k5;
     const double x_max = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
     std::vector<float> lum;
-    const std::vector<float> all = ref.luminance();
+    const MapValues all = ref.luminance();
     for (std::size_t i = 0; i < all.size(); ++i)
         if ((valid.empty() || valid[i]) && std::isfinite(all[i])) lum.push_back(std::max(all[i], 0.0f));
     FlipExposures e;
@@ -546,7 +546,7 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
     return e;
 }
 
-std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
+MapValues flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
                             const FlipOptions& options) {
     const double step = (exposures.stop - exposures.start) / std::max(exposures.count - 1, 1);
     std::vector<Display> displays;

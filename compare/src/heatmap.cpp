@@ -86,7 +86,7 @@ const std::vector<std::string>& colormap_names() {
     return names;
 }
 
-HeatRange heatmap_range(const std::vector<float>& values, const std::vector<unsigned char>& valid,
+HeatRange heatmap_range(FloatView values, const std::vector<unsigned char>& valid,
                         const std::string& metric, const HeatmapOptions& o) {
     if (!o.automatic_range) {
         if (!(o.lo < o.hi)) throw InputError(fmt::format("heatmap range: lo must be < hi, got {},{}", o.lo, o.hi));
@@ -115,7 +115,7 @@ float heat_position(double v, const HeatRange& r, HeatScale scale) {
     return static_cast<float>(std::clamp(t, 0.0, 1.0));
 }
 
-Image render_heatmap(const std::vector<float>& values, int width, int height, const std::vector<unsigned char>& valid,
+Image render_heatmap(FloatView values, int width, int height, const std::vector<unsigned char>& valid,
                      const HeatRange& range, const HeatmapOptions& o) {
     const auto& maps = colormap_names();
     if (std::find(maps.begin(), maps.end(), o.colormap) == maps.end())
@@ -138,7 +138,8 @@ Image render_heatmap(const std::vector<float>& values, int width, int height, co
 }
 
 double automatic_exposure(const ColourPlanes& reference) {
-    std::vector<float> y = reference.luminance();
+    const MapValues luminance = reference.luminance();
+    std::vector<float> y(luminance.begin(), luminance.end());  // nearest_rank reorders it
     if (y.empty() || *std::max_element(y.begin(), y.end()) <= 1) return 0;
     const double p99 = nearest_rank(y, 0.99);
     return p99 > 0 ? -std::log2(p99) : 0;

@@ -11,8 +11,8 @@
 
 namespace glassbench {
 
-std::vector<float> ColourPlanes::luminance() const {
-    std::vector<float> y = detail::large_vector<float>(size());
+MapValues ColourPlanes::luminance() const {
+    MapValues y(size());
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = glassbench::luminance(r[i], g[i], b[i]);
     return y;
 }
@@ -30,9 +30,9 @@ ColourPlanes colour_planes(const Image& image, const std::string& source) {
     p.width = image.width;
     p.height = image.height;
     const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
-    p.r = detail::large_vector<float>(n);
-    p.g = detail::large_vector<float>(n);
-    p.b = detail::large_vector<float>(n);
+    p.r.resize(n);
+    p.g.resize(n);
+    p.b.resize(n);
     const std::size_t nc = image.channels.size();
     for (std::size_t i = 0; i < n; ++i) {
         p.r[i] = image.pixels[i * nc + cr];
@@ -126,9 +126,7 @@ void add_difference_maps(const ColourPlanes& ref, const ColourPlanes& test, cons
     const std::size_t first = out.maps.size();
     for (const auto& kind : difference_kinds())
         for (const auto& ch : difference_channels()) out.maps.push_back({ch.empty() ? kind : kind + "." + ch, {}});
-    // First-touching 15 fresh maps is most of the cost (page faults): done on all cores at once.
-    tbb::parallel_for(std::size_t{0}, std::size_t{15},
-                      [&](std::size_t m) { out.maps[first + m].values = detail::large_vector<float>(n); });
+    tbb::parallel_for(std::size_t{0}, std::size_t{15}, [&](std::size_t m) { out.maps[first + m].values.resize(n); });
     float* maps[15];
     for (std::size_t m = 0; m < 15; ++m) maps[m] = out.maps[first + m].values.data();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {

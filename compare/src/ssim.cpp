@@ -6,8 +6,7 @@
 
 namespace glassbench {
 
-std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<float>& test, int width, int height,
-                            const SsimOptions& options) {
+MapValues ssim_map(FloatView ref, FloatView test, int width, int height, const SsimOptions& options) {
     const detail::Kernel k = detail::gaussian_kernel(options.sigma, options.radius);
     const std::size_t n = ref.size();
     // (Co)variances are shift-invariant: computing them on values minus the reference's mean keeps
@@ -29,7 +28,7 @@ std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<flo
         detail::filter_separable(in->data(), out->data(), tmp.data(), width, height, k, k);
     const double c1 = (options.k1 * options.dynamic_range) * (options.k1 * options.dynamic_range);
     const double c2 = (options.k2 * options.dynamic_range) * (options.k2 * options.dynamic_range);
-    std::vector<float> out = detail::large_vector<float>(n);
+    MapValues out(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
         // Local (co)variances as E[xy] - E[x]E[y] (Wang et al., Eq. 14-16 with a Gaussian window).
         const double sx = mx[i], sy = my[i], ux = sx + c, uy = sy + c;

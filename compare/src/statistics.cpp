@@ -34,7 +34,7 @@ double weighted_percentile(const std::vector<float>& sorted, double p) {
     return sorted.back();
 }
 
-MapStats compute_map_stats(const std::vector<float>& values, int width, const std::vector<unsigned char>& select,
+MapStats compute_map_stats(FloatView values, int width, const std::vector<unsigned char>& select,
                            const StatsOptions& options) {
     MapStats s;
     // Reused per thread: a fresh multi-megabyte buffer per (map, region) costs more in page faults

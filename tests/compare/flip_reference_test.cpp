@@ -58,7 +58,7 @@ ColourPlanes make(int w, int h, const Pixel& f) {
     return p;
 }
 
-double mean(const std::vector<float>& v) {
+double mean(FloatView v) {
     double s = 0;
     for (float x : v) s += x;
     return s / static_cast<double>(v.size());

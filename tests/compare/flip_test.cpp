@@ -14,9 +14,9 @@ using test::planes;
 
 constexpr int n = 64;
 
-float centre(const std::vector<float>& map) { return map[static_cast<std::size_t>(n / 2) * n + n / 2]; }
+float centre(FloatView map) { return map[static_cast<std::size_t>(n / 2) * n + n / 2]; }
 
-double mean(const std::vector<float>& v) {
+double mean(FloatView v) {
     double s = 0;
     for (float x : v) s += x;
     return s / static_cast<double>(v.size());

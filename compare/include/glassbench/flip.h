@@ -19,7 +19,7 @@ struct FlipOptions {
 };
 
 // LDR-FLIP error map in [0, 1]. Inputs are linear RGB, clamped to [0, 1] (the display range).
-std::vector<float> flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options);
+MapValues flip_ldr(const ColourPlanes& ref, const ColourPlanes& test, const FlipOptions& options);
 
 // The exposures HDR-FLIP evaluates: count values evenly spaced from start to stop, in stops.
 struct FlipExposures {
@@ -42,7 +42,7 @@ float flip_pow(float x, float y);
 
 // HDR-FLIP: per pixel, the maximum of LDR-FLIP over the exposures, each image scaled by
 // 2^exposure and tone-mapped by flip_tone_map.
-std::vector<float> flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
+MapValues flip_hdr(const ColourPlanes& ref, const ColourPlanes& test, const FlipExposures& exposures,
                             const FlipOptions& options);
 
 }  // namespace glassbench

@@ -37,7 +37,7 @@ struct HeatRange {
 // The range of a heatmap. Fixed: (lo, hi), validated (lo < hi, lo > 0 for log). Automatic:
 // "flip" [0, 1]; "ssim" [min, 1]; other maps [0, max]; a degenerate range becomes [0, 1]; with
 // log scale [hi / 1000, hi]. Pixels with valid[i] == 0 are ignored (valid may be empty).
-HeatRange heatmap_range(const std::vector<float>& values, const std::vector<unsigned char>& valid,
+HeatRange heatmap_range(FloatView values, const std::vector<unsigned char>& valid,
                         const std::string& metric, const HeatmapOptions& options);
 
 // Position in [0, 1] of value v on the colour bar (clamped).
@@ -46,7 +46,7 @@ float heat_position(double v, const HeatRange& range, HeatScale scale);
 // The colour-mapped map with a colour bar, tick labels and the title on a dark grey canvas at
 // least 120 pixels tall; excluded pixels (valid[i] == 0) are drawn mid grey. Throws InputError
 // for an unknown colour map and Error if the font cannot be used.
-Image render_heatmap(const std::vector<float>& values, int width, int height, const std::vector<unsigned char>& valid,
+Image render_heatmap(FloatView values, int width, int height, const std::vector<unsigned char>& valid,
                      const HeatRange& range, const HeatmapOptions& options);
 
 // The exposure (stops) the sheet uses when none is given: 0 if the reference's luminance never

@@ -3,12 +3,41 @@
 // live in flip.h and ssim.h. Depends on the foundation's Image only.
 #pragma once
 
+#include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "glassbench/image.h"
+#include "glassbench/large_buffer.h"
 
 namespace glassbench {
+
+// Storage of per-pixel planes and maps: blocks of 1 MB or more are 2 MB-aligned on transparent huge
+// pages (large_buffer.h), so a 1024x1024 map faults in 2 pages instead of about a thousand; fresh
+// pages, not arithmetic, had dominated the difference maps.
+using MapValues = std::vector<float, detail::HugePageAllocator<float>>;
+
+// A read-only view of consecutive floats: a map, a plane, or a caller's std::vector<float>.
+class FloatView {
+public:
+    FloatView() = default;
+    FloatView(const float* data, std::size_t size) : m_data(data), m_size(size) {}
+    template <class Allocator>
+    FloatView(const std::vector<float, Allocator>& v) : m_data(v.data()), m_size(v.size()) {}
+    FloatView(std::initializer_list<float> v) : m_data(v.begin()), m_size(v.size()) {}  // valid for the call
+
+    const float* data() const { return m_data; }
+    std::size_t size() const { return m_size; }
+    bool empty() const { return m_size == 0; }
+    float operator[](std::size_t i) const { return m_data[i]; }
+    const float* begin() const { return m_data; }
+    const float* end() const { return m_data + m_size; }
+
+private:
+    const float* m_data = nullptr;
+    std::size_t m_size = 0;
+};
 
 // Relative luminance of linear Rec. 709 RGB (ITU-R BT.709 weights).
 inline float luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
@@ -17,9 +46,9 @@ inline float luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f
 struct ColourPlanes {
     int width = 0;
     int height = 0;
-    std::vector<float> r, g, b;
+    MapValues r, g, b;
 
-    std::vector<float> luminance() const;
+    MapValues luminance() const;
     std::size_t size() const { return r.size(); }
 };
 
@@ -29,8 +58,8 @@ ColourPlanes colour_planes(const Image& image, const std::string& source);
 
 // One per-pixel map, width*height values row-major from the top.
 struct ErrorMap {
-    std::string name;           // e.g. "abs", "abs.Y", "flip"; see docs/compare.md
-    std::vector<float> values;
+    std::string name;  // e.g. "abs", "abs.Y", "flip"; see docs/compare.md
+    MapValues values;
 };
 
 struct ErrorMaps {

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "glassbench/metrics.h"
+
 namespace glassbench {
 
 struct SsimOptions {
@@ -18,7 +20,6 @@ struct SsimOptions {
 // SSIM(x, y) = (2 mu_x mu_y + C1)(2 sigma_xy + C2) / ((mu_x^2 + mu_y^2 + C1)(sigma_x^2 + sigma_y^2 + C2))
 // per pixel, with local statistics under the Gaussian window; edges are replicated so the map has
 // the size of the input. Values in [-1, 1], 1 for identical neighbourhoods.
-std::vector<float> ssim_map(const std::vector<float>& ref, const std::vector<float>& test, int width, int height,
-                            const SsimOptions& options);
+MapValues ssim_map(FloatView ref, FloatView test, int width, int height, const SsimOptions& options);
 
 }  // namespace glassbench

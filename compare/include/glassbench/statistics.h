@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "glassbench/metrics.h"
+
 namespace glassbench {
 
 struct StatsOptions {
@@ -37,7 +39,7 @@ struct MapStats {
 
 // Statistics of values[i] over the pixels with select[i] != 0 (select empty: all pixels).
 // width locates the maximum. Values must be finite where selected.
-MapStats compute_map_stats(const std::vector<float>& values, int width, const std::vector<unsigned char>& select,
+MapStats compute_map_stats(FloatView values, int width, const std::vector<unsigned char>& select,
                            const StatsOptions& options);
 
 // Nearest-rank percentile p in [0, 1]: the value at rank ceil(p n) (1-based) of the values in

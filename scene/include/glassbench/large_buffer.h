@@ -1,19 +1,14 @@
 // Large zero-initialised buffers backed by transparent huge pages where the kernel offers them
 // (madvise mode). Measured on this platform: first-touching 64 MB costs ~600 ms with 4 KB pages
 // (a page fault every 4 KB) and ~20-80 ms with 2 MB pages; fresh pages, not arithmetic, dominated
-// every map and filter of the compare module. Shared by the compare module's planes and the cube
-// map's texels; not part of the user-facing API.
+// every map and filter of the compare module. Shared by the compare module's planes and maps
+// (MapValues in metrics.h) and the cube map's texels.
 #pragma once
 
 #include <cstddef>
 #include <cstdlib>
-#include <vector>
 
 namespace glassbench::detail {
-
-// Asks for huge pages on the 2 MB-aligned interior of [p, p + bytes); a no-op for small ranges
-// or where madvise is refused.
-void advise_huge_pages(void* p, std::size_t bytes);
 
 // Uninitialised memory, released with std::free; throws std::bad_alloc. Blocks of 1 MB or more are
 // 2 MB-aligned and advised whole (HugePageAllocator, the cube map's texels).
@@ -31,15 +26,5 @@ struct HugePageAllocator {
     friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
     friend bool operator!=(const HugePageAllocator&, const HugePageAllocator&) { return false; }
 };
-
-// A vector of n copies of value whose storage was advised before it was first touched.
-template <class T>
-std::vector<T> large_vector(std::size_t n, const T& value = T()) {
-    std::vector<T> v;
-    v.reserve(n);
-    advise_huge_pages(v.data(), n * sizeof(T));
-    v.assign(n, value);
-    return v;
-}
 
 }  // namespace glassbench::detail
