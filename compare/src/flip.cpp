@@ -522,8 +522,9 @@ FlipExposures flip_exposure_range(const ColourPlanes& ref, const std::vector<uns
                      k5 = 0.14;
     const double a = k0 - t * k3, b = k1 - t * k4, c = -t * k5;
     const double x_max = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
-    std::vector<float> lum;
     const MapValues all = ref.luminance();
+    MapValues lum;
+    lum.reserve(all.size());
     for (std::size_t i = 0; i < all.size(); ++i)
         if ((valid.empty() || valid[i]) && std::isfinite(all[i])) lum.push_back(std::max(all[i], 0.0f));
     FlipExposures e;

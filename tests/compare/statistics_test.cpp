@@ -46,7 +46,8 @@ TEST(Statistics, SelectionMeanRmsMaxLocationAndFractions) {
 }
 
 TEST(Statistics, EmptySelectionGivesZeroCount) {
-    const MapStats s = compute_map_stats({1, 2}, 2, {0, 0}, {});
+    const std::vector<float> v{1, 2};
+    const MapStats s = compute_map_stats(v, 2, {0, 0}, {});
     EXPECT_EQ(s.count, 0u);
     EXPECT_EQ(s.max_x, -1);
     EXPECT_EQ(s.fraction_over.size(), 3u);

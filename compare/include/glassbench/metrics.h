@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -25,7 +24,6 @@ public:
     FloatView(const float* data, std::size_t size) : m_data(data), m_size(size) {}
     template <class Allocator>
     FloatView(const std::vector<float, Allocator>& v) : m_data(v.data()), m_size(v.size()) {}
-    FloatView(std::initializer_list<float> v) : m_data(v.begin()), m_size(v.size()) {}  // valid for the call
 
     const float* data() const { return m_data; }
     std::size_t size() const { return m_size; }
