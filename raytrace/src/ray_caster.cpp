@@ -15,6 +15,7 @@
 
 #include "glassbench/error.h"
 #include "glassbench/sphere_mesh.h"
+#include "ray_caster_access.h"
 
 namespace glassbench {
 
@@ -137,6 +138,8 @@ struct RayCaster::Impl {
     SurfaceHit mesh_hit(const CastRay& ray, const RawHit& raw) const;
     SurfaceHit analytic_hit(const CastRay& ray, double t) const;
     CastRay offset_from_leaving(const CastRay& ray) const;
+    std::optional<SurfaceHit> closed_form_hit(const CastRay& ray) const;
+    void cast_embree(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 };
 
 void RayCaster::Impl::add_analytic() {
@@ -261,17 +264,22 @@ std::optional<SurfaceHit> RayCaster::cast(const CastRay& ray) const {
     return hit;
 }
 
+std::optional<SurfaceHit> RayCaster::Impl::closed_form_hit(const CastRay& ray) const {
+    double t = 0.0;
+    if (!sphere_distance(sphere, ray, t)) return std::nullopt;
+    return analytic_hit(ray, t);
+}
+
 // Packets of up to 16 rays; the double-precision rays (offset off their triangle in mesh mode) go
 // to the callbacks through the context, and each lane's Embree id is its index in the packet.
-void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
-    const Impl& m = *m_impl;
-    const bool mesh = m.mode == GeometryMode::mesh;
+void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
+    const bool mesh = mode == GeometryMode::mesh;
     for (std::size_t base = 0; base < n; base += kPacket) {
         const int count = static_cast<int>(std::min<std::size_t>(kPacket, n - base));
         CastRay offset[kPacket];
         const CastRay* packet = rays + base;
         if (mesh) {
-            for (int k = 0; k < count; ++k) offset[k] = packet[k].leaving >= 0 ? m.offset_from_leaving(packet[k]) : packet[k];
+            for (int k = 0; k < count; ++k) offset[k] = packet[k].leaving >= 0 ? offset_from_leaving(packet[k]) : packet[k];
             packet = offset;
         }
         CastContext ctx;
@@ -293,14 +301,44 @@ void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHi
             rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
             rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
         }
-        rtcIntersect16(valid, m.scene, &ctx.embree, &rh);
+        rtcIntersect16(valid, scene, &ctx.embree, &rh);
         for (int k = 0; k < count; ++k) {
             std::optional<SurfaceHit>& out = hits[base + k];
             if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) out.reset();
-            else if (mesh) out = m.mesh_hit(packet[k], RawHit{rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
-            else out = m.analytic_hit(packet[k], ctx.t[k]);
+            else if (mesh) out = mesh_hit(packet[k], RawHit{rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
+            else out = analytic_hit(packet[k], ctx.t[k]);
         }
     }
+}
+
+// On the analytic sphere a ray leaving the surface gets what the intersect callback would compute
+// (sphere_distance's chord) without Embree: with one convex primitive in a padded box, traversal
+// only decides whether the callback runs, and the callback rejects outward rays itself
+// (docs/reference.md, Geometry). Camera rays and every mesh ray are traversed; runs of consecutive
+// traversed rays keep their packets full.
+void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
+    const Impl& m = *m_impl;
+    if (m.mode == GeometryMode::mesh) {
+        m.cast_embree(rays, n, hits);
+        return;
+    }
+    std::size_t k = 0;
+    while (k < n) {
+        if (rays[k].leaving == 0) {
+            hits[k] = m.closed_form_hit(rays[k]);
+            ++k;
+            continue;
+        }
+        std::size_t end = k + 1;
+        while (end < n && rays[end].leaving != 0) ++end;
+        m.cast_embree(rays + k, end - k, hits + k);
+        k = end;
+    }
+}
+
+void detail::RayCasterAccess::cast_through_embree(const RayCaster& caster, const CastRay* rays, std::size_t n,
+                                                  std::optional<SurfaceHit>* hits) {
+    caster.m_impl->cast_embree(rays, n, hits);
 }
 
 }  // namespace glassbench

@@ -6,5 +6,8 @@ glassbench_add_test(raytrace_tests
   sampling_test.cpp
   mesh_test.cpp
   cli_test.cpp
+  bypass_test.cpp
 )
 target_link_libraries(raytrace_tests PRIVATE glassbench::raytrace glassbench::scene TBB::tbb)
+# bypass_test.cpp reaches RayCaster's forced Embree path through an internal header.
+target_include_directories(raytrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/raytrace/src)

@@ -15,6 +15,10 @@
 
 namespace glassbench {
 
+namespace detail {
+struct RayCasterAccess;  // raytrace/src/ray_caster_access.h: the traversal path for tests
+}
+
 struct CastRay {
     glm::dvec3 origin{0.0};     // world position
     glm::dvec3 direction{0.0};  // unit length
@@ -45,6 +49,7 @@ public:
     void cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 
 private:
+    friend struct detail::RayCasterAccess;
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
