@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -41,14 +42,12 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     }
 }
 
-// The children of branch b at hit h: the reflected branch and, unless the sphere is a mirror or the
-// light is totally internally reflected, the transmitted one, weighted by the Fresnel reflectance
-// R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the two
-// refractions of a path cancel (camera and environment are both outside) and are left out.
-int Transport::scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) const {
-    const glm::dvec3& d = b.direction;
-    const glm::dvec3& ng = h.geometric_normal;
-    const bool entering = glm::dot(d, ng) < 0.0;
+// The children of branch b (direction d) at hit h: the reflected branch and, unless the sphere is a
+// mirror or the light is totally internally reflected, the transmitted one, weighted by the Fresnel
+// reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the
+// two refractions of a path cancel (camera and environment are both outside) and are left out.
+int Transport::scatter(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Child out[2]) const {
+    const bool entering = glm::dot(d, h.geometric_normal) < 0.0;
     glm::dvec3 ns = h.shading_normal;
     if (m_normal_map) {
         const SurfaceFrame frame = sphere_frame(ns);
@@ -60,31 +59,40 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) cons
         n = -n;
         cos_i = -cos_i;
     }
-    const auto child = [&](const glm::dvec3& dir, double fs, double fp) {
-        Branch c = b;
-        c.origin = h.position;
-        c.direction = dir;
-        c.ws = b.ws * fs;
-        c.wp = b.wp * fp;
-        c.inside = glm::dot(dir, ng) < 0.0;
-        c.order = b.order + (c.inside ? 1 : 0);
-        c.depth = b.depth + 1;
-        c.leaving = h.primitive;
-        return c;
-    };
     const glm::dvec3 r = reflect_direction(d, n);
     if (m_kind == MaterialKind::mirror) {
-        out[0] = child(r, 1.0, 1.0);
+        out[0] = Child{r, b.ws, b.wp, b.probability};
         return 1;
     }
     const double ior = m_groups[static_cast<std::size_t>(b.group)].ior;
     const double n_i = entering ? m_ior_outside : ior, n_t = entering ? ior : m_ior_outside;
     FresnelTerms f = fresnel_dielectric(cos_i, n_i, n_t);
     if (m_average) f.rs = f.rp = f.average();
-    out[0] = child(r, f.rs, f.rp);
+    out[0] = Child{r, b.ws * f.rs, b.wp * f.rp, b.probability};
     if (f.tir) return 1;
-    out[1] = child(refract_direction(d, n, n_i / n_t, cos_i, f.cos_t), 1.0 - f.rs, 1.0 - f.rp);
+    out[1] = Child{refract_direction(d, n, n_i / n_t, cos_i, f.cos_t), b.ws * (1.0 - f.rs), b.wp * (1.0 - f.rp), b.probability};
     return 2;
+}
+
+// Queues child c of branch b at hit h, built in place, unless its throughput is below the cut-off.
+void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Child& c, const CounterRng& rng, Generation& next,
+                            glm::dvec3& tail) const {
+    if (max_component(0.5 * (c.ws + c.wp)) * c.probability < m_settings.min_weight) {
+        tail += 0.5 * (c.ws + c.wp);
+        return;
+    }
+    const bool inside = glm::dot(c.direction, h.geometric_normal) < 0.0;
+    next.rays.push_back(CastRay{h.position, c.direction, h.primitive});
+    Branch& q = next.branches.emplace_back();
+    q.ws = c.ws;
+    q.wp = c.wp;
+    q.probability = c.probability;
+    q.rng = rng;
+    q.root = b.root;
+    q.group = b.group;
+    q.order = b.order + (inside ? 1 : 0);
+    q.depth = b.depth + 1;
+    q.inside = inside;
 }
 
 // Splits (split mode) or samples (path mode) at one interface and queues the surviving children.
@@ -92,43 +100,35 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) cons
 // a Monte Carlo tracer makes with q = F, and divides by q: its expectation is the split tree. It cuts
 // a path where the split tree would cut the same branch, so the expectation equals the split result
 // including the truncation.
-void Transport::interface(Branch b, const SurfaceHit& h, std::vector<Branch>& queue, glm::dvec3& tail) const {
+void Transport::interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const {
     // Absorption along the segment may have taken the branch below the cut-off (or to 0, where path
     // mode's choice probability would be 0/0).
     if (b.depth >= m_settings.max_depth || max_component(0.5 * (b.ws + b.wp)) * b.probability < m_settings.min_weight) {
         tail += 0.5 * (b.ws + b.wp);
         return;
     }
-    Branch children[2];
-    int n = scatter(b, h, children);
+    Child children[2];
+    const int n = scatter(d, b, h, children);
     if (m_settings.mode == TransportMode::path && n == 2) {
         const double reflected = sum(children[0].ws + children[0].wp);
         const double q = reflected / (reflected + sum(children[1].ws + children[1].wp));
-        const bool pick_reflection = b.rng.next() < q;
-        Branch& c = children[pick_reflection ? 0 : 1];
+        CounterRng rng = b.rng;
+        const bool pick_reflection = rng.next() < q;
+        Child& c = children[pick_reflection ? 0 : 1];
         const double p = pick_reflection ? q : 1.0 - q;
         c.ws /= p;
         c.wp /= p;
         c.probability *= p;
-        c.rng = b.rng;
-        children[0] = c;
-        n = 1;
+        queue_child(b, h, c, rng, next, tail);
+        return;
     }
-    for (int k = 0; k < n; ++k) {
-        if (max_component(0.5 * (children[k].ws + children[k].wp)) * children[k].probability < m_settings.min_weight)
-            tail += 0.5 * (children[k].ws + children[k].wp);
-        else
-            queue.push_back(children[k]);
-    }
+    for (int k = 0; k < n; ++k) queue_child(b, h, children[k], b.rng, next, tail);
 }
 
-// Casts every branch of work.current into work.hits.
+// Casts every ray of work.current into work.hits.
 void Transport::cast_generation(TraceWorkspace& work) const {
-    work.rays.resize(work.current.size());
     work.hits.resize(work.current.size());
-    for (std::size_t k = 0; k < work.current.size(); ++k)
-        work.rays[k] = CastRay{work.current[k].origin, work.current[k].direction, work.current[k].leaving};
-    m_caster.cast(work.rays.data(), work.rays.size(), work.hits.data());
+    m_caster.cast(work.current.rays.data(), work.current.size(), work.hits.data());
 }
 
 void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const {
@@ -137,12 +137,8 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     counters.tail.assign(n, glm::dvec3(0.0));
     counters.hit.assign(n, 0);
     // Generation 0: the camera rays, shared by every channel group.
-    work.current.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        work.current[k] = Branch{};
-        work.current[k].origin = roots[k].ray.origin;
-        work.current[k].direction = roots[k].ray.direction;
-    }
+    work.current.clear();
+    for (const Root& r : roots) work.current.rays.push_back(CastRay{r.ray.origin, r.ray.direction, -1});
     cast_generation(work);
     work.next.clear();
     for (std::size_t k = 0; k < n; ++k) {
@@ -153,25 +149,26 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
         }
         counters.hit[k] = 1;
         for (std::size_t g = 0; g < m_groups.size(); ++g) {
-            Branch b = work.current[k];
+            Branch b;
             b.ws = b.wp = m_groups[g].mask;
             b.rng = roots[k].rng.stream(g);
             b.root = static_cast<int>(k);
             b.group = static_cast<int>(g);
-            interface(b, *work.hits[k], work.next, counters.tail[k]);
+            interface(roots[k].ray.direction, b, *work.hits[k], work.next, counters.tail[k]);
         }
     }
     const bool absorbing = max_component(m_absorption) > 0.0;
-    while (!work.next.empty()) {
-        work.current.swap(work.next);
+    while (work.next.size() > 0) {
+        std::swap(work.current, work.next);
         cast_generation(work);
         work.next.clear();
         for (std::size_t i = 0; i < work.current.size(); ++i) {
-            Branch& b = work.current[i];
+            Branch& b = work.current.branches[i];
+            const glm::dvec3& d = work.current.rays[i].direction;
             ++counters.segments[static_cast<std::size_t>(b.root)];
             const std::optional<SurfaceHit>& h = work.hits[i];
             if (!h) {
-                leaves.push_back(Leaf{b.root, PathLeaf{b.direction, b.ws, b.wp, b.order}});
+                leaves.push_back(Leaf{b.root, PathLeaf{d, b.ws, b.wp, b.order}});
                 continue;
             }
             if (b.inside && absorbing) {  // Beer-Lambert: exp(-sigma * length) per channel
@@ -180,7 +177,7 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
                 b.ws *= a;
                 b.wp *= a;
             }
-            interface(b, *h, work.next, counters.tail[static_cast<std::size_t>(b.root)]);
+            interface(d, b, *h, work.next, counters.tail[static_cast<std::size_t>(b.root)]);
         }
     }
 }

@@ -3,6 +3,7 @@
 // which children they follow. Depends on ray_caster.h, fresnel.h, normal_map.h.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -32,10 +33,9 @@ private:
     std::uint64_t m_counter = 0;
 };
 
-// A branch of the ray tree: a ray about to be cast and what it carries.
+// A branch of the ray tree: what it carries besides the ray it is about to cast (which sits at the
+// same index of its Generation's rays, ready to be cast without a copy).
 struct Branch {
-    glm::dvec3 origin{0.0};
-    glm::dvec3 direction{0.0};
     glm::dvec3 ws{0.0}, wp{0.0};  // estimator throughput, s and p (split mode: the tree throughput)
     double probability = 1.0;     // product of the path mode's choice probabilities (split mode: 1);
                                   // the split tree's throughput is w * probability, which the cut uses
@@ -44,8 +44,18 @@ struct Branch {
     int group = 0;                // index of the channel group (one index of refraction)
     int order = 0;                // internal segments so far (including the one about to be cast)
     int depth = 0;                // interfaces met so far
-    int leaving = -1;             // primitive the origin lies on
     bool inside = false;          // the segment about to be cast runs inside the sphere
+};
+
+// One generation of the ray trees: branches[k] is about to cast rays[k].
+struct Generation {
+    std::vector<CastRay> rays;
+    std::vector<Branch> branches;
+    std::size_t size() const { return rays.size(); }
+    void clear() {
+        rays.clear();
+        branches.clear();
+    }
 };
 
 // A camera ray of a batch and its sample's generator (already advanced past the pixel jitter).
@@ -69,8 +79,7 @@ struct TraceCounters {
 
 // Scratch space reused between batches.
 struct TraceWorkspace {
-    std::vector<Branch> current, next;
-    std::vector<CastRay> rays;
+    Generation current, next;
     std::vector<std::optional<SurfaceHit>> hits;
 };
 
@@ -89,8 +98,15 @@ private:
         double ior;        // index of the sphere for these channels
         glm::dvec3 mask;   // 1 for the channels traced with this index
     };
-    int scatter(const Branch& b, const SurfaceHit& h, Branch out[2]) const;
-    void interface(Branch b, const SurfaceHit& h, std::vector<Branch>& queue, glm::dvec3& tail) const;
+    // A child of an interface before it is queued: its direction and estimator weights.
+    struct Child {
+        glm::dvec3 direction, ws, wp;
+        double probability;
+    };
+    int scatter(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Child out[2]) const;
+    void interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const;
+    void queue_child(const Branch& b, const SurfaceHit& h, const Child& c, const CounterRng& rng, Generation& next,
+                     glm::dvec3& tail) const;
     void cast_generation(TraceWorkspace& work) const;
 
     RayCaster m_caster;
