@@ -42,57 +42,52 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     }
 }
 
-// The children of branch b (direction d) at hit h: the reflected branch and, unless the sphere is a
-// mirror or the light is totally internally reflected, the transmitted one, weighted by the Fresnel
-// reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the
-// two refractions of a path cancel (camera and environment are both outside) and are left out.
-int Transport::scatter(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Child out[2]) const {
-    const bool entering = glm::dot(d, h.geometric_normal) < 0.0;
+// The children of branch b arriving along in.d at hit h: the reflected branch and, unless the
+// sphere is a mirror or the light is totally internally reflected, the transmitted one, weighted by
+// the Fresnel reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance
+// factors of the two refractions of a path cancel (camera and environment are both outside) and are
+// left out.
+int Transport::scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Child out[2]) const {
+    const bool entering = glm::dot(in.d, h.geometric_normal) < 0.0;
     glm::dvec3 ns = h.shading_normal;
     if (m_normal_map) {
         const SurfaceFrame frame = sphere_frame(ns);
         ns = perturb_normal(frame, glm::dvec3(m_normal_map->sample(frame.u, frame.v)), m_normal_strength);
     }
-    glm::dvec3 n = entering ? ns : -ns;  // faces the incident side
-    double cos_i = -glm::dot(d, n);
-    if (cos_i < 0.0) {  // a shading normal turned away from the ray: use the side the ray comes from
-        n = -n;
-        cos_i = -cos_i;
+    in.n = entering ? ns : -ns;  // faces the incident side
+    in.cos_i = -glm::dot(in.d, in.n);
+    if (in.cos_i < 0.0) {  // a shading normal turned away from the ray: use the side the ray comes from
+        in.n = -in.n;
+        in.cos_i = -in.cos_i;
     }
-    const glm::dvec3 r = reflect_direction(d, n);
     if (m_kind == MaterialKind::mirror) {
-        out[0] = Child{r, b.ws, b.wp, b.probability};
+        out[0] = Child{b.ws, b.wp, b.probability, true};
         return 1;
     }
     const double ior = m_groups[static_cast<std::size_t>(b.group)].ior;
     const double n_i = entering ? m_ior_outside : ior, n_t = entering ? ior : m_ior_outside;
-    FresnelTerms f = fresnel_dielectric(cos_i, n_i, n_t);
+    FresnelTerms f = fresnel_dielectric(in.cos_i, n_i, n_t);
     if (m_average) f.rs = f.rp = f.average();
-    out[0] = Child{r, b.ws * f.rs, b.wp * f.rp, b.probability};
+    out[0] = Child{b.ws * f.rs, b.wp * f.rp, b.probability, true};
     if (f.tir) return 1;
-    out[1] = Child{refract_direction(d, n, n_i / n_t, cos_i, f.cos_t), b.ws * (1.0 - f.rs), b.wp * (1.0 - f.rp), b.probability};
+    in.eta = n_i / n_t;
+    in.cos_t = f.cos_t;
+    out[1] = Child{b.ws * (1.0 - f.rs), b.wp * (1.0 - f.rp), b.probability, false};
     return 2;
 }
 
-// Queues child c of branch b at hit h, built in place, unless its throughput is below the cut-off.
-void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Child& c, const CounterRng& rng, Generation& next,
-                            glm::dvec3& tail) const {
+// Queues child c of branch b at hit h in the next generation, unless its throughput is below the
+// cut-off; only then is its direction computed.
+void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
+                            Generation& next, glm::dvec3& tail) const {
     if (max_component(0.5 * (c.ws + c.wp)) * c.probability < m_settings.min_weight) {
         tail += 0.5 * (c.ws + c.wp);
         return;
     }
-    const bool inside = glm::dot(c.direction, h.geometric_normal) < 0.0;
-    next.rays.push_back(CastRay{h.position, c.direction, h.primitive});
-    Branch& q = next.branches.emplace_back();
-    q.ws = c.ws;
-    q.wp = c.wp;
-    q.probability = c.probability;
-    q.rng = rng;
-    q.root = b.root;
-    q.group = b.group;
-    q.order = b.order + (inside ? 1 : 0);
-    q.depth = b.depth + 1;
-    q.inside = inside;
+    const glm::dvec3 dir = c.reflected ? reflect_direction(in.d, in.n) : refract_direction(in.d, in.n, in.eta, in.cos_i, in.cos_t);
+    const bool inside = glm::dot(dir, h.geometric_normal) < 0.0;
+    next.rays.push_back(CastRay{h.position, dir, h.primitive});
+    next.branches.push_back(Branch{c.ws, c.wp, c.probability, rng, b.root, b.group, b.order + (inside ? 1 : 0), b.depth + 1, inside});
 }
 
 // Splits (split mode) or samples (path mode) at one interface and queues the surviving children.
@@ -107,8 +102,9 @@ void Transport::interface(const glm::dvec3& d, const Branch& b, const SurfaceHit
         tail += 0.5 * (b.ws + b.wp);
         return;
     }
+    Incidence in{d, glm::dvec3(0.0), 0.0, 0.0, 0.0};
     Child children[2];
-    const int n = scatter(d, b, h, children);
+    const int n = scatter(b, h, in, children);
     if (m_settings.mode == TransportMode::path && n == 2) {
         const double reflected = sum(children[0].ws + children[0].wp);
         const double q = reflected / (reflected + sum(children[1].ws + children[1].wp));
@@ -119,10 +115,10 @@ void Transport::interface(const glm::dvec3& d, const Branch& b, const SurfaceHit
         c.ws /= p;
         c.wp /= p;
         c.probability *= p;
-        queue_child(b, h, c, rng, next, tail);
+        queue_child(b, h, in, c, rng, next, tail);
         return;
     }
-    for (int k = 0; k < n; ++k) queue_child(b, h, children[k], b.rng, next, tail);
+    for (int k = 0; k < n; ++k) queue_child(b, h, in, children[k], b.rng, next, tail);
 }
 
 // Casts every ray of work.current into work.hits.

@@ -98,15 +98,23 @@ private:
         double ior;        // index of the sphere for these channels
         glm::dvec3 mask;   // 1 for the channels traced with this index
     };
-    // A child of an interface before it is queued: its direction and estimator weights.
-    struct Child {
-        glm::dvec3 direction, ws, wp;
-        double probability;
+    // What the children of one interface share: the incident direction d, the shading normal n
+    // facing the incident side, cos_i = -d.n, eta = n_i / n_t and Fresnel's cos_t.
+    struct Incidence {
+        glm::dvec3 d, n;
+        double cos_i, eta, cos_t;
     };
-    int scatter(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Child out[2]) const;
+    // A child before it is queued: its weights, and which of the two directions it takes (computed
+    // only for children that survive the cut).
+    struct Child {
+        glm::dvec3 ws, wp;
+        double probability;
+        bool reflected;
+    };
+    int scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Child out[2]) const;
     void interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const;
-    void queue_child(const Branch& b, const SurfaceHit& h, const Child& c, const CounterRng& rng, Generation& next,
-                     glm::dvec3& tail) const;
+    void queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
+                     Generation& next, glm::dvec3& tail) const;
     void cast_generation(TraceWorkspace& work) const;
 
     RayCaster m_caster;
