@@ -44,8 +44,9 @@ public:
     GeometryMode mode() const;
     // The nearest hit along the ray, or none. Thread-safe.
     std::optional<SurfaceHit> cast(const CastRay& ray) const;
-    // The same for rays[k], k < n, into hits[k], traced as packets of 16 (Embree's rtcIntersect16):
-    // what one ray gets does not depend on the others. Thread-safe.
+    // The same for rays[k], k < n, into hits[k], traced as packets of 16 (Embree's rtcIntersect16);
+    // rays leaving the analytic sphere get the intersect callback's closed form without traversal
+    // (the same bits). What one ray gets does not depend on the others. Thread-safe.
     void cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 
 private:
