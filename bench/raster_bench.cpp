@@ -92,23 +92,6 @@ std::string bare_sphere_fragment(const Scene& scene) {
     return assemble(stage) + kBareSphereMain;
 }
 
-// The bare program's mesh as a plain GL program would upload it: indexed, position and normal
-// interleaved (attributes 0 and 1), the normal interpolated by the rasteriser.
-void upload_indexed_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(2, buffers);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)), mesh.vertices.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(unsigned)), mesh.indices.data(), GL_STATIC_DRAW);
-    for (unsigned a = 0; a < 2; ++a) {
-        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * a * sizeof(float)));
-        glEnableVertexAttribArray(a);
-    }
-    glBindVertexArray(0);
-}
-
 // A plain GL program drawing the raster's frame for `scene`: one RGBA32F colour attachment (alpha =
 // coverage) and a depth buffer, multisampled as the scene asks and resolved by one blit, cleared,
 // background quad, indexed sphere mesh (no sphere for the background method), one glReadPixels as
@@ -119,6 +102,7 @@ public:
         const TriangleMesh mesh = uv_sphere_mesh(scene.sphere);
         m_indices = static_cast<GLsizei>(mesh.indices.size());
         upload_background_quad(m_bg_vao, m_bg_vbo);
+        // Indexed, position and normal interleaved, the normal interpolated by the rasteriser.
         upload_indexed_mesh(mesh, m_vao, m_buffers);
         upload_cube_map(env.cube(), 0, 0);
         m_background = std::make_unique<GlProgram>("bare background", assemble(background_vertex(ShaderTarget::gl45)),

@@ -109,7 +109,7 @@
         if (j > 0) idx.push(id(i, j), id(i + 1, j), id(i, j + 1));
         if (j < sp.rings - 1) idx.push(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
       }
-    // Unindexed, as corner_vertices() in raster/: each vertex holds its position, then its
+    // Unindexed, in corner_mesh()'s vertex layout (raster/): each vertex holds its position, then its
     // triangle's three corner positions and normals (21 floats), read by sphere.vert.
     const v32 = new Float32Array(verts), out = new Float32Array(21 * idx.length);
     for (let t = 0, o = 0; t < idx.length; t += 3)

@@ -15,6 +15,24 @@ void set_filtering(GLenum target, Filter filter) {
     glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
 }
 
+// Vertices of `floats` floats each, all vec3 attributes (0, 1, ...) in order, and their indices.
+void upload_vec3_mesh(const std::vector<float>& vertices, int floats, const std::vector<unsigned>& indices, unsigned& vao,
+                      unsigned buffers[2]) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(2, buffers);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(), GL_STATIC_DRAW);
+    for (int a = 0; 3 * a < floats; ++a) {
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, floats * static_cast<GLsizei>(sizeof(float)),
+                              reinterpret_cast<void*>(3 * a * sizeof(float)));
+        glEnableVertexAttribArray(a);
+    }
+    glBindVertexArray(0);
+}
+
 }  // namespace
 
 unsigned upload_cube_map(const CubeMap& cube, unsigned texture, int unit) {
@@ -44,20 +62,14 @@ unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filte
     return texture;
 }
 
-int upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned& vbo) {
-    const std::vector<float> vertices = corner_vertices(mesh);
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(1, &vbo);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
-    for (unsigned a = 0; a < 7; ++a) {
-        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, kCornerVertexFloats * sizeof(float),
-                              reinterpret_cast<void*>(3 * a * sizeof(float)));
-        glEnableVertexAttribArray(a);
-    }
-    glBindVertexArray(0);
-    return static_cast<int>(vertices.size() / kCornerVertexFloats);
+void upload_indexed_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+    upload_vec3_mesh(mesh.vertices, 6, mesh.indices, vao, buffers);
+}
+
+int upload_corner_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+    const CornerMesh corners = corner_mesh(mesh);
+    upload_vec3_mesh(corners.vertices, kCornerVertexFloats, corners.indices, vao, buffers);
+    return static_cast<int>(corners.indices.size());
 }
 
 void upload_background_quad(unsigned& vao, unsigned& vbo) {

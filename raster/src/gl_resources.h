@@ -19,9 +19,13 @@ enum class Filter { linear, nearest };
 // texture bound to `unit`: s repeats when repeat_s (else clamps), t clamps to edge.
 unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filter, bool repeat_s, int unit);
 
-// Uploads the mesh unindexed (corner_vertices: attribute 0 the position, 1-3 the triangle's corner
-// positions, 4-6 their normals) into a new vertex array and buffer; returns the vertex count.
-int upload_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned& vbo);
+// Uploads the mesh indexed into a new vertex array with a vertex buffer (attribute 0 the position,
+// 1 the normal) and an index buffer: buffers[0], buffers[1].
+void upload_indexed_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
+
+// The same for corner_mesh(mesh), as sphere.vert takes it: attribute 0 the position, 1-3 the
+// triangle's corner positions, 4-6 their normals. Returns the index count.
+int upload_corner_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
 
 // The background quad in clip coordinates at the far plane (z = w = 1), attribute 0, drawn as a
 // 4-vertex triangle strip.

@@ -78,9 +78,9 @@ struct RasterRenderer::Impl {
     std::optional<NormalMap> normal_map;
     std::unique_ptr<RenderTarget> target;
     std::unique_ptr<GlProgram> background, sphere;
-    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_vbo = 0;
+    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_buffers[2] = {0, 0};
     unsigned env_texture = 0, normal_texture = 0;
-    int sphere_vertices = 0;
+    int sphere_indices = 0;
     glm::mat3 world_to_env{1.0f};
     bool has_environment = false;
     bool uniforms_stale = true;  // the scene's material or the environment changed since they were set
@@ -101,7 +101,7 @@ RasterRenderer::Impl::~Impl() {
     glDeleteVertexArrays(1, &bg_vao);
     glDeleteBuffers(1, &bg_vbo);
     glDeleteVertexArrays(1, &sphere_vao);
-    glDeleteBuffers(1, &sphere_vbo);
+    glDeleteBuffers(2, sphere_buffers);
     glDeleteTextures(1, &env_texture);
     glDeleteTextures(1, &normal_texture);
 }
@@ -110,7 +110,7 @@ void RasterRenderer::Impl::upload_geometry() {
     upload_background_quad(bg_vao, bg_vbo);
     const TriangleMesh mesh = scene.raster.geometry == GeometryMode::mesh ? uv_sphere_mesh(scene.sphere)
                                                                            : silhouette_proxy(scene.sphere, camera.eye());
-    sphere_vertices = upload_mesh(mesh, sphere_vao, sphere_vbo);
+    sphere_indices = upload_corner_mesh(mesh, sphere_vao, sphere_buffers);
     check_gl("geometry upload");
 }
 
@@ -145,9 +145,11 @@ void RasterRenderer::Impl::draw_sphere() {
         glEnable(GL_SAMPLE_SHADING);
         glMinSampleShading(1.0f);
     }
+    // corner_mesh() stores each triangle's corners in its last vertex (GL's default).
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
     sphere->use();
     glBindVertexArray(sphere_vao);
-    glDrawArrays(GL_TRIANGLES, 0, sphere_vertices);
+    glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
     if (per_sample) glDisable(GL_SAMPLE_SHADING);
     glDisable(GL_CULL_FACE);
     glDisable(GL_DEPTH_TEST);

@@ -37,16 +37,41 @@ TriangleMesh uv_sphere_mesh(const SphereSettings& s) {
     return mesh;
 }
 
-std::vector<float> corner_vertices(const TriangleMesh& mesh) {
-    std::vector<float> out;
-    out.reserve(mesh.indices.size() * kCornerVertexFloats);
-    const auto position = [&](unsigned v) { return &mesh.vertices[6 * static_cast<std::size_t>(v)]; };
+namespace {
+
+// Appends a CornerMesh vertex at mesh point `point` carrying the corners of `triangle` (its three
+// indices into mesh), or zeros where no triangle reads them; returns its index.
+unsigned push_corner_vertex(CornerMesh& out, const TriangleMesh& mesh, unsigned point, const unsigned* triangle) {
+    const auto vertex = [&](unsigned v) { return mesh.vertices.begin() + 6 * static_cast<std::ptrdiff_t>(v); };
+    const auto index = static_cast<unsigned>(out.vertices.size() / kCornerVertexFloats);
+    out.vertices.insert(out.vertices.end(), vertex(point), vertex(point) + 3);
+    if (!triangle) {
+        out.vertices.resize(out.vertices.size() + kCornerVertexFloats - 3, 0.0f);
+        return index;
+    }
+    for (int c = 0; c < 3; ++c) out.vertices.insert(out.vertices.end(), vertex(triangle[c]), vertex(triangle[c]) + 3);
+    for (int c = 0; c < 3; ++c) out.vertices.insert(out.vertices.end(), vertex(triangle[c]) + 3, vertex(triangle[c]) + 6);
+    return index;
+}
+
+}  // namespace
+
+CornerMesh corner_mesh(const TriangleMesh& mesh) {
+    constexpr unsigned kNone = ~0u;
+    const std::size_t points = mesh.vertices.size() / 6;
+    CornerMesh out;
+    out.indices.resize(mesh.indices.size());
+    std::vector<unsigned> copy(points, kNone);  // a vertex of `out` at each mesh point
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const unsigned last = mesh.indices[t + 2];
+        out.indices[t + 2] = push_corner_vertex(out, mesh, last, &mesh.indices[t]);
+        if (copy[last] == kNone) copy[last] = out.indices[t + 2];
+    }
+    // Points that end no triangle (the north pole row, the u = 1 seam) are never provoking.
+    for (unsigned p = 0; p < points; ++p)
+        if (copy[p] == kNone) copy[p] = push_corner_vertex(out, mesh, p, nullptr);
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            out.insert(out.end(), position(mesh.indices[t + k]), position(mesh.indices[t + k]) + 3);
-            for (int c = 0; c < 3; ++c) out.insert(out.end(), position(mesh.indices[t + c]), position(mesh.indices[t + c]) + 3);
-            for (int c = 0; c < 3; ++c) out.insert(out.end(), position(mesh.indices[t + c]) + 3, position(mesh.indices[t + c]) + 6);
-        }
+        for (int k = 0; k < 2; ++k) out.indices[t + k] = copy[mesh.indices[t + k]];
     return out;
 }
 

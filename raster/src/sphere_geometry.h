@@ -28,9 +28,17 @@ TriangleMesh uv_sphere_mesh(const SphereSettings& sphere);
 // rays tangent to the sphere (half-angle asin(r/d)), enlarged by 1%.
 TriangleMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
 
-// The mesh unindexed, as sphere.vert takes it: per triangle three vertices of 21 floats, the
-// vertex's position, then the triangle's three corner positions and their three normals.
-std::vector<float> corner_vertices(const TriangleMesh& mesh);
+// The mesh as sphere.vert takes it, indexed: vertices of 21 floats, the vertex's position, then a
+// triangle's three corner positions and their three normals, which sphere.vert passes on flat.
+// Flat varyings come from a triangle's last (provoking) vertex, so each triangle gets its own copy
+// of its last corner holding its corners; its first two corners index any copy of those points.
+// The triangles and their corner order are mesh.indices', so the frame is the same as drawing
+// every triangle's three vertices unindexed, with about a third of the vertices.
+struct CornerMesh {
+    std::vector<float> vertices;
+    std::vector<unsigned> indices;
+};
+CornerMesh corner_mesh(const TriangleMesh& mesh);
 constexpr int kCornerVertexFloats = 21;
 
 struct DepthRange {
