@@ -8,6 +8,7 @@ glassbench_add_test(raster_tests
   shader_sources_test.cpp
   cli_raster_test.cpp
   fresnel_approx_test.cpp
+  sphere_geometry_test.cpp
 )
 target_link_libraries(raster_tests PRIVATE glassbench::raster glassbench::scene fmt::fmt)
 # shader_sources_test builds programs through the library's private GL helpers.
