@@ -4,14 +4,7 @@
 
 #include <vector>
 
-#include "glassbench/large_buffer.h"
-
 namespace glassbench::detail {
-
-using Plane = std::vector<float, HugePageAllocator<float>>;
-
-// A zeroed plane of n values on huge pages (large_buffer.h).
-inline Plane plane(std::size_t n) { return Plane(n); }
 
 // A 1D kernel of odd size 2*radius+1; taps[radius] is the centre.
 struct Kernel {

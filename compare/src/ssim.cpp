@@ -14,9 +14,7 @@ MapValues ssim_map(FloatView ref, FloatView test, int width, int height, const S
     double offset = 0;
     for (float v : ref) offset += v;
     const float c = static_cast<float>(offset / static_cast<double>(n));
-    detail::Plane xs = detail::plane(n), ys = detail::plane(n), xx = detail::plane(n), yy = detail::plane(n),
-                  xy = detail::plane(n), tmp = detail::plane(n), mx = detail::plane(n), my = detail::plane(n),
-                  sxx = detail::plane(n), syy = detail::plane(n), sxy = detail::plane(n);
+    MapValues xs(n), ys(n), xx(n), yy(n), xy(n), tmp(n), mx(n), my(n), sxx(n), syy(n), sxy(n);
     for (std::size_t i = 0; i < n; ++i) {
         xs[i] = ref[i] - c;
         ys[i] = test[i] - c;

@@ -42,6 +42,12 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     }
 }
 
+// The cut of the ray tree: the split tree's throughput (the estimator weight times the path mode's
+// choice probability), averaged over the polarisations, below min_weight in every channel.
+bool Transport::below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability) const {
+    return max_component(0.5 * (ws + wp)) * probability < m_settings.min_weight;
+}
+
 // The children of branch b arriving along in.d at hit h: the reflected branch and, unless the
 // sphere is a mirror or the light is totally internally reflected, the transmitted one, weighted by
 // the Fresnel reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance
@@ -80,7 +86,7 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Chil
 // cut-off; only then is its direction computed.
 void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
                             Generation& next, glm::dvec3& tail) const {
-    if (max_component(0.5 * (c.ws + c.wp)) * c.probability < m_settings.min_weight) {
+    if (below_cut(c.ws, c.wp, c.probability)) {
         tail += 0.5 * (c.ws + c.wp);
         return;
     }
@@ -98,7 +104,7 @@ void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Incidenc
 void Transport::interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const {
     // Absorption along the segment may have taken the branch below the cut-off (or to 0, where path
     // mode's choice probability would be 0/0).
-    if (b.depth >= m_settings.max_depth || max_component(0.5 * (b.ws + b.wp)) * b.probability < m_settings.min_weight) {
+    if (b.depth >= m_settings.max_depth || below_cut(b.ws, b.wp, b.probability)) {
         tail += 0.5 * (b.ws + b.wp);
         return;
     }

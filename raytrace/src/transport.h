@@ -111,6 +111,7 @@ private:
         double probability;
         bool reflected;
     };
+    bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability) const;
     int scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Child out[2]) const;
     void interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const;
     void queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
