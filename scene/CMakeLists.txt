@@ -21,4 +21,6 @@ target_link_libraries(glassbench_scene
 set_source_files_properties(src/environment.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-vectorize)
 # The cube sampler reproduces llvmpipe's float operations in order; its x86-64-v3 clone
 # (simd_clones.h, for the std::fma lerps) must not fuse any multiply-add that llvmpipe rounds twice.
-set_source_files_properties(src/cube_map.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# No trapping math (values are unchanged; FP exception flags are never read), so that sample_many's
+# branch-free face selection vectorises (GCC keeps floor out of vector loops otherwise).
+set_source_files_properties(src/cube_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")

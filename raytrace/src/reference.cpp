@@ -70,6 +70,7 @@ struct TileWorkspace {
     detail::TraceCounters counters;
     detail::TraceWorkspace trace;
     std::vector<detail::Leaf> leaves;  // the batch's leaves; their radiance is looked up afterwards (shade)
+    std::vector<glm::vec3> radiance;   // the leaves' directions, then their radiance (shade)
     std::vector<PixelSums> pixels;
 };
 
@@ -122,25 +123,18 @@ void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, T
         render_row(y, x0, std::min(x0 + kTile, image.width), image, work, rays);
 }
 
-// Adds each leaf's weight x environment radiance to its pixel. Leaves of neighbouring paths point
-// far apart in the environment, so each lookup would wait on memory: each leaf is located on the
-// cube and its texels requested kPrefetch leaves before they are read.
+// Adds each leaf's weight x environment radiance to its pixel. The batch's leaves are looked up
+// together (Environment::radiance_many): their directions are scattered over the cube, so a lookup
+// one at a time spends most of its time on mispredicted face choices.
 void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
-    constexpr std::size_t kPrefetch = 8;
     const auto& leaves = work.leaves;
-    const CubeMap& cube = environment.cube();
-    FaceCoord ahead[kPrefetch];
-    const auto request = [&](std::size_t k) {
-        ahead[k % kPrefetch] = environment.locate(glm::vec3(leaves[k].path.direction));
-        cube.prefetch(ahead[k % kPrefetch]);
-    };
-    for (std::size_t k = 0; k < std::min(kPrefetch, leaves.size()); ++k) request(k);
+    work.radiance.resize(leaves.size());
+    for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(leaves[k].path.direction);
+    environment.radiance_many(work.radiance.data(), leaves.size(), work.radiance.data());
     const int spp = settings.spp;
     for (std::size_t k = 0; k < leaves.size(); ++k) {
-        const FaceCoord fc = ahead[k % kPrefetch];
-        if (k + kPrefetch < leaves.size()) request(k + kPrefetch);
         const PathLeaf& l = leaves[k].path;
-        const glm::dvec3 radiance = l.weight() * glm::dvec3(cube.sample_at(fc));
+        const glm::dvec3 radiance = l.weight() * glm::dvec3(work.radiance[k]);
         PixelSums& p = work.pixels[static_cast<std::size_t>(leaves[k].root / spp)];
         p.total += radiance;
         if (l.order >= 0) p.orders[std::min(l.order, 3)] += radiance;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 
@@ -180,14 +181,76 @@ void CubeMap::gather_seamless(int face, int i0, int j0, glm::vec3 t[4]) const {
         if (!ok[k]) t[k] = (t[(k + 1) % 4] + t[(k + 2) % 4] + t[(k + 3) % 4]) / 3.0f;
 }
 
-void CubeMap::prefetch(const FaceCoord& fc) const {
-    // The two rows of the bilinear footprint on the direction's own face (its edge texels, which
-    // come from neighbouring faces, are rare and left to the lookup).
-    const int i = std::clamp(static_cast<int>(std::floor(fc.s * m_size - 0.5f)), 0, m_size - 1);
-    const int j = std::clamp(static_cast<int>(std::floor(fc.t * m_size - 0.5f)), 0, m_size - 1);
-    const float* face = face_begin(fc.face);
-    __builtin_prefetch(face + (static_cast<std::size_t>(j) * m_size + i) * 3);
-    __builtin_prefetch(face + (static_cast<std::size_t>(std::min(j + 1, m_size - 1)) * m_size + i) * 3);
+namespace {
+
+// Where sample_many finds a block of directions: each 2x2 footprint's first float, the bilinear
+// weights, and whether sample() must handle it (non-finite or extreme directions, footprints across
+// a face's edge). Separate arrays, so that the loop filling them vectorises.
+template <std::size_t N>
+struct Footprints {
+    std::int64_t offset[N];
+    float a[N], b[N];
+    bool special[N];
+};
+
+// select_face and sample_at's first steps for direction r into footprint k, with every branch a
+// select. The same float operations in the same order give the same bits.
+template <std::size_t N>
+inline void locate_footprint(const glm::vec3& r, int size, Footprints<N>& fp, std::size_t k) {
+    const float ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+    const float largest = std::max(ax, std::max(ay, az));
+    // select_face rescales outside [2^-60, 2^61) (infinities included) and maps 0 to +-Z. A NaN
+    // component needs no test: sc, tc and ma are the three components, so u or v is NaN and the
+    // interior test below fails.
+    const bool ordinary = (largest >= 0x1p-60f) & (largest < 0x1p61f);
+    const bool z_major = az >= std::max(ax, ay), x_major = ax > ay;
+    const bool neg_x = std::signbit(r.x), neg_y = std::signbit(r.y), neg_z = std::signbit(r.z);
+    // OpenGL 4.5 Table 8.19, as face_sc_tc.
+    const float sc = z_major ? (neg_z ? -r.x : r.x) : x_major ? (neg_x ? r.z : -r.z) : r.x;
+    const float tc = (z_major | x_major) ? -r.y : (neg_y ? -r.z : r.z);
+    const float ma = z_major ? az : x_major ? ax : ay;
+    const int face = z_major ? 4 + neg_z : x_major ? neg_x : 2 + neg_y;
+    const float half_inv = 0.5f / (ordinary ? ma : 1.0f);
+    const float n = static_cast<float>(size);
+    const float u = (sc * half_inv + 0.5f) * n - 0.5f, v = (tc * half_inv + 0.5f) * n - 0.5f;
+    const float fu = std::floor(u), fv = std::floor(v);
+    // The interior test in float, and the conversion of a selected value, keep the conversion to
+    // int defined for every input.
+    const bool interior = ordinary & (fu >= 0.0f) & (fv >= 0.0f) & (fu + 1.0f < n) & (fv + 1.0f < n);
+    const int i0 = static_cast<int>(interior ? fu : 0.0f), j0 = static_cast<int>(interior ? fv : 0.0f);
+    fp.offset[k] = (static_cast<std::int64_t>(face * size + j0) * size + i0) * 3;
+    fp.a[k] = u - fu;
+    fp.b[k] = v - fv;
+    fp.special[k] = !interior;
+}
+
+}  // namespace
+
+GLASSBENCH_SIMD_CLONES void CubeMap::sample_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const {
+    constexpr std::size_t kBlock = 64;
+    const std::size_t row = static_cast<std::size_t>(m_size) * 3;
+    const float* texels = m_texels.get();
+    Footprints<kBlock> fp;
+    for (std::size_t first = 0; first < n; first += kBlock) {
+        const std::size_t count = std::min(kBlock, n - first);
+        for (std::size_t k = 0; k < count; ++k) locate_footprint(directions[first + k], m_size, fp, k);
+        for (std::size_t k = 0; k < count; ++k) {
+            if (fp.special[k]) {
+                out[first + k] = sample(directions[first + k]);
+                continue;
+            }
+            // sample_at's bilinear blend (lp_build_lerp's fused multiply-adds), the same operations.
+            const float* p = texels + fp.offset[k];
+            const float* q = p + row;
+            glm::vec3 result;
+            for (int c = 0; c < 3; ++c) {
+                const float top = std::fma(fp.a[k], p[3 + c] - p[c], p[c]);
+                const float bottom = std::fma(fp.a[k], q[3 + c] - q[c], q[c]);
+                result[c] = std::fma(fp.b[k], bottom - top, top);
+            }
+            out[first + k] = result;
+        }
+    }
 }
 
 glm::vec3 CubeMap::sample_nearest(const glm::vec3& direction) const {

@@ -93,6 +93,11 @@ glm::mat3 rotation_about_y(double deg) {
 Environment::Environment(CubeMap cube, double rotation_deg)
     : m_cube(std::move(cube)), m_rotation_deg(rotation_deg), m_world_to_env(rotation_about_y(rotation_deg)) {}
 
+void Environment::radiance_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const {
+    for (std::size_t k = 0; k < n; ++k) out[k] = m_world_to_env * directions[k];
+    m_cube.sample_many(out, n, out);
+}
+
 Environment Environment::load(const Scene& scene) {
     const auto& e = scene.environment;
     EnvironmentReport report;

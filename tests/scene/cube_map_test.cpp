@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -151,5 +154,42 @@ TEST(CubeMap, CopiesAreDeepAndKeepEveryTexel) {
         }
         EXPECT_EQ(a.texel(5, n - 1, n - 1), glm::vec3(5.5f, 3.0f, 4.0f));
         EXPECT_EQ(c.face_data(0).data() + std::size_t(n) * n * 3, c.face_data(1).data());  // faces adjacent
+    }
+}
+
+// sample_many is sample() for a block at a time with the branches turned into selects: it must give
+// the same bits for every direction, including those it hands back to sample() (zero, signed zeros,
+// NaN, infinities, denormal and huge components, exact ties between axes, footprints across edges
+// and corners), at sizes where every footprint is special (1, 2) and where most are interior, for
+// counts that are not a multiple of its block, and in place.
+TEST(CubeMap, SampleManyGivesTheBitsOfSample) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<glm::vec3> dirs = {{0, 0, 0}, {-0.0f, 0, -0.0f}, {nan, 1, 0}, {1, nan, 0}, {0, 0, nan}, {inf, 1, 0},
+                                   {1, -inf, 2}, {1e-40f, -2e-40f, 0}, {3e30f, 1, -1}, {1, 1, 1}, {-1, 1, -1},
+                                   {1, -1, 0}, {0, 1, -1}, {1e-19f, 0, 0}, {0, -0.0f, 1}};
+    std::mt19937 rng(11);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    std::uniform_real_distribution<double> st(0.0, 1.0);
+    for (int k = 0; k < 3000; ++k) dirs.emplace_back(normal(rng), normal(rng), normal(rng));
+    for (int f = 0; f < 6; ++f)  // near edges and corners of every face
+        for (int k = 0; k < 200; ++k) dirs.emplace_back(face_direction(f, st(rng) < 0.5 ? st(rng) * 0.02 : 1.0 - st(rng) * 0.02, st(rng)));
+    for (const int n : {1, 2, 7, 64}) {
+        CubeMap cube(n);
+        std::uniform_real_distribution<float> value(0.0f, 4.0f);
+        for (int f = 0; f < 6; ++f)
+            for (float& v : cube.face_data(f)) v = value(rng);
+        for (const std::size_t count : {dirs.size(), std::size_t(63), std::size_t(1)}) {
+            std::vector<glm::vec3> got(count);
+            cube.sample_many(dirs.data(), count, got.data());
+            std::vector<glm::vec3> in_place(dirs.begin(), dirs.begin() + std::ptrdiff_t(count));
+            cube.sample_many(in_place.data(), count, in_place.data());
+            for (std::size_t k = 0; k < count; ++k) {
+                const glm::vec3 want = cube.sample(dirs[k]);
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_EQ(std::memcmp(&got[k][c], &want[c], sizeof(float)), 0) << "n " << n << " direction " << k;
+                    ASSERT_EQ(std::memcmp(&in_place[k][c], &want[c], sizeof(float)), 0) << "n " << n << " direction " << k;
+                }
+            }
+        }
     }
 }

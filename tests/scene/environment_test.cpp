@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -107,16 +108,36 @@ TEST(Environment, ProceduralDirectionEncodesTheDirection) {
     EXPECT_FLOAT_EQ(c.z, 0.0f);
 }
 
-TEST(Environment, RotationTurnsTheEnvironmentAboutUp) {
+namespace {
+
+// The procedural "direction" environment (colour encodes direction) at a face size and rotation.
+Environment rotated_direction_environment(int face_size, double rotation_deg) {
     Scene s;
     s.environment.procedural = ProceduralEnv::direction;
-    s.environment.face_size = 32;
-    s.environment.rotation_deg = 90.0;
-    const Environment env = Environment::load(s);
+    s.environment.face_size = face_size;
+    s.environment.rotation_deg = rotation_deg;
+    return Environment::load(s);
+}
+
+}  // namespace
+
+TEST(Environment, RotationTurnsTheEnvironmentAboutUp) {
+    const Environment env = rotated_direction_environment(32, 90.0);
     // An environment feature at env direction +X appears at R_y(90) (+X) = -Z in the world.
     const glm::vec3 seen = env.radiance({0.0f, 0.0f, -1.0f});
     const glm::vec3 feature = env.cube().sample({1.0f, 0.0f, 0.0f});
     EXPECT_LT(glm::length(seen - feature), 1e-5f);
+}
+
+// radiance_many rotates each direction as radiance() does and looks the batch up together: the
+// same values exactly (a rotation of 37 degrees, so that no direction maps to itself).
+TEST(Environment, RadianceManyEqualsRadianceOfEachDirection) {
+    const Environment env = rotated_direction_environment(16, 37.0);
+    std::vector<glm::vec3> dirs;
+    for (int k = 0; k < 500; ++k) dirs.emplace_back(std::sin(0.37 * k), std::cos(1.3 * k), std::sin(0.11 * k + 1.0));
+    std::vector<glm::vec3> got(dirs.size());
+    env.radiance_many(dirs.data(), dirs.size(), got.data());
+    for (std::size_t k = 0; k < dirs.size(); ++k) EXPECT_EQ(got[k], env.radiance(dirs[k])) << "direction " << k;
 }
 
 TEST(Environment, ConstantRadianceIsTheSameInEveryDirection) {

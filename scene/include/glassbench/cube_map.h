@@ -63,9 +63,11 @@ public:
     glm::vec3 sample(const glm::vec3& direction) const { return sample_at(select_face(direction)); }
     // The same lookup at a direction already located with select_face.
     glm::vec3 sample_at(const FaceCoord& fc) const;
-    // Asks the CPU to fetch the texels sample_at(fc) will read into cache, without waiting: batched
-    // lookups locate and prefetch a few lookups ahead. Changes no result.
-    void prefetch(const FaceCoord& fc) const;
+    // sample(directions[k]) into out[k] for k < n, bitwise the same. Locates a block of directions
+    // at once without branches (the face choice of scattered directions is unpredictable), then
+    // reads their texels; edge footprints and unusual directions take sample(). out may alias
+    // directions.
+    void sample_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const;
     // Nearest-texel lookup (GL_NEAREST), used by tests.
     glm::vec3 sample_nearest(const glm::vec3& direction) const;
 

@@ -37,9 +37,9 @@ public:
     glm::mat3 world_to_env() const { return m_world_to_env; }
     // Radiance arriving from world direction `direction` (not necessarily normalised).
     glm::vec3 radiance(const glm::vec3& direction) const { return m_cube.sample(m_world_to_env * direction); }
-    // Where radiance(direction) looks the cube map up: batched lookups locate once, prefetch the
-    // texels (cube().prefetch) a few lookups ahead and then read them (cube().sample_at).
-    FaceCoord locate(const glm::vec3& direction) const { return select_face(m_world_to_env * direction); }
+    // radiance(directions[k]) into out[k] for k < n, bitwise the same, vectorised over the
+    // directions (CubeMap::sample_many). out may alias directions.
+    void radiance_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const;
 
 private:
     CubeMap m_cube;
