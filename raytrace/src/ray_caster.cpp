@@ -136,9 +136,9 @@ struct RayCaster::Impl {
     void add_analytic();
     void add_mesh(const SphereSettings& settings);
     SurfaceHit mesh_hit(const CastRay& ray, const RawHit& raw) const;
-    SurfaceHit analytic_hit(const CastRay& ray, double t) const;
+    void analytic_hit(const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const;
     CastRay offset_from_leaving(const CastRay& ray) const;
-    std::optional<SurfaceHit> closed_form_hit(const CastRay& ray) const;
+    void closed_form_hit(const CastRay& ray, std::optional<SurfaceHit>& hit) const;
     void cast_embree(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 };
 
@@ -212,14 +212,11 @@ SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RawHit& raw) cons
     return h;
 }
 
-SurfaceHit RayCaster::Impl::analytic_hit(const CastRay& ray, double t) const {
-    SurfaceHit h;
-    h.t = t;
+// Constructed in place (see transport.h: a copied temporary stalls store forwarding).
+void RayCaster::Impl::analytic_hit(const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const {
     const glm::dvec3 n = glm::normalize(ray.origin + t * ray.direction - sphere.center);
-    h.position = sphere.center + sphere.radius * n;  // on the sphere to double precision, so no error accumulates over bounces
-    h.geometric_normal = h.shading_normal = n;
-    h.primitive = 0;
-    return h;
+    // The position is projected onto the sphere in double precision, so no error accumulates over bounces.
+    hit.emplace(t, sphere.center + sphere.radius * n, n, n, 0);
 }
 
 // Float traversal cannot tell on which side of a triangle a float-rounded origin lies, so a ray
@@ -264,10 +261,10 @@ std::optional<SurfaceHit> RayCaster::cast(const CastRay& ray) const {
     return hit;
 }
 
-std::optional<SurfaceHit> RayCaster::Impl::closed_form_hit(const CastRay& ray) const {
+void RayCaster::Impl::closed_form_hit(const CastRay& ray, std::optional<SurfaceHit>& hit) const {
     double t = 0.0;
-    if (!sphere_distance(sphere, ray, t)) return std::nullopt;
-    return analytic_hit(ray, t);
+    if (sphere_distance(sphere, ray, t)) analytic_hit(ray, t, hit);
+    else hit.reset();
 }
 
 // Packets of up to 16 rays; the double-precision rays (offset off their triangle in mesh mode) go
@@ -306,7 +303,7 @@ void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optio
             std::optional<SurfaceHit>& out = hits[base + k];
             if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) out.reset();
             else if (mesh) out = mesh_hit(packet[k], RawHit{rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
-            else out = analytic_hit(packet[k], ctx.t[k]);
+            else analytic_hit(packet[k], ctx.t[k], out);
         }
     }
 }
@@ -325,7 +322,7 @@ void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHi
     std::size_t k = 0;
     while (k < n) {
         if (rays[k].leaving == 0) {
-            hits[k] = m.closed_form_hit(rays[k]);
+            m.closed_form_hit(rays[k], hits[k]);
             ++k;
             continue;
         }

@@ -92,8 +92,8 @@ void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Incidenc
     }
     const glm::dvec3 dir = c.reflected ? reflect_direction(in.d, in.n) : refract_direction(in.d, in.n, in.eta, in.cos_i, in.cos_t);
     const bool inside = glm::dot(dir, h.geometric_normal) < 0.0;
-    next.rays.push_back(CastRay{h.position, dir, h.primitive});
-    next.branches.push_back(Branch{c.ws, c.wp, c.probability, rng, b.root, b.group, b.order + (inside ? 1 : 0), b.depth + 1, inside});
+    next.rays.emplace_back(h.position, dir, h.primitive);
+    next.branches.emplace_back(c.ws, c.wp, c.probability, rng, b.root, b.group, b.order + (inside ? 1 : 0), b.depth + 1, inside);
 }
 
 // Splits (split mode) or samples (path mode) at one interface and queues the surviving children.
@@ -140,13 +140,13 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     counters.hit.assign(n, 0);
     // Generation 0: the camera rays, shared by every channel group.
     work.current.clear();
-    for (const Root& r : roots) work.current.rays.push_back(CastRay{r.ray.origin, r.ray.direction, -1});
+    for (const Root& r : roots) work.current.rays.emplace_back(r.ray.origin, r.ray.direction, -1);
     cast_generation(work);
     work.next.clear();
     for (std::size_t k = 0; k < n; ++k) {
         ++counters.segments[k];
         if (!work.hits[k]) {
-            leaves.push_back(Leaf{static_cast<int>(k), PathLeaf{roots[k].ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1}});
+            leaves.emplace_back(static_cast<int>(k), roots[k].ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
             continue;
         }
         counters.hit[k] = 1;
@@ -170,7 +170,7 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
             ++counters.segments[static_cast<std::size_t>(b.root)];
             const std::optional<SurfaceHit>& h = work.hits[i];
             if (!h) {
-                leaves.push_back(Leaf{b.root, PathLeaf{d, b.ws, b.wp, b.order}});
+                leaves.emplace_back(b.root, d, b.ws, b.wp, b.order);
                 continue;
             }
             if (b.inside && absorbing) {  // Beer-Lambert: exp(-sigma * length) per channel

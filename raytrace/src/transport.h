@@ -45,7 +45,18 @@ struct Branch {
     int order = 0;                // internal segments so far (including the one about to be cast)
     int depth = 0;                // interfaces met so far
     bool inside = false;          // the segment about to be cast runs inside the sphere
+
+    Branch() = default;
+    Branch(const glm::dvec3& ws_, const glm::dvec3& wp_, double probability_, const CounterRng& rng_, int root_, int group_,
+           int order_, int depth_, bool inside_)
+        : ws(ws_), wp(wp_), probability(probability_), rng(rng_), root(root_), group(group_), order(order_), depth(depth_),
+          inside(inside_) {}
 };
+
+// Rays, branches, leaves and hits are constructed in place (emplace_back with a constructor): a
+// temporary's narrow stores read back by a wide copy stall store-to-load forwarding, and a
+// value-initialised element is cleared with `rep stos` before it is filled (both were most of
+// the transport's time, perf annotate).
 
 // One generation of the ray trees: branches[k] is about to cast rays[k].
 struct Generation {
@@ -68,6 +79,9 @@ struct Root {
 struct Leaf {
     int root;
     PathLeaf path;
+
+    Leaf(int root_, const glm::dvec3& direction, const glm::dvec3& ws, const glm::dvec3& wp, int order)
+        : root(root_), path{direction, ws, wp, order} {}
 };
 
 // Per camera ray of a batch: what tracing it cost and cut.

@@ -226,27 +226,42 @@ inline void locate_footprint(const glm::vec3& r, int size, Footprints<N>& fp, st
 
 }  // namespace
 
+// Each block is located one block ahead of its reads, and its texels requested then: directions
+// scattered over the cube miss the cache on most footprints, and the requests of one block arrive
+// while the previous block is blended.
 GLASSBENCH_SIMD_CLONES void CubeMap::sample_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const {
-    constexpr std::size_t kBlock = 64;
+    constexpr std::size_t kBlock = 32;
     const std::size_t row = static_cast<std::size_t>(m_size) * 3;
     const float* texels = m_texels.get();
-    Footprints<kBlock> fp;
-    for (std::size_t first = 0; first < n; first += kBlock) {
-        const std::size_t count = std::min(kBlock, n - first);
-        for (std::size_t k = 0; k < count; ++k) locate_footprint(directions[first + k], m_size, fp, k);
+    Footprints<kBlock> fp[2];
+    for (std::size_t next = 0, b = 0; next < n + kBlock; next += kBlock, b ^= 1) {
+        if (next < n) {
+            const std::size_t count = std::min(kBlock, n - next);
+            for (std::size_t k = 0; k < count; ++k) locate_footprint(directions[next + k], m_size, fp[b], k);
+            for (std::size_t k = 0; k < count; ++k) {  // both ends of both rows of the footprint
+                const float* p = texels + fp[b].offset[k];
+                __builtin_prefetch(p);
+                __builtin_prefetch(p + 5);
+                __builtin_prefetch(p + row);
+                __builtin_prefetch(p + row + 5);
+            }
+        }
+        if (next == 0) continue;
+        const std::size_t first = next - kBlock, count = std::min(kBlock, n - first);
+        const Footprints<kBlock>& f = fp[b ^ 1];
         for (std::size_t k = 0; k < count; ++k) {
-            if (fp.special[k]) {
+            if (f.special[k]) {
                 out[first + k] = sample(directions[first + k]);
                 continue;
             }
             // sample_at's bilinear blend (lp_build_lerp's fused multiply-adds), the same operations.
-            const float* p = texels + fp.offset[k];
+            const float* p = texels + f.offset[k];
             const float* q = p + row;
             glm::vec3 result;
             for (int c = 0; c < 3; ++c) {
-                const float top = std::fma(fp.a[k], p[3 + c] - p[c], p[c]);
-                const float bottom = std::fma(fp.a[k], q[3 + c] - q[c], q[c]);
-                result[c] = std::fma(fp.b[k], bottom - top, top);
+                const float top = std::fma(f.a[k], p[3 + c] - p[c], p[c]);
+                const float bottom = std::fma(f.a[k], q[3 + c] - q[c], q[c]);
+                result[c] = std::fma(f.b[k], bottom - top, top);
             }
             out[first + k] = result;
         }

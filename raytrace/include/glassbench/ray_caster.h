@@ -23,6 +23,10 @@ struct CastRay {
     glm::dvec3 origin{0.0};     // world position
     glm::dvec3 direction{0.0};  // unit length
     int leaving = -1;           // primitive the origin lies on (a hit's `primitive`), or -1 if off the surface
+
+    CastRay() = default;
+    CastRay(const glm::dvec3& origin_, const glm::dvec3& direction_, int leaving_)
+        : origin(origin_), direction(direction_), leaving(leaving_) {}
 };
 
 struct SurfaceHit {
@@ -31,6 +35,11 @@ struct SurfaceHit {
     glm::dvec3 geometric_normal{0.0};   // unit, outward (the triangle's plane normal in mesh mode)
     glm::dvec3 shading_normal{0.0};     // unit, outward (the exact sphere normal, or interpolated vertex normals)
     int primitive = -1;                 // 0 for the analytic sphere, the triangle index in mesh mode
+
+    SurfaceHit() = default;
+    SurfaceHit(double t_, const glm::dvec3& position_, const glm::dvec3& geometric_normal_, const glm::dvec3& shading_normal_,
+               int primitive_)
+        : t(t_), position(position_), geometric_normal(geometric_normal_), shading_normal(shading_normal_), primitive(primitive_) {}
 };
 
 class RayCaster {
