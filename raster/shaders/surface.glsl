@@ -10,15 +10,10 @@
 // (GB_ANALYTIC): the ray is intersected with the exact sphere, fragments that miss are discarded
 // and the depth of the true hit is written.
 uniform mat4 u_fragcoord_to_ray;
-flat in vec3 v_p0;
-flat in vec3 v_p1;
-flat in vec3 v_p2;
-flat in vec3 v_n0;
-flat in vec3 v_n1;
-flat in vec3 v_n2;
 
+// The direction of the fragment's eye ray, not normalised.
 vec3 pixel_ray() {
-    return normalize((u_fragcoord_to_ray * vec4(gl_FragCoord.xy, 1.0, 1.0)).xyz);
+    return (u_fragcoord_to_ray * vec4(gl_FragCoord.xy, 1.0, 1.0)).xyz;
 }
 
 #ifdef GB_ANALYTIC
@@ -36,7 +31,7 @@ float hit_sphere(vec3 o, vec3 d) {
 }
 
 void sphere_surface(out vec3 position, out vec3 normal) {
-    vec3 d = pixel_ray();
+    vec3 d = normalize(pixel_ray());
     float t = hit_sphere(u_eye, d);
     if (t < 0.0) discard;
     position = u_eye + t * d;
@@ -45,19 +40,23 @@ void sphere_surface(out vec3 position, out vec3 normal) {
     gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
 }
 #else
-// Moller and Trumbore, "Fast, minimum storage ray/triangle intersection" (1997): distance and
-// barycentrics (b1, b2) of the ray's hit with the triangle's plane.
+// Moller and Trumbore (1997) with the triangle's part precomputed in sphere.vert: the barycentrics
+// (b1, b2) of the ray's hit with the triangle's plane and its distance t. b1, b2 and t d do not
+// change when d is scaled, so d needs no normalising.
+flat in vec3 v_det_axis;
+flat in vec3 v_b1_axis;
+flat in vec3 v_b2_axis;
+flat in float v_t_numerator;
+flat in vec3 v_n0;
+flat in vec3 v_n1;
+flat in vec3 v_n2;
+
 void sphere_surface(out vec3 position, out vec3 normal) {
     vec3 d = pixel_ray();
-    vec3 e1 = v_p1 - v_p0;
-    vec3 e2 = v_p2 - v_p0;
-    vec3 pv = cross(d, e2);
-    float det = dot(e1, pv);
-    vec3 tv = u_eye - v_p0;
-    vec3 qv = cross(tv, e1);
-    float b1 = dot(tv, pv) / det;
-    float b2 = dot(d, qv) / det;
-    position = u_eye + (dot(e2, qv) / det) * d;
+    float inv_det = 1.0 / dot(d, v_det_axis);
+    float b1 = dot(d, v_b1_axis) * inv_det;
+    float b2 = dot(d, v_b2_axis) * inv_det;
+    position = u_eye + (v_t_numerator * inv_det) * d;
     normal = normalize((1.0 - b1 - b2) * v_n0 + b1 * v_n1 + b2 * v_n2);
 }
 #endif
