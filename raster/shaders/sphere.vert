@@ -5,6 +5,7 @@
 // (surface.glsl). The analytic silhouette draws its bounding proxy through the same shader (the
 // flat values are unused).
 uniform mat4 u_view_projection;
+uniform mat4 u_fragcoord_to_ray;
 uniform vec3 u_eye;
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_p0;
@@ -17,23 +18,29 @@ layout(location = 6) in vec3 a_n2;
 // eye + t d: with e1 = p1 - p0, e2 = p2 - p0, s = eye - p0 and q = s x e1, their determinant and
 // numerators are scalar triple products, rewritten so that d appears once:
 // det = e1 . (d x e2) = d . (e2 x e1), b1 det = s . (d x e2) = d . (e2 x s), b2 det = d . q,
-// t det = e2 . q.
-flat out vec3 v_det_axis;      // e2 x e1
-flat out vec3 v_b1_axis;       // e2 x s
-flat out vec3 v_b2_axis;       // q = s x e1
-flat out float v_t_numerator;  // e2 . q
+// t det = e2 . q. The fragment's d is R f, f = (gl_FragCoord.xy, 1) and R the first three rows of
+// u_fragcoord_to_ray with its last two columns summed (window z = w = 1), so each d . v is
+// f . (R^T v), and t d = (t det) R f / det.
+flat out vec3 v_det_axis;  // R^T (e2 x e1)
+flat out vec3 v_b1_axis;   // R^T (e2 x s)
+flat out vec3 v_b2_axis;   // R^T q
+flat out mat3 v_hit;       // (t det) R: hit - eye = v_hit f / det
 flat out vec3 v_n0;
 flat out vec3 v_n1;
 flat out vec3 v_n2;
 
 void main() {
+    mat4 m = u_fragcoord_to_ray;
+    mat3 to_ray = mat3(m[0].xyz, m[1].xyz, m[2].xyz + m[3].xyz);
+    mat3 to_ray_t = transpose(to_ray);
     vec3 e1 = a_p1 - a_p0;
     vec3 e2 = a_p2 - a_p0;
     vec3 s = u_eye - a_p0;
-    v_det_axis = cross(e2, e1);
-    v_b1_axis = cross(e2, s);
-    v_b2_axis = cross(s, e1);
-    v_t_numerator = dot(e2, v_b2_axis);
+    vec3 q = cross(s, e1);
+    v_det_axis = to_ray_t * cross(e2, e1);
+    v_b1_axis = to_ray_t * cross(e2, s);
+    v_b2_axis = to_ray_t * q;
+    v_hit = dot(e2, q) * to_ray;
     v_n0 = a_n0;
     v_n1 = a_n1;
     v_n2 = a_n2;

@@ -6,17 +6,17 @@
 // where the environment has contrast (docs/live.md).
 // Mesh geometry: the ray meets the fragment's triangle, and the normal is the corners' normals
 // interpolated with that hit's barycentrics and normalised (seed section 2.3; the same as a
-// perspective-correct rasteriser's interpolation at the pixel centre). Analytic silhouette
+// perspective-correct rasteriser's interpolation at the pixel centre); sphere.vert folds
+// u_fragcoord_to_ray into the triangle's flat values, so the fragment starts from gl_FragCoord. Analytic silhouette
 // (GB_ANALYTIC): the ray is intersected with the exact sphere, fragments that miss are discarded
 // and the depth of the true hit is written.
 uniform mat4 u_fragcoord_to_ray;
 
-// The direction of the fragment's eye ray, not normalised.
+#ifdef GB_ANALYTIC
 vec3 pixel_ray() {
-    return (u_fragcoord_to_ray * vec4(gl_FragCoord.xy, 1.0, 1.0)).xyz;
+    return normalize((u_fragcoord_to_ray * vec4(gl_FragCoord.xy, 1.0, 1.0)).xyz);
 }
 
-#ifdef GB_ANALYTIC
 // Nearest hit of the ray o + t d (d unit) with the sphere, in the form that keeps precision when
 // the sphere is small or far (Haines et al., Ray Tracing Gems, chapter 7): the discriminant from
 // the perpendicular distance and the near root as c/q. Returns t < 0 on a miss.
@@ -31,7 +31,7 @@ float hit_sphere(vec3 o, vec3 d) {
 }
 
 void sphere_surface(out vec3 position, out vec3 normal) {
-    vec3 d = normalize(pixel_ray());
+    vec3 d = pixel_ray();
     float t = hit_sphere(u_eye, d);
     if (t < 0.0) discard;
     position = u_eye + t * d;
@@ -41,22 +41,22 @@ void sphere_surface(out vec3 position, out vec3 normal) {
 }
 #else
 // Moller and Trumbore (1997) with the triangle's part precomputed in sphere.vert: the barycentrics
-// (b1, b2) of the ray's hit with the triangle's plane and its distance t. b1, b2 and t d do not
-// change when d is scaled, so d needs no normalising.
+// (b1, b2) of the ray's hit with the triangle's plane, and the hit, straight from the fragment's
+// window position f (its ray direction is linear in f).
 flat in vec3 v_det_axis;
 flat in vec3 v_b1_axis;
 flat in vec3 v_b2_axis;
-flat in float v_t_numerator;
+flat in mat3 v_hit;
 flat in vec3 v_n0;
 flat in vec3 v_n1;
 flat in vec3 v_n2;
 
 void sphere_surface(out vec3 position, out vec3 normal) {
-    vec3 d = pixel_ray();
-    float inv_det = 1.0 / dot(d, v_det_axis);
-    float b1 = dot(d, v_b1_axis) * inv_det;
-    float b2 = dot(d, v_b2_axis) * inv_det;
-    position = u_eye + (v_t_numerator * inv_det) * d;
+    vec3 f = vec3(gl_FragCoord.xy, 1.0);
+    float inv_det = 1.0 / dot(f, v_det_axis);
+    float b1 = dot(f, v_b1_axis) * inv_det;
+    float b2 = dot(f, v_b2_axis) * inv_det;
+    position = u_eye + (v_hit * f) * inv_det;
     normal = normalize((1.0 - b1 - b2) * v_n0 + b1 * v_n1 + b2 * v_n2);
 }
 #endif
