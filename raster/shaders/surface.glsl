@@ -7,9 +7,9 @@
 // Mesh geometry: the ray meets the fragment's triangle, and the normal is the corners' normals
 // interpolated with that hit's barycentrics and normalised (seed section 2.3; the same as a
 // perspective-correct rasteriser's interpolation at the pixel centre); sphere.vert folds
-// u_fragcoord_to_ray into the triangle's flat values, so the fragment starts from gl_FragCoord. Analytic silhouette
-// (GB_ANALYTIC): the ray is intersected with the exact sphere, fragments that miss are discarded
-// and the depth of the true hit is written.
+// u_fragcoord_to_ray into the triangle's flat values, so the fragment starts from gl_FragCoord.
+// Analytic silhouette (GB_ANALYTIC): the ray is intersected with the exact sphere, fragments that
+// miss are discarded and the depth of the true hit is written.
 uniform mat4 u_fragcoord_to_ray;
 
 #ifdef GB_ANALYTIC
