@@ -7,9 +7,10 @@
 
 namespace glassbench {
 
-FresnelTerms fresnel_dielectric(double cos_i, double n_i, double n_t) {
+FresnelTerms fresnel_dielectric(double cos_i, double n_i, double n_t) { return fresnel_dielectric(cos_i, n_i, n_t, n_i / n_t); }
+
+FresnelTerms fresnel_dielectric(double cos_i, double n_i, double n_t, double eta) {
     cos_i = std::clamp(cos_i, 0.0, 1.0);
-    const double eta = n_i / n_t;
     // Snell: sin t = eta sin i. sin^2 i is formed as (1 - c)(1 + c) to keep precision near grazing.
     const double sin2_t = eta * eta * (1.0 - cos_i) * (1.0 + cos_i);
     FresnelTerms f;

@@ -37,7 +37,8 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     const glm::dvec3 ior = scene.channel_ior();
     for (int c = 0; c < 3; ++c) {
         auto it = std::find_if(m_groups.begin(), m_groups.end(), [&](const Group& g) { return g.ior == ior[c]; });
-        if (it == m_groups.end()) it = m_groups.insert(m_groups.end(), Group{ior[c], glm::dvec3(0.0)});
+        if (it == m_groups.end())
+            it = m_groups.insert(m_groups.end(), Group{ior[c], glm::dvec3(0.0), m_ior_outside / ior[c], ior[c] / m_ior_outside});
         it->mask[c] = 1.0;
     }
 }
@@ -70,13 +71,13 @@ int Transport::scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Chil
         out[0] = Child{b.ws, b.wp, b.probability, true};
         return 1;
     }
-    const double ior = m_groups[static_cast<std::size_t>(b.group)].ior;
-    const double n_i = entering ? m_ior_outside : ior, n_t = entering ? ior : m_ior_outside;
-    FresnelTerms f = fresnel_dielectric(in.cos_i, n_i, n_t);
+    const Group& g = m_groups[static_cast<std::size_t>(b.group)];
+    const double n_i = entering ? m_ior_outside : g.ior, n_t = entering ? g.ior : m_ior_outside;
+    in.eta = entering ? g.eta_enter : g.eta_leave;
+    FresnelTerms f = fresnel_dielectric(in.cos_i, n_i, n_t, in.eta);
     if (m_average) f.rs = f.rp = f.average();
     out[0] = Child{b.ws * f.rs, b.wp * f.rp, b.probability, true};
     if (f.tir) return 1;
-    in.eta = n_i / n_t;
     in.cos_t = f.cos_t;
     out[1] = Child{b.ws * (1.0 - f.rs), b.wp * (1.0 - f.rp), b.probability, false};
     return 2;

@@ -111,6 +111,8 @@ private:
     struct Group {
         double ior;        // index of the sphere for these channels
         glm::dvec3 mask;   // 1 for the channels traced with this index
+        double eta_enter;  // ior_outside / ior, divided once rather than twice per interface
+        double eta_leave;  // ior / ior_outside
     };
     // What the children of one interface share: the incident direction d, the shading normal n
     // facing the incident side, cos_i = -d.n, eta = n_i / n_t and Fresnel's cos_t.

@@ -18,6 +18,8 @@ struct FresnelTerms {
 // Reflectances at an interface from a medium of index n_i into one of index n_t, for the cosine of
 // the angle of incidence cos_i in [0, 1] (clamped). Never NaN for n_i, n_t > 0.
 FresnelTerms fresnel_dielectric(double cos_i, double n_i, double n_t);
+// The same with eta = n_i / n_t already divided (the transport keeps it per index and side).
+FresnelTerms fresnel_dielectric(double cos_i, double n_i, double n_t, double eta);
 
 // Mirror direction of the unit direction d about the unit normal n (either orientation).
 glm::dvec3 reflect_direction(const glm::dvec3& d, const glm::dvec3& n);
