@@ -55,8 +55,8 @@ struct Branch {
 
 // Rays, branches, leaves and hits are constructed in place (emplace_back with a constructor): a
 // temporary's narrow stores read back by a wide copy stall store-to-load forwarding, and a
-// value-initialised element is cleared with `rep stos` before it is filled (both were most of
-// the transport's time, perf annotate).
+// value-initialised element is cleared with `rep stos` before it is filled (perf annotate put
+// the hottest instructions of queueing, leaf writing and casting on both).
 
 // One generation of the ray trees: branches[k] is about to cast rays[k].
 struct Generation {
