@@ -30,6 +30,27 @@ void face_sc_tc(int face, const glm::vec3& r, float& sc, float& tc, float& ma) {
 // zero major axis).
 int face_of_axis(int axis, float component) { return 2 * axis + (std::signbit(component) ? 1 : 0); }
 
+// The 2x2 footprint whose top row starts at p and bottom row at q, as sample_at blends it.
+inline void load_footprint(const float* p, const float* q, glm::vec3 t[4]) {
+    t[0] = {p[0], p[1], p[2]};
+    t[1] = {p[3], p[4], p[5]};
+    t[2] = {q[0], q[1], q[2]};
+    t[3] = {q[3], q[4], q[5]};
+}
+
+// Bilinear blend of a footprint with weights (a, b). llvmpipe's lp_build_lerp computes
+// v0 + w (v1 - v0) as a fused multiply-add on FMA-capable hosts; doing the same here makes 99.9% of
+// lookups bitwise equal at face size >= 16.
+inline glm::vec3 blend(float a, float b, const glm::vec3 t[4]) {
+    glm::vec3 result;
+    for (int c = 0; c < 3; ++c) {
+        const float top = std::fma(a, t[1][c] - t[0][c], t[0][c]);
+        const float bottom = std::fma(a, t[3][c] - t[2][c], t[2][c]);
+        result[c] = std::fma(b, bottom - top, top);
+    }
+    return result;
+}
+
 // Zeroed texel storage on transparent huge pages (large_buffer.h): lookups in far-apart directions
 // (the reference's leaves) then need a handful of TLB entries instead of missing on most of the
 // 4600 4 KiB pages of a 512-texel cube (18.9 MB).
@@ -149,23 +170,11 @@ GLASSBENCH_SIMD_CLONES glm::vec3 CubeMap::sample_at(const FaceCoord& fc) const {
     if (i0 >= 0 && j0 >= 0 && i0 + 1 < m_size && j0 + 1 < m_size) {
         // Inside the face (all but a border of one texel): two pairs of adjacent texels.
         const float* p = face_begin(fc.face) + (static_cast<std::size_t>(j0) * m_size + i0) * 3;
-        const float* q = p + static_cast<std::size_t>(m_size) * 3;
-        t[0] = {p[0], p[1], p[2]};
-        t[1] = {p[3], p[4], p[5]};
-        t[2] = {q[0], q[1], q[2]};
-        t[3] = {q[3], q[4], q[5]};
+        load_footprint(p, p + static_cast<std::size_t>(m_size) * 3, t);
     } else {
         gather_seamless(fc.face, i0, j0, t);
     }
-    // llvmpipe's lp_build_lerp computes v0 + w (v1 - v0) as a fused multiply-add on FMA-capable
-    // hosts; doing the same here makes 99.9% of lookups bitwise equal at face size >= 16.
-    glm::vec3 result;
-    for (int c = 0; c < 3; ++c) {
-        const float top = std::fma(a, t[1][c] - t[0][c], t[0][c]);
-        const float bottom = std::fma(a, t[3][c] - t[2][c], t[2][c]);
-        result[c] = std::fma(b, bottom - top, top);
-    }
-    return result;
+    return blend(a, b, t);
 }
 
 // The 2x2 footprint at (i0, j0) when it crosses the face's edge: texels beyond the edge come from
@@ -254,16 +263,9 @@ GLASSBENCH_SIMD_CLONES void CubeMap::sample_many(const glm::vec3* directions, st
                 out[first + k] = sample(directions[first + k]);
                 continue;
             }
-            // sample_at's bilinear blend (lp_build_lerp's fused multiply-adds), the same operations.
-            const float* p = texels + f.offset[k];
-            const float* q = p + row;
-            glm::vec3 result;
-            for (int c = 0; c < 3; ++c) {
-                const float top = std::fma(f.a[k], p[3 + c] - p[c], p[c]);
-                const float bottom = std::fma(f.a[k], q[3 + c] - q[c], q[c]);
-                result[c] = std::fma(f.b[k], bottom - top, top);
-            }
-            out[first + k] = result;
+            glm::vec3 t[4];
+            load_footprint(texels + f.offset[k], texels + f.offset[k] + row, t);
+            out[first + k] = blend(f.a[k], f.b[k], t);
         }
     }
 }

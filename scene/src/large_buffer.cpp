@@ -1,6 +1,5 @@
 #include "glassbench/large_buffer.h"
 
-#include <cstdint>
 #include <new>
 
 #include <sys/mman.h>

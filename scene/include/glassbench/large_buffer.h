@@ -1,4 +1,4 @@
-// Large zero-initialised buffers backed by transparent huge pages where the kernel offers them
+// Large buffers backed by transparent huge pages where the kernel offers them
 // (madvise mode). Measured on this platform: first-touching 64 MB costs ~600 ms with 4 KB pages
 // (a page fault every 4 KB) and ~20-80 ms with 2 MB pages; fresh pages, not arithmetic, dominated
 // every map and filter of the compare module. Shared by the compare module's planes and maps
