@@ -1,7 +1,6 @@
 find_package(embree 3 REQUIRED)  # target: embree (no namespace); header <embree3/rtcore.h>
 
 add_library(glassbench_raytrace STATIC
-  src/fresnel.cpp
   src/sphere_mesh.cpp
   src/ray_caster.cpp
   src/transport.cpp
@@ -12,3 +11,6 @@ target_include_directories(glassbench_raytrace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(glassbench_raytrace
   PUBLIC glassbench::scene
   PRIVATE embree TBB::tbb glassbench_warnings)
+# The transport's and the caster's loops over columns vectorise only when the compiler may evaluate
+# sqrt without errno and if-convert floating-point selects; neither changes a result.
+target_compile_options(glassbench_raytrace PRIVATE -fno-math-errno -fno-trapping-math)

@@ -214,9 +214,8 @@ SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RawHit& raw) cons
 
 // Constructed in place (see transport.h: a copied temporary stalls store forwarding).
 void RayCaster::Impl::analytic_hit(const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const {
-    const glm::dvec3 n = glm::normalize(ray.origin + t * ray.direction - sphere.center);
-    // The position is projected onto the sphere in double precision, so no error accumulates over bounces.
-    hit.emplace(t, sphere.center + sphere.radius * n, n, n, 0);
+    const SpherePoint p = sphere_point(sphere.center, sphere.radius, ray.origin, ray.direction, t);
+    hit.emplace(t, p.position, p.normal, p.normal, 0);
 }
 
 // Float traversal cannot tell on which side of a triangle a float-rounded origin lies, so a ray
@@ -331,6 +330,43 @@ void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHi
         m.cast_embree(rays + k, end - k, hits + k);
         k = end;
     }
+}
+
+// Leaving rays of the analytic sphere in closed form (as cast() above); the others gathered into
+// full packets.
+void RayCaster::cast(const RayColumns& r, std::size_t n, const HitColumns& h) const {
+    const Impl& m = *m_impl;
+    CastRay packet[kPacket];
+    std::size_t lane[kPacket];
+    std::optional<SurfaceHit> out[kPacket];
+    const auto store = [&h](std::size_t k, const std::optional<SurfaceHit>& hit) {
+        h.hit[k] = hit ? 1 : 0;
+        if (!hit) return;
+        h.t[k] = hit->t;
+        h.px[k] = hit->position.x, h.py[k] = hit->position.y, h.pz[k] = hit->position.z;
+        h.gx[k] = hit->geometric_normal.x, h.gy[k] = hit->geometric_normal.y, h.gz[k] = hit->geometric_normal.z;
+        h.sx[k] = hit->shading_normal.x, h.sy[k] = hit->shading_normal.y, h.sz[k] = hit->shading_normal.z;
+        h.primitive[k] = hit->primitive;
+    };
+    std::size_t count = 0;
+    const auto flush = [&] {
+        m.cast_embree(packet, count, out);
+        for (std::size_t j = 0; j < count; ++j) store(lane[j], out[j]);
+        count = 0;
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+        const CastRay ray(glm::dvec3(r.ox[k], r.oy[k], r.oz[k]), glm::dvec3(r.dx[k], r.dy[k], r.dz[k]), r.leaving[k]);
+        if (m.mode == GeometryMode::analytic && ray.leaving == 0) {
+            std::optional<SurfaceHit> hit;
+            m.closed_form_hit(ray, hit);
+            store(k, hit);
+            continue;
+        }
+        packet[count] = ray;
+        lane[count] = k;
+        if (++count == kPacket) flush();
+    }
+    if (count > 0) flush();
 }
 
 void detail::RayCasterAccess::cast_through_embree(const RayCaster& caster, const CastRay* rays, std::size_t n,

@@ -14,6 +14,9 @@ namespace {
 
 double max_component(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 double sum(const glm::dvec3& v) { return v.x + v.y + v.z; }
+glm::dvec3 select(bool c, const glm::dvec3& a, const glm::dvec3& b) {
+    return glm::dvec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
+}
 }  // namespace
 
 std::uint64_t CounterRng::mix(std::uint64_t z) {
@@ -28,10 +31,46 @@ double CounterRng::next() {
     return static_cast<double>(bits >> 11) * 0x1.0p-53;
 }
 
+void Lanes::reserve(std::size_t needed) {
+    if (ox.size() >= needed) return;
+    const std::size_t n = std::max(needed, 2 * ox.size());  // geometric growth: amortised O(1) per lane
+    for (auto* c : {&ox, &oy, &oz, &dx, &dy, &dz, &t, &px, &py, &pz, &nx, &ny, &nz, &probability}) c->resize(n);
+    for (int k = 0; k < 3; ++k) {
+        ws[k].resize(n);
+        wp[k].resize(n);
+    }
+    for (auto* c : {&leaving, &root, &group, &order, &depth}) c->resize(n);
+    inside.resize(n);
+    rng.resize(n);
+}
+
+RayColumns Lanes::rays(std::size_t begin) const {
+    return RayColumns{ox.data() + begin, oy.data() + begin, oz.data() + begin, dx.data() + begin,
+                      dy.data() + begin, dz.data() + begin, leaving.data() + begin};
+}
+
+void HitStore::reserve(std::size_t n) {
+    if (hit.size() >= n) return;
+    hit.resize(n);
+    for (auto* c : {&t, &px, &py, &pz, &gx, &gy, &gz, &sx, &sy, &sz}) c->resize(n);
+    primitive.resize(n);
+}
+
+HitColumns HitStore::columns() {
+    return HitColumns{hit.data(), t.data(), px.data(), py.data(), pz.data(), gx.data(), gy.data(), gz.data(),
+                      sx.data(), sy.data(), sz.data(), primitive.data()};
+}
+
+HitColumns Block::hits() { return HitColumns{hit, t, px, py, pz, gx, gy, gz, sx, sy, sz, primitive}; }
+
 Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_kind(scene.material.kind),
       m_ior_outside(scene.material.ior_outside), m_absorption(scene.material.absorption),
       m_normal_map(load_normal_map(scene)), m_normal_strength(scene.material.normal_map.strength) {
+    m_absorbing = max_component(m_absorption) > 0.0;
+    m_analytic = settings.geometry == GeometryMode::analytic;
+    m_center = scene.sphere.center;
+    m_radius = scene.sphere.radius;
     m_average = scene.material.polarization == Polarization::average || m_normal_map.has_value();
     // Channels that share an index share their paths; with dispersion each index gets its own tree.
     const glm::dvec3 ior = scene.channel_ior();
@@ -49,138 +88,310 @@ bool Transport::below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double pro
     return max_component(0.5 * (ws + wp)) * probability < m_settings.min_weight;
 }
 
-// The children of branch b arriving along in.d at hit h: the reflected branch and, unless the
-// sphere is a mirror or the light is totally internally reflected, the transmitted one, weighted by
-// the Fresnel reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance
-// factors of the two refractions of a path cancel (camera and environment are both outside) and are
-// left out.
-int Transport::scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Child out[2]) const {
-    const bool entering = glm::dot(in.d, h.geometric_normal) < 0.0;
-    glm::dvec3 ns = h.shading_normal;
-    if (m_normal_map) {
-        const SurfaceFrame frame = sphere_frame(ns);
-        ns = perturb_normal(frame, glm::dvec3(m_normal_map->sample(frame.u, frame.v)), m_normal_strength);
-    }
-    in.n = entering ? ns : -ns;  // faces the incident side
-    in.cos_i = -glm::dot(in.d, in.n);
-    if (in.cos_i < 0.0) {  // a shading normal turned away from the ray: use the side the ray comes from
-        in.n = -in.n;
-        in.cos_i = -in.cos_i;
-    }
-    if (m_kind == MaterialKind::mirror) {
-        out[0] = Child{b.ws, b.wp, b.probability, true};
-        return 1;
-    }
-    const Group& g = m_groups[static_cast<std::size_t>(b.group)];
-    const double n_i = entering ? m_ior_outside : g.ior, n_t = entering ? g.ior : m_ior_outside;
-    in.eta = entering ? g.eta_enter : g.eta_leave;
-    FresnelTerms f = fresnel_dielectric(in.cos_i, n_i, n_t, in.eta);
-    if (m_average) f.rs = f.rp = f.average();
-    out[0] = Child{b.ws * f.rs, b.wp * f.rp, b.probability, true};
-    if (f.tir) return 1;
-    in.cos_t = f.cos_t;
-    out[1] = Child{b.ws * (1.0 - f.rs), b.wp * (1.0 - f.rp), b.probability, false};
-    return 2;
-}
-
-// Queues child c of branch b at hit h in the next generation, unless its throughput is below the
-// cut-off; only then is its direction computed.
-void Transport::queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
-                            Generation& next, glm::dvec3& tail) const {
-    if (below_cut(c.ws, c.wp, c.probability)) {
-        tail += 0.5 * (c.ws + c.wp);
+// Copies what the interfaces read from the lanes of the block's entries into the block.
+void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
+    if (n > 0 && b.lane[n - 1] - b.lane[0] == n - 1) {  // consecutive lanes (every lane hit): plain copies
+        const std::size_t k = b.lane[0];
+        std::copy_n(l.dx.data() + k, n, b.dx), std::copy_n(l.dy.data() + k, n, b.dy), std::copy_n(l.dz.data() + k, n, b.dz);
+        for (int c = 0; c < 3; ++c) std::copy_n(l.ws[c].data() + k, n, b.ws[c]), std::copy_n(l.wp[c].data() + k, n, b.wp[c]);
+        std::copy_n(l.probability.data() + k, n, b.probability);
+        std::copy_n(l.group.data() + k, n, b.group), std::copy_n(l.depth.data() + k, n, b.depth);
         return;
     }
-    const glm::dvec3 dir = c.reflected ? reflect_direction(in.d, in.n) : refract_direction(in.d, in.n, in.eta, in.cos_i, in.cos_t);
-    const bool inside = glm::dot(dir, h.geometric_normal) < 0.0;
-    next.rays.emplace_back(h.position, dir, h.primitive);
-    next.branches.emplace_back(c.ws, c.wp, c.probability, rng, b.root, b.group, b.order + (inside ? 1 : 0), b.depth + 1, inside);
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = b.lane[j];
+        b.dx[j] = l.dx[k], b.dy[j] = l.dy[k], b.dz[j] = l.dz[k];
+        for (int c = 0; c < 3; ++c) b.ws[c][j] = l.ws[c][k], b.wp[c][j] = l.wp[c][k];
+        b.probability[j] = l.probability[k];
+        b.group[j] = l.group[k];
+        b.depth[j] = l.depth[k];
+    }
 }
 
-// Splits (split mode) or samples (path mode) at one interface and queues the surviving children.
-// Path mode picks reflection with probability q = (reflected estimator weight)/(total), the choice
-// a Monte Carlo tracer makes with q = F, and divides by q: its expectation is the split tree. It cuts
-// a path where the split tree would cut the same branch, so the expectation equals the split result
-// including the truncation.
-void Transport::interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const {
-    // Absorption along the segment may have taken the branch below the cut-off (or to 0, where path
-    // mode's choice probability would be 0/0).
-    if (b.depth >= m_settings.max_depth || below_cut(b.ws, b.wp, b.probability)) {
-        tail += 0.5 * (b.ws + b.wp);
+// Beer-Lambert absorption along the segment just cast (exp(-sigma * length) per channel), and the
+// normal map's shading normals: per entry, and only when the scene has them.
+void Transport::prepare(const Lanes& l, std::size_t n, Block& b) const {
+    if (m_absorbing)
+        for (std::size_t j = 0; j < n; ++j) {
+            if (!l.inside[b.lane[j]]) continue;
+            for (int c = 0; c < 3; ++c) {
+                const double a = std::exp(-m_absorption[c] * b.t[j]);
+                b.ws[c][j] *= a;
+                b.wp[c][j] *= a;
+            }
+        }
+    if (m_normal_map)
+        for (std::size_t j = 0; j < n; ++j) {
+            const SurfaceFrame frame = sphere_frame(glm::dvec3(b.sx[j], b.sy[j], b.sz[j]));
+            const glm::dvec3 ns = perturb_normal(frame, glm::dvec3(m_normal_map->sample(frame.u, frame.v)), m_normal_strength);
+            b.sx[j] = ns.x, b.sy[j] = ns.y, b.sz[j] = ns.z;
+        }
+}
+
+// What the loop over a block's interfaces reads besides the block, as a local copy (so that the
+// loop's stores cannot alias it).
+struct ScatterConstants {
+    int max_depth;
+    double min_weight, outside;
+    glm::dvec3 center;  // of the sphere
+    double radius;
+    double ior[3], eta_enter[3], eta_leave[3];  // per channel group (at most 3), padded with the last
+};
+
+// Both children of every lane of the block, in one loop without branches (it vectorises; lanes
+// that missed compute values nobody reads). The reflected child and, unless the sphere is a mirror
+// or the light is totally internally reflected, the transmitted one, weighted by the Fresnel
+// reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the
+// two refractions of a path cancel (camera and environment are both outside) and are left out.
+// kMirror and kAverage are template parameters: a run-time flag mixed into a lane's flags stops
+// GCC from vectorising.
+template <bool kMirror, bool kAverage>
+void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
+    const auto cut = [&k](const glm::dvec3& ws, const glm::dvec3& wp, double p) {
+        return max_component(0.5 * (ws + wp)) * p < k.min_weight;
+    };
+    for (std::size_t j = 0; j < n; ++j) {
+        const glm::dvec3 d(b.dx[j], b.dy[j], b.dz[j]), ng(b.gx[j], b.gy[j], b.gz[j]), ns(b.sx[j], b.sy[j], b.sz[j]);
+        const glm::dvec3 hit(b.px[j], b.py[j], b.pz[j]);
+        const glm::dvec3 ws(b.ws[0][j], b.ws[1][j], b.ws[2][j]), wp(b.wp[0][j], b.wp[1][j], b.wp[2][j]);
+        const double p = b.probability[j];
+        b.live[j] = b.depth[j] < k.max_depth && !cut(ws, wp, p) ? 1.0 : 0.0;
+        // The shading normal facing the incident side; one turned away from the ray is flipped to
+        // the side the ray comes from.
+        const bool entering = glm::dot(d, ng) < 0.0;
+        glm::dvec3 nf = select(entering, ns, -ns);
+        double cos_i = -glm::dot(d, nf);
+        const bool away = cos_i < 0.0;
+        nf = select(away, -nf, nf);
+        cos_i = away ? -cos_i : cos_i;
+        const int g = b.group[j];
+        const double gi = g == 0 ? k.ior[0] : (g == 1 ? k.ior[1] : k.ior[2]);
+        const double eta = entering ? (g == 0 ? k.eta_enter[0] : (g == 1 ? k.eta_enter[1] : k.eta_enter[2]))
+                                    : (g == 0 ? k.eta_leave[0] : (g == 1 ? k.eta_leave[1] : k.eta_leave[2]));
+        const FresnelTerms f = fresnel_dielectric(cos_i, entering ? k.outside : gi, entering ? gi : k.outside, eta);
+        const double rs = kMirror ? 1.0 : (kAverage ? f.average() : f.rs), rp = kMirror ? 1.0 : (kAverage ? f.average() : f.rp);
+        const bool tir = kMirror || f.tir;
+        const glm::dvec3 dir[2] = {reflect_direction(d, nf), refract_direction(d, nf, eta, cos_i, f.cos_t)};
+        const glm::dvec3 cws[2] = {ws * rs, ws * (1.0 - rs)}, cwp[2] = {wp * rp, wp * (1.0 - rp)};
+        b.tir[j] = tir ? 1.0 : 0.0;
+        for (int c = 0; c < 2; ++c) {
+            for (int ch = 0; ch < 3; ++ch) b.cws[c][ch][j] = cws[c][ch], b.cwp[c][ch][j] = cwp[c][ch];
+            b.cdx[c][j] = dir[c].x, b.cdy[c][j] = dir[c].y, b.cdz[c][j] = dir[c].z;
+            b.inside[c][j] = glm::dot(dir[c], ng) < 0.0 ? 1.0 : 0.0;
+            b.keep[c][j] = !(c == 1 && tir) && !cut(cws[c], cwp[c], p) ? 1.0 : 0.0;
+            // Analytic sphere: the child's next hit, as RayCaster::cast would find it.
+            const double projection = chord_projection(k.center, hit, dir[c]);
+            const double t = -2.0 * projection;
+            const SpherePoint next = sphere_point(k.center, k.radius, hit, dir[c], t);
+            b.escape[c][j] = projection < 0.0 ? 0.0 : 1.0;
+            b.ct[c][j] = t;
+            b.cpx[c][j] = next.position.x, b.cpy[c][j] = next.position.y, b.cpz[c][j] = next.position.z;
+            b.cnx[c][j] = next.normal.x, b.cny[c][j] = next.normal.y, b.cnz[c][j] = next.normal.z;
+        }
+    }
+}
+
+void Transport::scatter(std::size_t n, Block& b) const {
+    ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_ior_outside, m_center, m_radius, {}, {}, {}};
+    for (std::size_t g = 0; g < 3; ++g) {
+        const Group& group = m_groups[std::min(g, m_groups.size() - 1)];
+        k.ior[g] = group.ior, k.eta_enter[g] = group.eta_enter, k.eta_leave[g] = group.eta_leave;
+    }
+    if (m_kind == MaterialKind::mirror) scatter_lanes<true, false>(k, n, b);
+    else if (m_average) scatter_lanes<false, true>(k, n, b);
+    else scatter_lanes<false, false>(k, n, b);
+}
+
+// Child c of block entry j: a leaf if it escapes the analytic sphere (what casting it would give:
+// RayCaster::cast's closed form, the same bits), else a lane of the next generation at the hit.
+void Transport::emit_child(const Lanes& l, const Block& b, std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp,
+                           double probability, const CounterRng& rng, Lanes& next, std::vector<Leaf>& leaves,
+                           TraceCounters& counters) const {
+    const std::size_t k = b.lane[j];
+    const bool inside = b.inside[c][j] != 0.0;
+    const int order = l.order[k] + (inside ? 1 : 0);
+    if (m_analytic && b.escape[c][j] != 0.0) {
+        ++counters.segments[static_cast<std::size_t>(l.root[k])];
+        leaves.emplace_back(l.root[k], glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws, wp, order);
         return;
     }
-    Incidence in{d, glm::dvec3(0.0), 0.0, 0.0, 0.0};
-    Child children[2];
-    const int n = scatter(b, h, in, children);
-    if (m_settings.mode == TransportMode::path && n == 2) {
-        const double reflected = sum(children[0].ws + children[0].wp);
-        const double q = reflected / (reflected + sum(children[1].ws + children[1].wp));
-        CounterRng rng = b.rng;
-        const bool pick_reflection = rng.next() < q;
-        Child& c = children[pick_reflection ? 0 : 1];
-        const double p = pick_reflection ? q : 1.0 - q;
-        c.ws /= p;
-        c.wp /= p;
-        c.probability *= p;
-        queue_child(b, h, in, c, rng, next, tail);
-        return;
+    const std::size_t i = next.count++;
+    next.dx[i] = b.cdx[c][j], next.dy[i] = b.cdy[c][j], next.dz[i] = b.cdz[c][j];
+    if (m_analytic) {
+        next.t[i] = b.ct[c][j];
+        next.px[i] = b.cpx[c][j], next.py[i] = b.cpy[c][j], next.pz[i] = b.cpz[c][j];
+        next.nx[i] = b.cnx[c][j], next.ny[i] = b.cny[c][j], next.nz[i] = b.cnz[c][j];
+    } else {
+        next.ox[i] = b.px[j], next.oy[i] = b.py[j], next.oz[i] = b.pz[j];
+        next.leaving[i] = b.primitive[j];
     }
-    for (int k = 0; k < n; ++k) queue_child(b, h, in, children[k], b.rng, next, tail);
+    for (int ch = 0; ch < 3; ++ch) next.ws[ch][i] = ws[ch], next.wp[ch][i] = wp[ch];
+    next.probability[i] = probability;
+    next.rng[i] = rng;
+    next.root[i] = l.root[k];
+    next.group[i] = l.group[k];
+    next.order[i] = order;
+    next.depth[i] = l.depth[k] + 1;
+    next.inside[i] = inside ? 1 : 0;
 }
 
-// Casts every ray of work.current into work.hits.
-void Transport::cast_generation(TraceWorkspace& work) const {
-    work.hits.resize(work.current.size());
-    m_caster.cast(work.current.rays.data(), work.current.size(), work.hits.data());
+// Turns the block's interfaces into tails (cut branches), leaves and the next generation, entry
+// by entry in order. Split mode keeps both children above the cut. Path mode picks reflection
+// with probability q = (reflected estimator weight)/(total), the choice a Monte Carlo tracer makes
+// with q = F, and divides by q: its expectation is the split tree. It cuts a path where the split
+// tree would cut the same branch, so the expectation equals the split result including the cut.
+void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
+                     TraceCounters& counters) const {
+    const bool path = m_settings.mode == TransportMode::path;
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = b.lane[j];
+        glm::dvec3& tail = counters.tail[static_cast<std::size_t>(l.root[k])];
+        if (b.live[j] == 0.0) {
+            tail += 0.5 * (glm::dvec3(b.ws[0][j], b.ws[1][j], b.ws[2][j]) + glm::dvec3(b.wp[0][j], b.wp[1][j], b.wp[2][j]));
+            continue;
+        }
+        const auto child_ws = [&](int c) { return glm::dvec3(b.cws[c][0][j], b.cws[c][1][j], b.cws[c][2][j]); };
+        const auto child_wp = [&](int c) { return glm::dvec3(b.cwp[c][0][j], b.cwp[c][1][j], b.cwp[c][2][j]); };
+        const bool tir = b.tir[j] != 0.0;
+        if (path && !tir) {
+            const double reflected = sum(child_ws(0) + child_wp(0));
+            const double q = reflected / (reflected + sum(child_ws(1) + child_wp(1)));
+            CounterRng rng = l.rng[k];
+            const int c = rng.next() < q ? 0 : 1;
+            const double p = c == 0 ? q : 1.0 - q;
+            const glm::dvec3 cs = child_ws(c) / p, cp = child_wp(c) / p;
+            const double probability = b.probability[j] * p;
+            if (below_cut(cs, cp, probability)) tail += 0.5 * (cs + cp);
+            else emit_child(l, b, j, c, cs, cp, probability, rng, next, leaves, counters);
+            continue;
+        }
+        for (int c = 0; c < (tir ? 1 : 2); ++c) {
+            if (b.keep[c][j] != 0.0) emit_child(l, b, j, c, child_ws(c), child_wp(c), b.probability[j], l.rng[k], next, leaves, counters);
+            else tail += 0.5 * (child_ws(c) + child_wp(c));
+        }
+    }
 }
 
-void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const {
+// The interfaces of the block's n entries, whose hits are in b.
+void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
+                        TraceCounters& counters) const {
+    load(l, n, b);
+    prepare(l, n, b);
+    scatter(n, b);
+    next.reserve(next.count + 2 * n);
+    emit(l, n, b, next, leaves, counters);
+}
+
+// Casts lanes begin..begin+n-1 into b, each counted as a segment of its camera ray: the hits are
+// moved to the front of b (b.lane naming their lanes), the misses become leaves. Returns the hits.
+std::size_t Transport::cast_block(const Lanes& l, std::size_t begin, std::size_t n, Block& b, std::vector<Leaf>& leaves,
+                                  TraceCounters& counters) const {
+    m_caster.cast(l.rays(begin), n, b.hits());
+    std::size_t h = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = begin + j;
+        ++counters.segments[static_cast<std::size_t>(l.root[k])];
+        if (!b.hit[j]) {
+            leaves.emplace_back(l.root[k], glm::dvec3(l.dx[k], l.dy[k], l.dz[k]), glm::dvec3(l.ws[0][k], l.ws[1][k], l.ws[2][k]),
+                                glm::dvec3(l.wp[0][k], l.wp[1][k], l.wp[2][k]), l.order[k]);
+            continue;
+        }
+        if (h != j) {
+            b.t[h] = b.t[j], b.primitive[h] = b.primitive[j];
+            b.px[h] = b.px[j], b.py[h] = b.py[j], b.pz[h] = b.pz[j];
+            b.gx[h] = b.gx[j], b.gy[h] = b.gy[j], b.gz[h] = b.gz[j];
+            b.sx[h] = b.sx[j], b.sy[h] = b.sy[j], b.sz[h] = b.sz[j];
+        }
+        b.lane[h++] = k;
+    }
+    return h;
+}
+
+// The hits of lanes begin..begin+n-1 on the analytic sphere, found when they were queued: every
+// lane hits (escaping children never become lanes), each counted as a segment of its camera ray.
+void Transport::load_hits(const Lanes& l, std::size_t begin, std::size_t n, Block& b, TraceCounters& counters) const {
+    for (std::size_t j = 0; j < n; ++j) {
+        b.lane[j] = begin + j;
+        b.hit[j] = 1;
+        b.primitive[j] = 0;
+        ++counters.segments[static_cast<std::size_t>(l.root[begin + j])];
+    }
+    std::copy_n(l.t.data() + begin, n, b.t);
+    std::copy_n(l.px.data() + begin, n, b.px), std::copy_n(l.py.data() + begin, n, b.py), std::copy_n(l.pz.data() + begin, n, b.pz);
+    std::copy_n(l.nx.data() + begin, n, b.gx), std::copy_n(l.ny.data() + begin, n, b.gy), std::copy_n(l.nz.data() + begin, n, b.gz);
+    std::copy_n(l.nx.data() + begin, n, b.sx), std::copy_n(l.ny.data() + begin, n, b.sy), std::copy_n(l.nz.data() + begin, n, b.sz);
+}
+
+// Generation 0: the camera rays, cast once and shared by every channel group. Each hit starts one
+// lane per group at the hit, whose interfaces give generation 1. The misses' leaves come first, so
+// that leaves stay in generation order.
+void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const {
     const std::size_t n = roots.size();
-    counters.segments.assign(n, 0);
-    counters.tail.assign(n, glm::dvec3(0.0));
-    counters.hit.assign(n, 0);
-    // Generation 0: the camera rays, shared by every channel group.
-    work.current.clear();
-    for (const Root& r : roots) work.current.rays.emplace_back(r.ray.origin, r.ray.direction, -1);
-    cast_generation(work);
-    work.next.clear();
+    Lanes& r = work.roots;
+    r.reserve(n);
     for (std::size_t k = 0; k < n; ++k) {
-        ++counters.segments[k];
-        if (!work.hits[k]) {
-            leaves.emplace_back(static_cast<int>(k), roots[k].ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
+        const Ray& ray = roots[k].ray;
+        r.ox[k] = ray.origin.x, r.oy[k] = ray.origin.y, r.oz[k] = ray.origin.z;
+        r.dx[k] = ray.direction.x, r.dy[k] = ray.direction.y, r.dz[k] = ray.direction.z;
+        r.leaving[k] = -1;
+    }
+    HitStore& hits = work.root_hits;
+    hits.reserve(n);
+    m_caster.cast(r.rays(0), n, hits.columns());
+    Lanes& a = work.generations[0];
+    a.count = 0;
+    a.reserve(n * m_groups.size());
+    for (std::size_t k = 0; k < n; ++k) {
+        const Ray& ray = roots[k].ray;
+        if (!hits.hit[k]) {
+            leaves.emplace_back(static_cast<int>(k), ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
             continue;
         }
         counters.hit[k] = 1;
         for (std::size_t g = 0; g < m_groups.size(); ++g) {
-            Branch b;
-            b.ws = b.wp = m_groups[g].mask;
-            b.rng = roots[k].rng.stream(g);
-            b.root = static_cast<int>(k);
-            b.group = static_cast<int>(g);
-            interface(roots[k].ray.direction, b, *work.hits[k], work.next, counters.tail[k]);
+            const std::size_t i = a.count++;
+            a.dx[i] = ray.direction.x, a.dy[i] = ray.direction.y, a.dz[i] = ray.direction.z;
+            for (int c = 0; c < 3; ++c) a.ws[c][i] = a.wp[c][i] = m_groups[g].mask[c];
+            a.probability[i] = 1.0;
+            a.rng[i] = roots[k].rng.stream(g);
+            a.root[i] = static_cast<int>(k);
+            a.group[i] = static_cast<int>(g);
+            a.order[i] = a.depth[i] = 0;
+            a.inside[i] = 0;
         }
     }
-    const bool absorbing = max_component(m_absorption) > 0.0;
-    while (work.next.size() > 0) {
-        std::swap(work.current, work.next);
-        cast_generation(work);
-        work.next.clear();
-        for (std::size_t i = 0; i < work.current.size(); ++i) {
-            Branch& b = work.current.branches[i];
-            const glm::dvec3& d = work.current.rays[i].direction;
-            ++counters.segments[static_cast<std::size_t>(b.root)];
-            const std::optional<SurfaceHit>& h = work.hits[i];
-            if (!h) {
-                leaves.emplace_back(b.root, d, b.ws, b.wp, b.order);
-                continue;
-            }
-            if (b.inside && absorbing) {  // Beer-Lambert: exp(-sigma * length) per channel
-                const glm::dvec3 a(std::exp(-m_absorption.x * h->t), std::exp(-m_absorption.y * h->t),
-                                   std::exp(-m_absorption.z * h->t));
-                b.ws *= a;
-                b.wp *= a;
-            }
-            interface(d, b, *h, work.next, counters.tail[static_cast<std::size_t>(b.root)]);
+    Block& b = work.block;
+    for (std::size_t begin = 0; begin < a.count; begin += kBlock) {
+        const std::size_t m = std::min(kBlock, a.count - begin);
+        for (std::size_t j = 0; j < m; ++j) {  // each lane's camera ray hit
+            const std::size_t h = static_cast<std::size_t>(a.root[begin + j]);
+            b.lane[j] = begin + j;
+            b.t[j] = hits.t[h], b.primitive[j] = hits.primitive[h];
+            b.px[j] = hits.px[h], b.py[j] = hits.py[h], b.pz[j] = hits.pz[h];
+            b.gx[j] = hits.gx[h], b.gy[j] = hits.gy[h], b.gz[j] = hits.gz[h];
+            b.sx[j] = hits.sx[h], b.sy[j] = hits.sy[h], b.sz[j] = hits.sz[h];
+        }
+        process(a, m, b, work.generations[1], leaves, counters);
+    }
+}
+
+void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const {
+    const std::size_t n = roots.size();
+    counters.segments.assign(n, 1);  // every camera ray is cast once
+    counters.tail.assign(n, glm::dvec3(0.0));
+    counters.hit.assign(n, 0);
+    work.generations[1].count = 0;
+    start(roots, leaves, counters, work);
+    for (int g = 1; work.generations[g].count > 0; g ^= 1) {
+        const Lanes& l = work.generations[g];
+        Lanes& next = work.generations[g ^ 1];
+        next.count = 0;
+        for (std::size_t begin = 0; begin < l.count; begin += kBlock) {
+            const std::size_t m = std::min(kBlock, l.count - begin);
+            std::size_t hits = m;
+            if (m_analytic) load_hits(l, begin, m, work.block, counters);
+            else hits = cast_block(l, begin, m, work.block, leaves, counters);
+            process(l, hits, work.block, next, leaves, counters);
         }
     }
 }

@@ -1,8 +1,11 @@
-// Internal: the light transport of the reference renderer, one camera ray at a time. The split ray
-// tree and the stochastic path share one interface rule (scatter), so the two modes differ only in
-// which children they follow. Depends on ray_caster.h, fresnel.h, normal_map.h.
+// Internal: the light transport of the reference renderer. A batch of camera rays is traced breadth
+// first, one generation of its ray trees at a time, held as columns (structure of arrays) so that
+// every interface's arithmetic runs in loops the compiler vectorises. The split ray tree and the
+// stochastic path share one interface rule and differ only in which children they keep.
+// Depends on ray_caster.h, fresnel.h, normal_map.h.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -22,6 +25,7 @@ namespace glassbench::detail {
 // depend on what other threads drew (SplitMix64 finaliser, Steele, Lea & Flood, OOPSLA 2014).
 class CounterRng {
 public:
+    CounterRng() = default;
     explicit CounterRng(std::uint64_t key) : m_key(key) {}
     double next();  // uniform in [0, 1), 53 random bits
     // An independent generator for sub-stream k (one per channel group of a sample).
@@ -29,50 +33,74 @@ public:
     static std::uint64_t mix(std::uint64_t z);
 
 private:
-    std::uint64_t m_key;
+    std::uint64_t m_key = 0;
     std::uint64_t m_counter = 0;
 };
 
-// A branch of the ray tree: what it carries besides the ray it is about to cast (which sits at the
-// same index of its Generation's rays, ready to be cast without a copy).
-struct Branch {
-    glm::dvec3 ws{0.0}, wp{0.0};  // estimator throughput, s and p (split mode: the tree throughput)
-    double probability = 1.0;     // product of the path mode's choice probabilities (split mode: 1);
-                                  // the split tree's throughput is w * probability, which the cut uses
-    CounterRng rng{0};            // path mode's generator for this path (split mode: unused)
-    int root = 0;                 // index of the camera ray in its batch
-    int group = 0;                // index of the channel group (one index of refraction)
-    int order = 0;                // internal segments so far (including the one about to be cast)
-    int depth = 0;                // interfaces met so far
-    bool inside = false;          // the segment about to be cast runs inside the sphere
+// One generation of the ray trees as columns: lane k is a branch about to cast its ray.
+struct Lanes {
+    std::size_t count = 0;
+    std::vector<double> dx, dy, dz;                // the ray's unit direction
+    std::vector<double> ox, oy, oz;                // its origin (mesh mode, and camera rays)
+    std::vector<int> leaving;                      // primitive the origin lies on, or -1 (CastRay::leaving)
+    std::vector<double> t, px, py, pz, nx, ny, nz; // analytic sphere: the hit the ray makes (distance,
+                                                   // position, normal), found with its direction in scatter
+    std::array<std::vector<double>, 3> ws, wp;     // estimator throughput per channel, s and p
+                                                   // (split mode: the tree's throughput)
+    std::vector<double> probability;               // product of the path mode's choice probabilities
+                                                   // (split mode: 1); the tree's throughput is w * probability
+    std::vector<CounterRng> rng;                   // path mode's generator for this path (split mode: unused)
+    std::vector<int> root;                         // index of the camera ray in its batch
+    std::vector<int> group;                        // index of the channel group (one index of refraction)
+    std::vector<int> order;                        // internal segments so far (including the one about to be cast)
+    std::vector<int> depth;                        // interfaces met so far
+    std::vector<char> inside;                      // the segment about to be cast runs inside the sphere
 
-    Branch() = default;
-    Branch(const glm::dvec3& ws_, const glm::dvec3& wp_, double probability_, const CounterRng& rng_, int root_, int group_,
-           int order_, int depth_, bool inside_)
-        : ws(ws_), wp(wp_), probability(probability_), rng(rng_), root(root_), group(group_), order(order_), depth(depth_),
-          inside(inside_) {}
+    void reserve(std::size_t n);  // every column holds at least n lanes (never shrinks)
+    RayColumns rays(std::size_t begin) const;
 };
 
-// Rays, branches, leaves and hits are constructed in place (emplace_back with a constructor): a
-// temporary's narrow stores read back by a wide copy stall store-to-load forwarding, and a
-// value-initialised element is cleared with `rep stos` before it is filled (perf annotate put
-// the hottest instructions of queueing, leaf writing and casting on both).
+// Lanes scattered together: small enough that a block's columns stay in L1.
+constexpr std::size_t kBlock = 64;
 
-// One generation of the ray trees: branches[k] is about to cast rays[k].
-struct Generation {
-    std::vector<CastRay> rays;
-    std::vector<Branch> branches;
-    std::size_t size() const { return rays.size(); }
-    void clear() {
-        rays.clear();
-        branches.clear();
-    }
+// Hits as columns, one per camera ray of a batch.
+struct HitStore {
+    std::vector<char> hit;
+    std::vector<double> t, px, py, pz, gx, gy, gz, sx, sy, sz;
+    std::vector<int> primitive;
+
+    void reserve(std::size_t n);  // every column holds at least n hits (never shrinks)
+    HitColumns columns();
 };
 
-// A camera ray of a batch and its sample's generator (already advanced past the pixel jitter).
-struct Root {
-    Ray ray;
-    CounterRng rng{0};
+// One block of lanes at their interfaces, as fixed columns of one object (so that the compiler
+// sees that none overlaps another and vectorises the loops over them): the incident rays and
+// weights, the hits, and what the interfaces give. Only lanes that hit are in a block, lane[j]
+// being entry j's lane. Child 0 is the reflected branch, child 1 the transmitted one (absent under
+// total internal reflection and on a mirror).
+struct Block {
+    std::size_t lane[kBlock];
+    double dx[kBlock], dy[kBlock], dz[kBlock];  // incident direction
+    double ws[3][kBlock], wp[3][kBlock];        // incident weights (after absorption along the segment)
+    double probability[kBlock];
+    int group[kBlock], depth[kBlock];
+    char hit[kBlock];                          // the hit (HitColumns of these arrays)
+    double t[kBlock], px[kBlock], py[kBlock], pz[kBlock], gx[kBlock], gy[kBlock], gz[kBlock];
+    double sx[kBlock], sy[kBlock], sz[kBlock];
+    int primitive[kBlock];
+    // Flags are 1.0 or 0.0: GCC vectorises a loop at SSE2 only if its flags are as wide as its values.
+    double live[kBlock];                        // within max_depth and above the cut (else all tail)
+    double tir[kBlock];                         // no transmitted child
+    double cws[2][3][kBlock], cwp[2][3][kBlock];  // each child's weights per channel
+    double cdx[2][kBlock], cdy[2][kBlock], cdz[2][kBlock];  // each child's direction
+    double inside[2][kBlock];                   // the child's segment runs inside the sphere
+    double keep[2][kBlock];                     // the child exists and is above the cut, unscaled
+    double escape[2][kBlock];                   // analytic sphere: the child leaves it for good
+    double ct[2][kBlock];                       // analytic sphere: where the child hits it (if it does not
+    double cpx[2][kBlock], cpy[2][kBlock], cpz[2][kBlock];  // escape): distance, position, normal
+    double cnx[2][kBlock], cny[2][kBlock], cnz[2][kBlock];
+
+    HitColumns hits();
 };
 
 // A path that leaves to the environment, with the index of its camera ray in the batch.
@@ -93,8 +121,16 @@ struct TraceCounters {
 
 // Scratch space reused between batches.
 struct TraceWorkspace {
-    Generation current, next;
-    std::vector<std::optional<SurfaceHit>> hits;
+    Lanes roots;                 // the camera rays (ray columns only)
+    Lanes generations[2];        // the generation being cast and the next, alternating
+    HitStore root_hits;          // the camera rays' hits
+    Block block;                 // the block of lanes being scattered
+};
+
+// A camera ray of a batch and its sample's generator (already advanced past the pixel jitter).
+struct Root {
+    Ray ray;
+    CounterRng rng{0};
 };
 
 class Transport {
@@ -103,8 +139,8 @@ public:
 
     const RayCaster& caster() const { return m_caster; }
     // Traces a batch of camera rays breadth first: every branch of one generation of the ray trees
-    // is cast together, in Embree packets. Leaves are appended in a fixed order (by generation,
-    // then by camera ray), so results are independent of threads and timing.
+    // is cast together. Leaves are appended in a fixed order (by generation, then by camera ray),
+    // so results are independent of threads and timing.
     void trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
 
 private:
@@ -114,32 +150,33 @@ private:
         double eta_enter;  // ior_outside / ior, divided once rather than twice per interface
         double eta_leave;  // ior / ior_outside
     };
-    // What the children of one interface share: the incident direction d, the shading normal n
-    // facing the incident side, cos_i = -d.n, eta = n_i / n_t and Fresnel's cos_t.
-    struct Incidence {
-        glm::dvec3 d, n;
-        double cos_i, eta, cos_t;
-    };
-    // A child before it is queued: its weights, and which of the two directions it takes (computed
-    // only for children that survive the cut).
-    struct Child {
-        glm::dvec3 ws, wp;
-        double probability;
-        bool reflected;
-    };
     bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability) const;
-    int scatter(const Branch& b, const SurfaceHit& h, Incidence& in, Child out[2]) const;
-    void interface(const glm::dvec3& d, const Branch& b, const SurfaceHit& h, Generation& next, glm::dvec3& tail) const;
-    void queue_child(const Branch& b, const SurfaceHit& h, const Incidence& in, const Child& c, const CounterRng& rng,
-                     Generation& next, glm::dvec3& tail) const;
-    void cast_generation(TraceWorkspace& work) const;
+    void start(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
+    std::size_t cast_block(const Lanes& lanes, std::size_t begin, std::size_t n, Block& b, std::vector<Leaf>& leaves,
+                           TraceCounters& counters) const;
+    void load_hits(const Lanes& lanes, std::size_t begin, std::size_t n, Block& b, TraceCounters& counters) const;
+    void load(const Lanes& lanes, std::size_t n, Block& b) const;
+    void prepare(const Lanes& lanes, std::size_t n, Block& b) const;
+    void scatter(std::size_t n, Block& b) const;
+    void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
+              TraceCounters& counters) const;
+    void emit_child(const Lanes& lanes, const Block& b, std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp,
+                    double probability, const CounterRng& rng, Lanes& next, std::vector<Leaf>& leaves,
+                    TraceCounters& counters) const;
+    void process(const Lanes& lanes, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
+                 TraceCounters& counters) const;
 
     RayCaster m_caster;
     ReferenceSettings m_settings;
     MaterialKind m_kind;
     double m_ior_outside;
     glm::dvec3 m_absorption;
-    bool m_average;  // unpolarised average at every interface (polarization average, or a normal map)
+    bool m_absorbing;  // some channel absorbs
+    bool m_analytic;   // the analytic sphere: an escaping child is a leaf at once, and the others' hits
+                       // are found in scatter (chord_projection, sphere_point)
+    glm::dvec3 m_center;
+    double m_radius;
+    bool m_average;    // unpolarised average at every interface (polarization average, or a normal map)
     std::optional<NormalMap> m_normal_map;
     double m_normal_strength;
     std::vector<Group> m_groups;

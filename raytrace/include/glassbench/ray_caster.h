@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "glassbench/scene.h"
@@ -42,6 +43,42 @@ struct SurfaceHit {
         : t(t_), position(position_), geometric_normal(geometric_normal_), shading_normal(shading_normal_), primitive(primitive_) {}
 };
 
+// Rays and their hits as columns (structure of arrays) of n entries each, for callers that handle
+// many rays in vectorised loops. Views only: the caller owns the storage.
+struct RayColumns {
+    const double *ox, *oy, *oz;  // origins, world
+    const double *dx, *dy, *dz;  // unit directions
+    const int* leaving;          // as CastRay::leaving
+};
+
+struct HitColumns {
+    char* hit;                   // 1 if the ray hit; the other columns of a miss are unspecified
+    double* t;                   // as SurfaceHit, column by column
+    double *px, *py, *pz;        // position
+    double *gx, *gy, *gz;        // geometric normal
+    double *sx, *sy, *sz;        // shading normal
+    int* primitive;
+};
+
+// The analytic sphere's closed form, shared by RayCaster and the transport so that both give the
+// same bits. A ray from a point `origin` of the sphere meets it again iff chord_projection < 0, at
+// t = -2 * chord_projection (the far end of its chord).
+inline double chord_projection(const glm::dvec3& center, const glm::dvec3& origin, const glm::dvec3& direction) {
+    return glm::dot(origin - center, direction);
+}
+
+// Where a ray meets the analytic sphere at distance t: the unit outward normal of origin + t d, and
+// the position projected onto the sphere in double precision, so that no error accumulates over
+// bounces.
+struct SpherePoint {
+    glm::dvec3 position, normal;
+};
+inline SpherePoint sphere_point(const glm::dvec3& center, double radius, const glm::dvec3& origin, const glm::dvec3& direction,
+                                double t) {
+    const glm::dvec3 n = glm::normalize(origin + t * direction - center);
+    return SpherePoint{center + radius * n, n};
+}
+
 class RayCaster {
 public:
     // Builds the Embree device and scene; throws BackendError with Embree's message if it fails.
@@ -57,6 +94,9 @@ public:
     // rays leaving the analytic sphere get the intersect callback's closed form without traversal
     // (the same bits). What one ray gets does not depend on the others. Thread-safe.
     void cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
+    // The same, bitwise, for n rays and hits as columns, traversed rays gathered into full packets.
+    // Thread-safe.
+    void cast(const RayColumns& rays, std::size_t n, const HitColumns& hits) const;
 
 private:
     friend struct detail::RayCasterAccess;
