@@ -14,3 +14,6 @@ target_link_libraries(glassbench_raytrace
 # The transport's and the caster's loops over columns vectorise only when the compiler may evaluate
 # sqrt without errno and if-convert floating-point selects; neither changes a result.
 target_compile_options(glassbench_raytrace PRIVATE -fno-math-errno -fno-trapping-math)
+# transport.cpp's vectorised loop is cloned per vector width (target_clones); without contraction to
+# FMA every clone gives the same bits.
+set_source_files_properties(src/transport.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mprefer-vector-width=512")

@@ -146,7 +146,7 @@ struct ScatterConstants {
 // kMirror and kAverage are template parameters: a run-time flag mixed into a lane's flags stops
 // GCC from vectorising.
 template <bool kMirror, bool kAverage>
-void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
+[[gnu::always_inline]] inline void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
     const auto cut = [&k](const glm::dvec3& ws, const glm::dvec3& wp, double p) {
         return max_component(0.5 * (ws + wp)) * p < k.min_weight;
     };
@@ -191,15 +191,29 @@ void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
     }
 }
 
+// The loop is compiled once per vector width and the widest the CPU has is picked when the program
+// loads (GCC's target_clones: an ifunc). AVX2 and AVX-512 run it 1.2x and 1.3x as fast as SSE2
+// (docs/reference.md). -ffp-contract=off (CMakeLists.txt) keeps FMA out, and each vector operation
+// is IEEE-rounded per lane, so every version gives the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define GLASSBENCH_VECTOR_CLONES [[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]]
+#else
+#define GLASSBENCH_VECTOR_CLONES
+#endif
+
+GLASSBENCH_VECTOR_CLONES void scatter_glass(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, false>(k, n, b); }
+GLASSBENCH_VECTOR_CLONES void scatter_average(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, true>(k, n, b); }
+GLASSBENCH_VECTOR_CLONES void scatter_mirror(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<true, false>(k, n, b); }
+
 void Transport::scatter(std::size_t n, Block& b) const {
     ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_ior_outside, m_center, m_radius, {}, {}, {}};
     for (std::size_t g = 0; g < 3; ++g) {
         const Group& group = m_groups[std::min(g, m_groups.size() - 1)];
         k.ior[g] = group.ior, k.eta_enter[g] = group.eta_enter, k.eta_leave[g] = group.eta_leave;
     }
-    if (m_kind == MaterialKind::mirror) scatter_lanes<true, false>(k, n, b);
-    else if (m_average) scatter_lanes<false, true>(k, n, b);
-    else scatter_lanes<false, false>(k, n, b);
+    if (m_kind == MaterialKind::mirror) scatter_mirror(k, n, b);
+    else if (m_average) scatter_average(k, n, b);
+    else scatter_glass(k, n, b);
 }
 
 // Child c of block entry j: a leaf if it escapes the analytic sphere (what casting it would give:
