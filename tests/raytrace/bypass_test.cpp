@@ -86,5 +86,49 @@ TEST(ClosedFormBypass, DistantSmallSphereGivesEmbreesBits) {
     expect_bypass_matches_embree(sphere, 9);
 }
 
+// RayCaster::cast over columns (what the transport calls) against the ray-by-ray cast, on the same
+// mixed rays: every hit and miss the same, bit for bit, in both geometry modes. In mesh mode the
+// leaving rays name triangle 0, so most are traversed with the leaving-triangle filter.
+void expect_columns_match_rays(GeometryMode mode, unsigned seed) {
+    SphereSettings sphere;
+    sphere.center = glm::dvec3(0.3, -0.2, 0.1);
+    const RayCaster caster(sphere, mode);
+    std::mt19937_64 rng(seed);
+    std::vector<CastRay> rays = leaving_rays(sphere, rng);
+    // Ends on rays aimed at the centre, which hit: the last, partial packet is compared on hits too.
+    for (int k = 0; k < 7; ++k) {
+        const glm::dvec3 u = random_unit(rng);
+        rays.push_back(CastRay{sphere.center + 5.0 * sphere.radius * u, -u, -1});
+    }
+    const std::size_t n = rays.size();
+    std::vector<double> ox(n), oy(n), oz(n), dx(n), dy(n), dz(n), t(n), px(n), py(n), pz(n), gx(n), gy(n), gz(n), sx(n), sy(n), sz(n);
+    std::vector<int> leaving(n), primitive(n);
+    std::vector<char> hit(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        ox[k] = rays[k].origin.x, oy[k] = rays[k].origin.y, oz[k] = rays[k].origin.z;
+        dx[k] = rays[k].direction.x, dy[k] = rays[k].direction.y, dz[k] = rays[k].direction.z;
+        leaving[k] = rays[k].leaving;
+    }
+    caster.cast(RayColumns{ox.data(), oy.data(), oz.data(), dx.data(), dy.data(), dz.data(), leaving.data()}, n,
+                HitColumns{hit.data(), t.data(), px.data(), py.data(), pz.data(), gx.data(), gy.data(), gz.data(), sx.data(),
+                           sy.data(), sz.data(), primitive.data()});
+    std::vector<std::optional<SurfaceHit>> expected(n);
+    caster.cast(rays.data(), n, expected.data());
+    int differ = 0, hits = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        std::optional<SurfaceHit> got;
+        if (hit[k]) got = SurfaceHit(t[k], glm::dvec3(px[k], py[k], pz[k]), glm::dvec3(gx[k], gy[k], gz[k]),
+                                     glm::dvec3(sx[k], sy[k], sz[k]), primitive[k]);
+        if (!same_bits(got, expected[k])) ++differ;
+        if (got) ++hits;
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(hits, static_cast<int>(n) / 10);  // guards the test: hits are compared, not only misses
+}
+
+TEST(ColumnCast, AnalyticGivesTheBitsOfTheRayByRayCast) { expect_columns_match_rays(GeometryMode::analytic, 11); }
+
+TEST(ColumnCast, MeshGivesTheBitsOfTheRayByRayCast) { expect_columns_match_rays(GeometryMode::mesh, 13); }
+
 }  // namespace
 }  // namespace glassbench
