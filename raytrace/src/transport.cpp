@@ -216,47 +216,63 @@ void Transport::scatter(std::size_t n, Block& b) const {
     else scatter_glass(k, n, b);
 }
 
-// Child c of block entry j: a leaf if it escapes the analytic sphere (what casting it would give:
-// RayCaster::cast's closed form, the same bits), else a lane of the next generation at the hit.
-void Transport::emit_child(const Lanes& l, const Block& b, std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp,
-                           double probability, const CounterRng& rng, Lanes& next, std::vector<Leaf>& leaves,
-                           TraceCounters& counters) const {
-    const std::size_t k = b.lane[j];
-    const bool inside = b.inside[c][j] != 0.0;
-    const int order = l.order[k] + (inside ? 1 : 0);
-    if (m_analytic && b.escape[c][j] != 0.0) {
-        ++counters.segments[static_cast<std::size_t>(l.root[k])];
-        leaves.emplace_back(l.root[k], glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws, wp, order);
-        return;
-    }
-    const std::size_t i = next.count++;
-    next.dx[i] = b.cdx[c][j], next.dy[i] = b.cdy[c][j], next.dz[i] = b.cdz[c][j];
-    if (m_analytic) {
-        next.t[i] = b.ct[c][j];
-        next.px[i] = b.cpx[c][j], next.py[i] = b.cpy[c][j], next.pz[i] = b.cpz[c][j];
-        next.nx[i] = b.cnx[c][j], next.ny[i] = b.cny[c][j], next.nz[i] = b.cnz[c][j];
-    } else {
-        next.ox[i] = b.px[j], next.oy[i] = b.py[j], next.oz[i] = b.pz[j];
-        next.leaving[i] = b.primitive[j];
-    }
-    for (int ch = 0; ch < 3; ++ch) next.ws[ch][i] = ws[ch], next.wp[ch][i] = wp[ch];
-    next.probability[i] = probability;
-    next.rng[i] = rng;
-    next.root[i] = l.root[k];
-    next.group[i] = l.group[k];
-    next.order[i] = order;
-    next.depth[i] = l.depth[k] + 1;
-    next.inside[i] = inside ? 1 : 0;
-}
+// Raw pointers to the columns of a generation being filled, fetched once per block: the compiler
+// cannot keep a vector's data pointer in a register across stores that may alias it.
+struct LaneColumns {
+    double *dx, *dy, *dz, *ox, *oy, *oz, *t, *px, *py, *pz, *nx, *ny, *nz, *probability;
+    double *ws[3], *wp[3];
+    CounterRng* rng;
+    int *leaving, *root, *group, *order, *depth, *inside;
+
+    explicit LaneColumns(Lanes& l)
+        : dx(l.dx.data()), dy(l.dy.data()), dz(l.dz.data()), ox(l.ox.data()), oy(l.oy.data()), oz(l.oz.data()),
+          t(l.t.data()), px(l.px.data()), py(l.py.data()), pz(l.pz.data()), nx(l.nx.data()), ny(l.ny.data()),
+          nz(l.nz.data()), probability(l.probability.data()), ws{l.ws[0].data(), l.ws[1].data(), l.ws[2].data()},
+          wp{l.wp[0].data(), l.wp[1].data(), l.wp[2].data()}, rng(l.rng.data()), leaving(l.leaving.data()),
+          root(l.root.data()), group(l.group.data()), order(l.order.data()), depth(l.depth.data()), inside(l.inside.data()) {}
+};
 
 // Turns the block's interfaces into tails (cut branches), leaves and the next generation, entry
 // by entry in order. Split mode keeps both children above the cut. Path mode picks reflection
 // with probability q = (reflected estimator weight)/(total), the choice a Monte Carlo tracer makes
 // with q = F, and divides by q: its expectation is the split tree. It cuts a path where the split
 // tree would cut the same branch, so the expectation equals the split result including the cut.
+// A child that escapes the analytic sphere is a leaf at once (what casting it would give:
+// RayCaster::cast's closed form, the same bits); the others are lanes of the next generation.
+template <bool kPath, bool kAnalytic>
 void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
                      TraceCounters& counters) const {
-    const bool path = m_settings.mode == TransportMode::path;
+    const LaneColumns out(next);
+    std::size_t count = next.count;
+    const auto child = [&](std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp, double probability,
+                           const CounterRng& rng) {
+        const std::size_t k = b.lane[j];
+        const int root = l.root[k];
+        const int inside = b.inside[c][j] != 0.0 ? 1 : 0;
+        if (kAnalytic && b.escape[c][j] != 0.0) {
+            ++counters.segments[static_cast<std::size_t>(root)];
+            leaves.emplace_back(root, glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws, wp, l.order[k] + inside);
+            return;
+        }
+        const std::size_t i = count++;
+        out.dx[i] = b.cdx[c][j], out.dy[i] = b.cdy[c][j], out.dz[i] = b.cdz[c][j];
+        if (kAnalytic) {
+            out.t[i] = b.ct[c][j];
+            out.px[i] = b.cpx[c][j], out.py[i] = b.cpy[c][j], out.pz[i] = b.cpz[c][j];
+            out.nx[i] = b.cnx[c][j], out.ny[i] = b.cny[c][j], out.nz[i] = b.cnz[c][j];
+        } else {
+            out.ox[i] = b.px[j], out.oy[i] = b.py[j], out.oz[i] = b.pz[j];
+            out.leaving[i] = b.primitive[j];
+        }
+        for (int ch = 0; ch < 3; ++ch) out.ws[ch][i] = ws[ch], out.wp[ch][i] = wp[ch];
+        out.probability[i] = probability;
+        if (kPath) out.rng[i] = rng;
+        out.root[i] = root;
+        out.group[i] = l.group[k];
+        out.order[i] = l.order[k] + inside;
+        out.depth[i] = l.depth[k] + 1;
+        out.inside[i] = inside;
+    };
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = b.lane[j];
         glm::dvec3& tail = counters.tail[static_cast<std::size_t>(l.root[k])];
@@ -267,7 +283,7 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         const auto child_ws = [&](int c) { return glm::dvec3(b.cws[c][0][j], b.cws[c][1][j], b.cws[c][2][j]); };
         const auto child_wp = [&](int c) { return glm::dvec3(b.cwp[c][0][j], b.cwp[c][1][j], b.cwp[c][2][j]); };
         const bool tir = b.tir[j] != 0.0;
-        if (path && !tir) {
+        if (kPath && !tir) {
             const double reflected = sum(child_ws(0) + child_wp(0));
             const double q = reflected / (reflected + sum(child_ws(1) + child_wp(1)));
             CounterRng rng = l.rng[k];
@@ -276,14 +292,15 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
             const glm::dvec3 cs = child_ws(c) / p, cp = child_wp(c) / p;
             const double probability = b.probability[j] * p;
             if (below_cut(cs, cp, probability)) tail += 0.5 * (cs + cp);
-            else emit_child(l, b, j, c, cs, cp, probability, rng, next, leaves, counters);
+            else child(j, c, cs, cp, probability, rng);
             continue;
         }
         for (int c = 0; c < (tir ? 1 : 2); ++c) {
-            if (b.keep[c][j] != 0.0) emit_child(l, b, j, c, child_ws(c), child_wp(c), b.probability[j], l.rng[k], next, leaves, counters);
+            if (b.keep[c][j] != 0.0) child(j, c, child_ws(c), child_wp(c), b.probability[j], l.rng[k]);
             else tail += 0.5 * (child_ws(c) + child_wp(c));
         }
     }
+    next.count = count;
 }
 
 // The interfaces of the block's n entries, whose hits are in b.
@@ -293,7 +310,9 @@ void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, st
     prepare(l, n, b);
     scatter(n, b);
     next.reserve(next.count + 2 * n);
-    emit(l, n, b, next, leaves, counters);
+    const bool path = m_settings.mode == TransportMode::path;
+    if (m_analytic) path ? emit<true, true>(l, n, b, next, leaves, counters) : emit<false, true>(l, n, b, next, leaves, counters);
+    else path ? emit<true, false>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
 }
 
 // Casts lanes begin..begin+n-1 into b, each counted as a segment of its camera ray: the hits are

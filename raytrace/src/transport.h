@@ -49,12 +49,13 @@ struct Lanes {
                                                    // (split mode: the tree's throughput)
     std::vector<double> probability;               // product of the path mode's choice probabilities
                                                    // (split mode: 1); the tree's throughput is w * probability
-    std::vector<CounterRng> rng;                   // path mode's generator for this path (split mode: unused)
+    std::vector<CounterRng> rng;                   // path mode's generator for this path (split mode: not kept)
     std::vector<int> root;                         // index of the camera ray in its batch
     std::vector<int> group;                        // index of the channel group (one index of refraction)
     std::vector<int> order;                        // internal segments so far (including the one about to be cast)
     std::vector<int> depth;                        // interfaces met so far
-    std::vector<char> inside;                      // the segment about to be cast runs inside the sphere
+    std::vector<int> inside;                       // 1 if the segment about to be cast runs inside the sphere
+                                                   // (int, not char: a char store aliases every column pointer)
 
     void reserve(std::size_t n);  // every column holds at least n lanes (never shrinks)
     RayColumns rays(std::size_t begin) const;
@@ -158,11 +159,9 @@ private:
     void load(const Lanes& lanes, std::size_t n, Block& b) const;
     void prepare(const Lanes& lanes, std::size_t n, Block& b) const;
     void scatter(std::size_t n, Block& b) const;
+    template <bool kPath, bool kAnalytic>
     void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
               TraceCounters& counters) const;
-    void emit_child(const Lanes& lanes, const Block& b, std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp,
-                    double probability, const CounterRng& rng, Lanes& next, std::vector<Leaf>& leaves,
-                    TraceCounters& counters) const;
     void process(const Lanes& lanes, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
                  TraceCounters& counters) const;
 
