@@ -72,6 +72,8 @@ struct TileWorkspace {
     std::vector<detail::Leaf> leaves;  // the batch's leaves; their radiance is looked up afterwards (shade)
     std::vector<glm::vec3> radiance;   // the leaves' directions, then their radiance (shade)
     std::vector<PixelSums> pixels;
+    std::vector<int> pixel_of_root;    // the pixel (index in the row's run) of each camera ray: a table
+                                       // rather than root / spp, an integer division per leaf
 };
 
 }  // namespace
@@ -131,11 +133,10 @@ void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
     work.radiance.resize(leaves.size());
     for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(leaves[k].path.direction);
     environment.radiance_many(work.radiance.data(), leaves.size(), work.radiance.data());
-    const int spp = settings.spp;
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         const PathLeaf& l = leaves[k].path;
         const glm::dvec3 radiance = l.weight() * glm::dvec3(work.radiance[k]);
-        PixelSums& p = work.pixels[static_cast<std::size_t>(leaves[k].root / spp)];
+        PixelSums& p = work.pixels[static_cast<std::size_t>(work.pixel_of_root[static_cast<std::size_t>(leaves[k].root)])];
         p.total += radiance;
         if (l.order >= 0) p.orders[std::min(l.order, 3)] += radiance;
     }
@@ -148,8 +149,10 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
     const int spp = settings.spp;
     const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp))));
     work.roots.clear();
+    work.pixel_of_root.clear();
     for (int x = x0; x < x1; ++x)
         for (int s = 0; s < spp; ++s) {
+            work.pixel_of_root.push_back(x - x0);
             CounterRng rng(sample_key(settings.seed, x, y, image.width, s));
             double px = x + 0.5, py = y + 0.5;
             if (spp > 1) {
@@ -162,7 +165,7 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
     transport.trace(work.roots, work.leaves, work.counters, work.trace);
     work.pixels.assign(static_cast<std::size_t>(x1 - x0), PixelSums{});
     for (std::size_t r = 0; r < work.roots.size(); ++r) {
-        PixelSums& p = work.pixels[r / static_cast<std::size_t>(spp)];
+        PixelSums& p = work.pixels[static_cast<std::size_t>(work.pixel_of_root[r])];
         p.segments += work.counters.segments[r];
         p.tail += work.counters.tail[r];
         p.hits += work.counters.hit[r];

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "glassbench/fresnel.h"
+#include "glassbench/simd_clones.h"
 
 namespace glassbench::detail {
 
@@ -138,8 +139,8 @@ struct ScatterConstants {
     double ior[3], eta_enter[3], eta_leave[3];  // per channel group (at most 3), padded with the last
 };
 
-// Both children of every lane of the block, in one loop without branches (it vectorises; lanes
-// that missed compute values nobody reads). The reflected child and, unless the sphere is a mirror
+// Both children of every entry of the block, in one loop without branches, which the compiler
+// vectorises (it computes both children even where one will not be used). The reflected child and, unless the sphere is a mirror
 // or the light is totally internally reflected, the transmitted one, weighted by the Fresnel
 // reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the
 // two refractions of a path cancel (camera and environment are both outside) and are left out.
@@ -191,19 +192,12 @@ template <bool kMirror, bool kAverage>
     }
 }
 
-// The loop is compiled once per vector width and the widest the CPU has is picked when the program
-// loads (GCC's target_clones: an ifunc). AVX2 and AVX-512 run it 1.2x and 1.3x as fast as SSE2
-// (docs/reference.md). -ffp-contract=off (CMakeLists.txt) keeps FMA out, and each vector operation
-// is IEEE-rounded per lane, so every version gives the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define GLASSBENCH_VECTOR_CLONES [[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]]
-#else
-#define GLASSBENCH_VECTOR_CLONES
-#endif
-
-GLASSBENCH_VECTOR_CLONES void scatter_glass(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, false>(k, n, b); }
-GLASSBENCH_VECTOR_CLONES void scatter_average(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, true>(k, n, b); }
-GLASSBENCH_VECTOR_CLONES void scatter_mirror(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<true, false>(k, n, b); }
+// The loop is compiled for SSE2, AVX2 and AVX-512 and the widest the CPU has is picked when the
+// program loads (simd_clones.h). With AVX2 or AVX-512 the whole render runs 1.2-1.4x as fast as
+// with SSE2 alone (docs/reference.md); every version gives the same bits.
+GLASSBENCH_SIMD_CLONES_WIDE void scatter_glass(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, false>(k, n, b); }
+GLASSBENCH_SIMD_CLONES_WIDE void scatter_average(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, true>(k, n, b); }
+GLASSBENCH_SIMD_CLONES_WIDE void scatter_mirror(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<true, false>(k, n, b); }
 
 void Transport::scatter(std::size_t n, Block& b) const {
     ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_ior_outside, m_center, m_radius, {}, {}, {}};
