@@ -18,6 +18,21 @@ double sum(const glm::dvec3& v) { return v.x + v.y + v.z; }
 glm::dvec3 select(bool c, const glm::dvec3& a, const glm::dvec3& b) {
     return glm::dvec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
 }
+
+// The cut of the ray tree: the split tree's throughput (the estimator weight times the path mode's
+// choice probability), averaged over the polarisations, below min_weight in every channel. Free of
+// the Transport, so that the vectorised scatter loop calls it with min_weight in a local.
+bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability, double min_weight) {
+    return max_component(0.5 * (ws + wp)) * probability < min_weight;
+}
+
+// Hit i of one set of columns into entry j of another.
+void copy_hit(const HitColumns& from, std::size_t i, const HitColumns& to, std::size_t j) {
+    to.hit[j] = from.hit[i], to.t[j] = from.t[i], to.primitive[j] = from.primitive[i];
+    to.px[j] = from.px[i], to.py[j] = from.py[i], to.pz[j] = from.pz[i];
+    to.gx[j] = from.gx[i], to.gy[j] = from.gy[i], to.gz[j] = from.gz[i];
+    to.sx[j] = from.sx[i], to.sy[j] = from.sy[i], to.sz[j] = from.sz[i];
+}
 }  // namespace
 
 std::uint64_t CounterRng::mix(std::uint64_t z) {
@@ -83,12 +98,6 @@ Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
     }
 }
 
-// The cut of the ray tree: the split tree's throughput (the estimator weight times the path mode's
-// choice probability), averaged over the polarisations, below min_weight in every channel.
-bool Transport::below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability) const {
-    return max_component(0.5 * (ws + wp)) * probability < m_settings.min_weight;
-}
-
 // Copies what the interfaces read from the lanes of the block's entries into the block.
 void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
     if (n > 0 && b.lane[n - 1] - b.lane[0] == n - 1) {  // consecutive lanes (every lane hit): plain copies
@@ -148,15 +157,12 @@ struct ScatterConstants {
 // GCC from vectorising.
 template <bool kMirror, bool kAverage>
 [[gnu::always_inline]] inline void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
-    const auto cut = [&k](const glm::dvec3& ws, const glm::dvec3& wp, double p) {
-        return max_component(0.5 * (ws + wp)) * p < k.min_weight;
-    };
     for (std::size_t j = 0; j < n; ++j) {
         const glm::dvec3 d(b.dx[j], b.dy[j], b.dz[j]), ng(b.gx[j], b.gy[j], b.gz[j]), ns(b.sx[j], b.sy[j], b.sz[j]);
         const glm::dvec3 hit(b.px[j], b.py[j], b.pz[j]);
         const glm::dvec3 ws(b.ws[0][j], b.ws[1][j], b.ws[2][j]), wp(b.wp[0][j], b.wp[1][j], b.wp[2][j]);
         const double p = b.probability[j];
-        b.live[j] = b.depth[j] < k.max_depth && !cut(ws, wp, p) ? 1.0 : 0.0;
+        b.live[j] = b.depth[j] < k.max_depth && !below_cut(ws, wp, p, k.min_weight) ? 1.0 : 0.0;
         // The shading normal facing the incident side; one turned away from the ray is flipped to
         // the side the ray comes from.
         const bool entering = glm::dot(d, ng) < 0.0;
@@ -179,7 +185,7 @@ template <bool kMirror, bool kAverage>
             for (int ch = 0; ch < 3; ++ch) b.cws[c][ch][j] = cws[c][ch], b.cwp[c][ch][j] = cwp[c][ch];
             b.cdx[c][j] = dir[c].x, b.cdy[c][j] = dir[c].y, b.cdz[c][j] = dir[c].z;
             b.inside[c][j] = glm::dot(dir[c], ng) < 0.0 ? 1.0 : 0.0;
-            b.keep[c][j] = !(c == 1 && tir) && !cut(cws[c], cwp[c], p) ? 1.0 : 0.0;
+            b.keep[c][j] = !(c == 1 && tir) && !below_cut(cws[c], cwp[c], p, k.min_weight) ? 1.0 : 0.0;
             // Analytic sphere: the child's next hit, as RayCaster::cast would find it.
             const double projection = chord_projection(k.center, hit, dir[c]);
             const double t = -2.0 * projection;
@@ -285,7 +291,7 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
             const double p = c == 0 ? q : 1.0 - q;
             const glm::dvec3 cs = child_ws(c) / p, cp = child_wp(c) / p;
             const double probability = b.probability[j] * p;
-            if (below_cut(cs, cp, probability)) tail += 0.5 * (cs + cp);
+            if (below_cut(cs, cp, probability, m_settings.min_weight)) tail += 0.5 * (cs + cp);
             else child(j, c, cs, cp, probability, rng);
             continue;
         }
@@ -313,7 +319,8 @@ void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, st
 // moved to the front of b (b.lane naming their lanes), the misses become leaves. Returns the hits.
 std::size_t Transport::cast_block(const Lanes& l, std::size_t begin, std::size_t n, Block& b, std::vector<Leaf>& leaves,
                                   TraceCounters& counters) const {
-    m_caster.cast(l.rays(begin), n, b.hits());
+    const HitColumns columns = b.hits();
+    m_caster.cast(l.rays(begin), n, columns);
     std::size_t h = 0;
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = begin + j;
@@ -323,12 +330,7 @@ std::size_t Transport::cast_block(const Lanes& l, std::size_t begin, std::size_t
                                 glm::dvec3(l.wp[0][k], l.wp[1][k], l.wp[2][k]), l.order[k]);
             continue;
         }
-        if (h != j) {
-            b.t[h] = b.t[j], b.primitive[h] = b.primitive[j];
-            b.px[h] = b.px[j], b.py[h] = b.py[j], b.pz[h] = b.pz[j];
-            b.gx[h] = b.gx[j], b.gy[h] = b.gy[j], b.gz[h] = b.gz[j];
-            b.sx[h] = b.sx[j], b.sy[h] = b.sy[j], b.sz[h] = b.sz[j];
-        }
+        if (h != j) copy_hit(columns, j, columns, h);
         b.lane[h++] = k;
     }
     return h;
@@ -390,13 +392,10 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     Block& b = work.block;
     for (std::size_t begin = 0; begin < a.count; begin += kBlock) {
         const std::size_t m = std::min(kBlock, a.count - begin);
+        const HitColumns from = hits.columns(), to = b.hits();
         for (std::size_t j = 0; j < m; ++j) {  // each lane's camera ray hit
-            const std::size_t h = static_cast<std::size_t>(a.root[begin + j]);
             b.lane[j] = begin + j;
-            b.t[j] = hits.t[h], b.primitive[j] = hits.primitive[h];
-            b.px[j] = hits.px[h], b.py[j] = hits.py[h], b.pz[j] = hits.pz[h];
-            b.gx[j] = hits.gx[h], b.gy[j] = hits.gy[h], b.gz[j] = hits.gz[h];
-            b.sx[j] = hits.sx[h], b.sy[j] = hits.sy[h], b.sz[j] = hits.sz[h];
+            copy_hit(from, static_cast<std::size_t>(a.root[begin + j]), to, j);
         }
         process(a, m, b, work.generations[1], leaves, counters);
     }

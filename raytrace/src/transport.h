@@ -151,7 +151,6 @@ private:
         double eta_enter;  // ior_outside / ior, divided once rather than twice per interface
         double eta_leave;  // ior / ior_outside
     };
-    bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability) const;
     void start(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
     std::size_t cast_block(const Lanes& lanes, std::size_t begin, std::size_t n, Block& b, std::vector<Leaf>& leaves,
                            TraceCounters& counters) const;
