@@ -1,5 +1,6 @@
 #include "glassbench/json_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -96,8 +97,12 @@ std::string JsonReader::path_of(const std::string& key) const {
     return m_path.empty() ? key : m_path + "." + key;
 }
 
+// Keys and values are file text and may hold control characters (a "\n" escape in a key): they
+// become '?', as image.cpp does with file bytes, so that the error stays one line.
 void JsonReader::fail(const std::string& key, const std::string& problem) const {
-    throw InputError(m_source + ": " + path_of(key) + ": " + problem);
+    std::string message = m_source + ": " + path_of(key) + ": " + problem;
+    std::replace_if(message.begin(), message.end(), [](char c) { return (c >= 0 && c < 0x20) || c == 0x7f; }, '?');
+    throw InputError(message);
 }
 
 bool JsonReader::has(const std::string& key) const { return m_object->contains(key); }
