@@ -20,6 +20,7 @@ include(GlassbenchWarnings)
 include(GlassbenchEmbed)
 include(GlassbenchSanitize)
 
+add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(experiments)
 add_subdirectory(raster)

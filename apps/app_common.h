@@ -5,8 +5,8 @@
 #include <functional>
 #include <string>
 
-#include "glassbench/environment.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::app {
 

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/budget.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/experiments/budget.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -9,10 +9,10 @@
 
 #include "commands.h"
 #include "compare_options.h"
-#include "glassbench/atomic_file.h"
-#include "glassbench/bounds.h"
-#include "glassbench/comparison.h"
-#include "glassbench/error.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/compare/bounds.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench::app {
 

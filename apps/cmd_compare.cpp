@@ -10,11 +10,11 @@
 
 #include "commands.h"
 #include "compare_options.h"
-#include "glassbench/atomic_file.h"
-#include "glassbench/comparison.h"
-#include "glassbench/error.h"
-#include "glassbench/heatmap.h"
-#include "glassbench/report.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/core/error.h"
+#include "glassbench/compare/heatmap.h"
+#include "glassbench/compare/report.h"
 
 namespace glassbench::app {
 

@@ -8,10 +8,10 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/fit.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/experiments/fit.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -9,9 +9,9 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/error.h"
-#include "glassbench/live.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/live/live.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -9,9 +9,9 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/atomic_file.h"
-#include "glassbench/raster.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -9,10 +9,10 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/html_report.h"
+#include "glassbench/experiments/html_report.h"
 
 namespace glassbench::app {
 

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/scene_file.h"
-#include "glassbench/stability.h"
+#include "glassbench/scene/scene_file.h"
+#include "glassbench/experiments/stability.h"
 
 namespace glassbench::app {
 

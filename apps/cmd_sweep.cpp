@@ -9,8 +9,8 @@
 
 #include "app_common.h"
 #include "commands.h"
-#include "glassbench/error.h"
-#include "glassbench/sweep.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/sweep.h"
 
 namespace glassbench::app {
 

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench::app {
 

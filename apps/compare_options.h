@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "glassbench/comparison.h"
-#include "glassbench/heatmap.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/compare/heatmap.h"
 
 namespace CLI {
 class App;

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 int main(int argc, char** argv) {
     using glassbench::ExitCode;

@@ -6,9 +6,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "glassbench/comparison.h"
-#include "glassbench/flip.h"
-#include "glassbench/ssim.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/compare/flip.h"
+#include "glassbench/compare/ssim.h"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <embree3/rtcore.h>
 #include <tbb/parallel_for.h>
 
-#include "glassbench/camera.h"
-#include "glassbench/environment.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace {
 

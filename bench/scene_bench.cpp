@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/environment.h"
+#include "glassbench/scene/environment.h"
 
 namespace {
 

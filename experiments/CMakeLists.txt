@@ -8,7 +8,6 @@ add_library(glassbench_experiments STATIC
   src/stability.cpp
   src/charts.cpp
   src/report.cpp
-  src/report_encoding.cpp
   src/report_page.cpp
   src/report_tables.cpp
 )

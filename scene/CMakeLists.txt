@@ -1,20 +1,16 @@
 add_library(glassbench_scene STATIC
-  src/atomic_file.cpp
   src/camera.cpp
   src/cube_map.cpp
   src/environment.cpp
   src/glass.cpp
-  src/image.cpp
-  src/json_file.cpp
-  src/large_buffer.cpp
   src/normal_map.cpp
   src/scene_file.cpp
 )
 add_library(glassbench::scene ALIAS glassbench_scene)
 target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_scene
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE OpenImageIO::OpenImageIO fmt::fmt TBB::tbb glassbench_warnings)
+  PUBLIC glassbench::core glm::glm nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt TBB::tbb glassbench_warnings)
 # GCC -O3 vectorises build_cube's texel loop (procedural "direction" environment), and which of the
 # vector and scalar loop versions runs varied between runs: ~20 texels of a 32^2 cube differed by
 # 1 ulp, with 2 TBB threads (tests/determinism). Both renderers read this cube, so it stays scalar.

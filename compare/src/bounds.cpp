@@ -1,4 +1,4 @@
-#include "glassbench/bounds.h"
+#include "glassbench/compare/bounds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/json_file.h"
+#include "glassbench/core/json_file.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "glassbench/comparison.h"
+#include "glassbench/compare/comparison.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace OIIO = OIIO_NAMESPACE;
 

@@ -1,4 +1,4 @@
-#include "glassbench/flip.h"
+#include "glassbench/compare/flip.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include "glassbench/simd_clones.h"
+#include "glassbench/core/simd_clones.h"
 #include "separable_filter.h"
 
 namespace glassbench {

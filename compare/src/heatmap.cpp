@@ -1,4 +1,4 @@
-#include "glassbench/heatmap.h"
+#include "glassbench/compare/heatmap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "glassbench/error.h"
-#include "glassbench/statistics.h"
+#include "glassbench/core/error.h"
+#include "glassbench/compare/statistics.h"
 
 namespace OIIO = OIIO_NAMESPACE;
 namespace IBA = OIIO::ImageBufAlgo;

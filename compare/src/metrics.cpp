@@ -1,13 +1,13 @@
-#include "glassbench/metrics.h"
+#include "glassbench/compare/metrics.h"
 
 #include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "glassbench/error.h"
-#include "glassbench/large_buffer.h"
-#include "glassbench/simd_clones.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/large_buffer.h"
+#include "glassbench/core/simd_clones.h"
 
 namespace glassbench {
 

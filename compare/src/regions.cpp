@@ -1,8 +1,8 @@
-#include "glassbench/regions.h"
+#include "glassbench/compare/regions.h"
 
 #include <algorithm>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/report.h"
+#include "glassbench/compare/report.h"
 
 #include <cmath>
 #include <filesystem>
@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench {
 

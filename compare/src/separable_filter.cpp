@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "glassbench/simd_clones.h"
+#include "glassbench/core/simd_clones.h"
 
 namespace glassbench::detail {
 

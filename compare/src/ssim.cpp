@@ -1,4 +1,4 @@
-#include "glassbench/ssim.h"
+#include "glassbench/compare/ssim.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,4 +1,4 @@
-#include "glassbench/statistics.h"
+#include "glassbench/compare/statistics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,18 +1,18 @@
-#include "glassbench/budget.h"
+#include "glassbench/experiments/budget.h"
 
 #include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/charts.h"
-#include "glassbench/error.h"
-#include "glassbench/heatmap.h"
-#include "glassbench/image.h"
-#include "glassbench/metrics.h"
-#include "glassbench/sweep.h"
-#include "glassbench/sweep_charts.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/experiments/charts.h"
+#include "glassbench/core/error.h"
+#include "glassbench/compare/heatmap.h"
+#include "glassbench/core/image.h"
+#include "glassbench/compare/metrics.h"
+#include "glassbench/experiments/sweep.h"
+#include "glassbench/experiments/sweep_charts.h"
 #include "sweep_detail.h"
 
 namespace glassbench {

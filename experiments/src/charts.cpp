@@ -1,4 +1,4 @@
-#include "glassbench/charts.h"
+#include "glassbench/experiments/charts.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -15,9 +15,9 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
-#include "glassbench/json_file.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/json_file.h"
 
 extern char** environ;
 

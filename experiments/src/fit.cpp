@@ -1,16 +1,16 @@
-#include "glassbench/fit.h"
+#include "glassbench/experiments/fit.h"
 
 #include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/charts.h"
-#include "glassbench/error.h"
-#include "glassbench/minimize.h"
-#include "glassbench/raster.h"
-#include "glassbench/sweep.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/experiments/charts.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/minimize.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/experiments/sweep.h"
 #include "sweep_detail.h"
 
 namespace glassbench {

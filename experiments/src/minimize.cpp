@@ -1,10 +1,10 @@
-#include "glassbench/minimize.h"
+#include "glassbench/experiments/minimize.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/html_report.h"
+#include "glassbench/experiments/html_report.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,10 +11,10 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/json_file.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/core/json_file.h"
 #include "report_detail.h"
 
 namespace glassbench {

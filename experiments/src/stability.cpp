@@ -1,4 +1,4 @@
-#include "glassbench/stability.h"
+#include "glassbench/experiments/stability.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,12 +8,12 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/raster.h"
-#include "glassbench/sweep.h"
-#include "glassbench/sweep_charts.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/experiments/sweep.h"
+#include "glassbench/experiments/sweep_charts.h"
 #include "sweep_detail.h"
 
 namespace glassbench {

@@ -1,4 +1,4 @@
-#include "glassbench/sweep.h"
+#include "glassbench/experiments/sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,16 +9,16 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/comparison.h"
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/heatmap.h"
-#include "glassbench/json_file.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene_file.h"
-#include "glassbench/sweep_charts.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/compare/heatmap.h"
+#include "glassbench/core/json_file.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene_file.h"
+#include "glassbench/experiments/sweep_charts.h"
 #include "sweep_detail.h"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "glassbench/sweep_charts.h"
+#include "glassbench/experiments/sweep_charts.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glassbench/comparison.h"
-#include "glassbench/environment.h"
-#include "glassbench/image.h"
-#include "glassbench/scene.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::sweep_detail {
 

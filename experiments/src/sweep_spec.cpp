@@ -1,12 +1,12 @@
-#include "glassbench/sweep_spec.h"
+#include "glassbench/experiments/sweep_spec.h"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "glassbench/error.h"
-#include "glassbench/json_file.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/json_file.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace fs = std::filesystem;
 

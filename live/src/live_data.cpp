@@ -7,13 +7,13 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "glassbench/error.h"
-#include "glassbench/glass.h"
-#include "glassbench/html_report.h"
-#include "glassbench/image.h"
-#include "glassbench/normal_map.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/glass.h"
+#include "glassbench/core/rgbe.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/normal_map.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
 
 namespace glassbench::live_detail {
 

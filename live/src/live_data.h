@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glassbench/environment.h"
-#include "glassbench/live.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/live/live.h"
 
 namespace glassbench::live_detail {
 

@@ -4,11 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/error.h"
-#include "glassbench/html_report.h"
-#include "glassbench/live.h"
-#include "glassbench/normal_map.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/rgbe.h"
+#include "glassbench/live/live.h"
+#include "glassbench/scene/normal_map.h"
 #include "live_data.h"
 #include "page_files.h"
 

@@ -6,7 +6,7 @@
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gl_resources.h"
-#include "glassbench/raster.h"
+#include "glassbench/raster/raster.h"
 #include "render_target.h"
 
 namespace glassbench {

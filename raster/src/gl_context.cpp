@@ -7,7 +7,7 @@
 #include <GL/glext.h>
 #include <fmt/format.h>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench::raster_detail {
 

@@ -6,7 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl_context.h"
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 #include "shader_sources.h"
 
 namespace glassbench::raster_detail {

@@ -3,7 +3,7 @@
 // Depends on GL (hidden in the .cpp).
 #pragma once
 
-#include "glassbench/cube_map.h"
+#include "glassbench/scene/cube_map.h"
 #include "sphere_geometry.h"
 
 namespace glassbench::raster_detail {

@@ -5,9 +5,9 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/error.h"
-#include "glassbench/raster.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/core/error.h"
+#include "glassbench/raster/raster.h"
 #include "sphere_geometry.h"
 
 namespace glassbench {

@@ -8,7 +8,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "gl_program.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::raster_detail {
 

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "gl_context.h"
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench::raster_detail {
 

@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::raster_detail {
 

@@ -1,4 +1,4 @@
-#include "glassbench/ray_caster.h"
+#include "glassbench/raytrace/ray_caster.h"
 
 #include <algorithm>
 #include <array>
@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "glassbench/error.h"
-#include "glassbench/sphere_mesh.h"
+#include "glassbench/core/error.h"
+#include "glassbench/raytrace/sphere_mesh.h"
 #include "ray_caster_access.h"
 
 namespace glassbench {

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <optional>
 
-#include "glassbench/ray_caster.h"
+#include "glassbench/raytrace/ray_caster.h"
 
 namespace glassbench::detail {
 

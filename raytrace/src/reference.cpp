@@ -1,4 +1,4 @@
-#include "glassbench/reference.h"
+#include "glassbench/raytrace/reference.h"
 
 #include <algorithm>
 #include <atomic>
@@ -13,7 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "float_mode.h"
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 #include "transport.h"
 
 namespace glassbench {

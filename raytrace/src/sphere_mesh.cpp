@@ -1,4 +1,4 @@
-#include "glassbench/sphere_mesh.h"
+#include "glassbench/raytrace/sphere_mesh.h"
 
 #include <cmath>
 

@@ -6,8 +6,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/fresnel.h"
-#include "glassbench/simd_clones.h"
+#include "glassbench/raytrace/fresnel.h"
+#include "glassbench/core/simd_clones.h"
 
 namespace glassbench::detail {
 

@@ -13,11 +13,11 @@
 
 #include <glm/vec3.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/normal_map.h"
-#include "glassbench/ray_caster.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/normal_map.h"
+#include "glassbench/raytrace/ray_caster.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::detail {
 

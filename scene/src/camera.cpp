@@ -1,11 +1,11 @@
-#include "glassbench/camera.h"
+#include "glassbench/scene/camera.h"
 
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/cube_map.h"
+#include "glassbench/scene/cube_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "glassbench/error.h"
-#include "glassbench/large_buffer.h"
-#include "glassbench/simd_clones.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/large_buffer.h"
+#include "glassbench/core/simd_clones.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/environment.h"
+#include "glassbench/scene/environment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <glm/trigonometric.hpp>
 #include <tbb/parallel_for.h>
 
-#include "glassbench/error.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/glass.h"
+#include "glassbench/scene/glass.h"
 
 #include <array>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench {
 

@@ -1,4 +1,4 @@
-#include "glassbench/normal_map.h"
+#include "glassbench/scene/normal_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace glassbench {
 

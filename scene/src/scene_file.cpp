@@ -1,4 +1,4 @@
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/scene_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/error.h"
-#include "glassbench/glass.h"
-#include "glassbench/json_file.h"
-#include "glassbench/normal_map.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/glass.h"
+#include "glassbench/core/json_file.h"
+#include "glassbench/scene/normal_map.h"
 
 namespace fs = std::filesystem;
 

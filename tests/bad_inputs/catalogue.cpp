@@ -7,12 +7,12 @@
 #include <limits>
 #include <set>
 
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/json_file.h"
-#include "glassbench/normal_map.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/core/json_file.h"
+#include "glassbench/scene/normal_map.h"
+#include "glassbench/scene/scene_file.h"
 
 namespace fs = std::filesystem;
 

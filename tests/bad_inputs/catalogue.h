@@ -20,7 +20,7 @@ struct BadInputCase {
     std::vector<std::string> call;       // library function name and its arguments, or empty
     std::vector<std::pair<std::string, nlohmann::json>> files;  // path under {dir} -> file spec
     std::vector<std::string> outputs;    // paths a pre-existing copy of which must stay untouched
-    int exit_code = 0;                   // expected exit code (glassbench/error.h)
+    int exit_code = 0;                   // expected exit code (glassbench/core/error.h)
     std::string message;                 // fragment the one stderr line must contain
     std::string unprivileged_only;       // if set: why the case cannot fail for root (skipped then)
     std::string load_error;              // set when the catalogue itself is malformed

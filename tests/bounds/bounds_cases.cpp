@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/json_file.h"
+#include "glassbench/core/json_file.h"
 #include "run_binary.h"
 
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bounds_cases.h"
-#include "glassbench/json_file.h"
+#include "glassbench/core/json_file.h"
 #include "run_binary.h"
 
 namespace fs = std::filesystem;

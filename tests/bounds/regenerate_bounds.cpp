@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bounds_cases.h"
-#include "glassbench/atomic_file.h"
-#include "glassbench/json_file.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/core/json_file.h"
 #include "run_binary.h"
 
 namespace fs = std::filesystem;

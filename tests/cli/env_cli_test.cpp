@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "glassbench/image.h"
+#include "glassbench/core/image.h"
 #include "run_binary.h"
 
 using namespace glassbench;

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/bounds.h"
+#include "glassbench/compare/bounds.h"
 #include "run_binary.h"
 #include "test_images.h"
 

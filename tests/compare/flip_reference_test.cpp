@@ -18,7 +18,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/flip.h"
+#include "glassbench/compare/flip.h"
 
 namespace glassbench {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/flip.h"
+#include "glassbench/compare/flip.h"
 #include "test_images.h"
 
 namespace glassbench {

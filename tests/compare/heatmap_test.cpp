@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/error.h"
-#include "glassbench/heatmap.h"
+#include "glassbench/core/error.h"
+#include "glassbench/compare/heatmap.h"
 #include "run_binary.h"
 #include "test_images.h"
 

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/comparison.h"
-#include "glassbench/error.h"
+#include "glassbench/compare/comparison.h"
+#include "glassbench/core/error.h"
 #include "test_images.h"
 
 namespace glassbench {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/regions.h"
+#include "glassbench/compare/regions.h"
 
 namespace glassbench {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/ssim.h"
+#include "glassbench/compare/ssim.h"
 
 namespace glassbench {
 namespace {

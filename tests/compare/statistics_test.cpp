@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "glassbench/statistics.h"
+#include "glassbench/compare/statistics.h"
 
 namespace glassbench {
 namespace {

@@ -5,8 +5,8 @@
 #include <functional>
 #include <string>
 
-#include "glassbench/image.h"
-#include "glassbench/metrics.h"
+#include "glassbench/core/image.h"
+#include "glassbench/compare/metrics.h"
 
 namespace glassbench::test {
 

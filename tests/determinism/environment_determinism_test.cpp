@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "bitwise.h"
-#include "glassbench/environment.h"
-#include "glassbench/image.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
 #include "run_binary.h"
 
 using namespace glassbench;

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "bitwise.h"
-#include "glassbench/environment.h"
-#include "glassbench/image.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
 #include "run_binary.h"
 #include "test_scenes.h"
 

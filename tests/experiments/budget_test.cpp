@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "experiment_scenes.h"
-#include "glassbench/budget.h"
-#include "glassbench/error.h"
+#include "glassbench/experiments/budget.h"
+#include "glassbench/core/error.h"
 #include "run_binary.h"
 
 using namespace glassbench;

@@ -7,9 +7,9 @@
 #define PUGIXML_HEADER_ONLY
 #include <OpenImageIO/detail/pugixml/pugixml.hpp>
 
-#include "glassbench/charts.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
+#include "glassbench/experiments/charts.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
 #include "run_binary.h"
 
 using namespace glassbench;

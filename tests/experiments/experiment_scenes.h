@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "glassbench/scene.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::test {
 

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "experiment_scenes.h"
-#include "glassbench/error.h"
-#include "glassbench/fit.h"
-#include "glassbench/raster.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/fit.h"
+#include "glassbench/raster/raster.h"
 #include "run_binary.h"
 
 using namespace glassbench;

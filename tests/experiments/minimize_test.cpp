@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "glassbench/minimize.h"
+#include "glassbench/experiments/minimize.h"
 
 using namespace glassbench;
 

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "glassbench/image.h"
+#include "glassbench/core/image.h"
 #include "report_fixture.h"
 #include "run_binary.h"
 

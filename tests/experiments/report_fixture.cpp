@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "glassbench/atomic_file.h"
-#include "glassbench/charts.h"
-#include "glassbench/image.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/experiments/charts.h"
+#include "glassbench/core/image.h"
 
 namespace glassbench::test {
 

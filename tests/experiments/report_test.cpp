@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <random>
 
-#include "glassbench/error.h"
-#include "glassbench/html_report.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/html_report.h"
 #include "report_fixture.h"
 #include "run_binary.h"
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "experiment_scenes.h"
-#include "glassbench/error.h"
-#include "glassbench/stability.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/stability.h"
 #include "run_binary.h"
 
 using namespace glassbench;

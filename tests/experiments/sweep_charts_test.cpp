@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "glassbench/sweep_charts.h"
+#include "glassbench/experiments/sweep_charts.h"
 
 using namespace glassbench;
 using ojson = nlohmann::ordered_json;

@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "glassbench/error.h"
-#include "glassbench/sweep_spec.h"
+#include "glassbench/core/error.h"
+#include "glassbench/experiments/sweep_spec.h"
 
 using namespace glassbench;
 using nlohmann::json;

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <map>
 
-#include "glassbench/sweep.h"
-#include "glassbench/sweep_charts.h"
-#include "glassbench/sweep_spec.h"
+#include "glassbench/experiments/sweep.h"
+#include "glassbench/experiments/sweep_charts.h"
+#include "glassbench/experiments/sweep_spec.h"
 #include "run_binary.h"
 
 using namespace glassbench;

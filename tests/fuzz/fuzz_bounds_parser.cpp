@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "fuzz_support.h"
-#include "glassbench/bounds.h"
-#include "glassbench/comparison.h"
+#include "glassbench/compare/bounds.h"
+#include "glassbench/compare/comparison.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // Fuzz target: read_image on arbitrary bytes (an EXR, PNG or HDR file by its magic bytes). OIIO is
 // not instrumented, so coverage guides only glassbench's side; crashes inside OIIO still show.
 #include "fuzz_support.h"
-#include "glassbench/image.h"
+#include "glassbench/core/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace glassbench;

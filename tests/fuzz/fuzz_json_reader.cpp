@@ -1,6 +1,6 @@
 // Fuzz target: the strict JSON reader (read_json_file) on arbitrary bytes.
 #include "fuzz_support.h"
-#include "glassbench/json_file.h"
+#include "glassbench/core/json_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string path = glassbench::fuzz::write_input(data, size, ".json");

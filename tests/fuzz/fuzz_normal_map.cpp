@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "fuzz_support.h"
-#include "glassbench/normal_map.h"
+#include "glassbench/scene/normal_map.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace glassbench;

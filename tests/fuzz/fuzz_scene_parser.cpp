@@ -1,7 +1,7 @@
 // Fuzz target: scene files (load_scene = read_json_file + parse_scene) on arbitrary bytes. A scene
 // that loads must also survive the round trip parse_scene(scene_to_json(scene)) unchanged in JSON.
 #include "fuzz_support.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/scene_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace glassbench;

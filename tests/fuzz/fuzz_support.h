@@ -1,7 +1,7 @@
 // Shared by the libFuzzer targets (tests/fuzz/fuzz_*.cpp): hands the fuzzer's bytes to file-based
 // loaders and enforces the error contract. A target either succeeds or throws glassbench::Error
 // with a non-empty one-line message; anything else (another exception, a crash) is a finding.
-// Depends on the standard library and glassbench/error.h.
+// Depends on the standard library and glassbench/core/error.h.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include <exception>
 #include <string>
 
-#include "glassbench/error.h"
+#include "glassbench/core/error.h"
 
 namespace glassbench::fuzz {
 

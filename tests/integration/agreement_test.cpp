@@ -10,11 +10,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/environment.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene.h"
 
 using namespace glassbench;
 

@@ -15,13 +15,13 @@
 #include <regex>
 #include <sstream>
 
-#include "glassbench/glass.h"
-#include "glassbench/html_report.h"
-#include "glassbench/image.h"
-#include "glassbench/live.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/glass.h"
+#include "glassbench/experiments/html_report.h"
+#include "glassbench/core/image.h"
+#include "glassbench/live/live.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/scene_file.h"
 #include "run_binary.h"
 
 using namespace glassbench;

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "glassbench/image.h"
-#include "glassbench/raster.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raster/raster.h"
 #include "run_binary.h"
 
 namespace glassbench::test {

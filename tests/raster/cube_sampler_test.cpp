@@ -10,8 +10,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/cube_map.h"
-#include "glassbench/raster.h"
+#include "glassbench/scene/cube_map.h"
+#include "glassbench/raster/raster.h"
 
 namespace glassbench {
 namespace {

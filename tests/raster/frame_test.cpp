@@ -8,8 +8,8 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "glassbench/error.h"
-#include "glassbench/raster.h"
+#include "glassbench/core/error.h"
+#include "glassbench/raster/raster.h"
 #include "raster_test_support.h"
 
 namespace glassbench::test {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "glassbench/error.h"
-#include "glassbench/raster.h"
+#include "glassbench/core/error.h"
+#include "glassbench/raster/raster.h"
 #include "raster_test_support.h"
 
 namespace glassbench::test {

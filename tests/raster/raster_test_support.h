@@ -8,10 +8,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/environment.h"
-#include "glassbench/image.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::test {
 

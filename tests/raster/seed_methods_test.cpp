@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "glassbench/normal_map.h"
-#include "glassbench/raster.h"
+#include "glassbench/scene/normal_map.h"
+#include "glassbench/raster/raster.h"
 #include "raster_test_support.h"
 
 namespace glassbench::test {

@@ -6,7 +6,7 @@
 
 #include "gl_context.h"
 #include "gl_program.h"
-#include "glassbench/raster.h"
+#include "glassbench/raster/raster.h"
 #include "programs.h"
 #include "raster_test_support.h"
 

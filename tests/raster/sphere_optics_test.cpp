@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "glassbench/raster.h"
+#include "glassbench/raster/raster.h"
 #include "raster_test_support.h"
 
 namespace glassbench::test {

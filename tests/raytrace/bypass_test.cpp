@@ -10,7 +10,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/ray_caster.h"
+#include "glassbench/raytrace/ray_caster.h"
 #include "ray_caster_access.h"
 
 namespace glassbench {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "glassbench/image.h"
-#include "glassbench/reference.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raytrace/reference.h"
 #include "run_binary.h"
 
 namespace glassbench {

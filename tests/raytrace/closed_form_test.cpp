@@ -10,8 +10,8 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raytrace/reference.h"
 #include "test_scenes.h"
 
 namespace glassbench {

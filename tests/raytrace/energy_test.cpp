@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raytrace/reference.h"
 #include "test_scenes.h"
 
 namespace glassbench {

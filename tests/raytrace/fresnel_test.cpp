@@ -5,7 +5,7 @@
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/fresnel.h"
+#include "glassbench/raytrace/fresnel.h"
 
 namespace glassbench {
 namespace {

@@ -5,10 +5,10 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/normal_map.h"
-#include "glassbench/reference.h"
-#include "glassbench/sphere_mesh.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/scene/normal_map.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/raytrace/sphere_mesh.h"
 #include "test_scenes.h"
 
 namespace glassbench {

@@ -7,12 +7,12 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/ray_caster.h"
-#include "glassbench/reference.h"
-#include "glassbench/sphere_mesh.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raytrace/ray_caster.h"
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/raytrace/sphere_mesh.h"
 #include "test_scenes.h"
 
 namespace glassbench {

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raytrace/reference.h"
 #include "test_scenes.h"
 
 namespace glassbench {

@@ -4,8 +4,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "glassbench/environment.h"
-#include "glassbench/scene.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/scene/scene.h"
 
 namespace glassbench::test {
 

@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "glassbench/camera.h"
-#include "glassbench/error.h"
+#include "glassbench/scene/camera.h"
+#include "glassbench/core/error.h"
 
 using namespace glassbench;
 

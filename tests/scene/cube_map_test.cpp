@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/cube_map.h"
+#include "glassbench/scene/cube_map.h"
 
 using namespace glassbench;
 

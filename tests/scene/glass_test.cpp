@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "glassbench/error.h"
-#include "glassbench/glass.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/glass.h"
 
 using namespace glassbench;
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "glassbench/error.h"
-#include "glassbench/image.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
 
 using namespace glassbench;
 namespace fs = std::filesystem;

@@ -5,10 +5,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/image.h"
-#include "glassbench/normal_map.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/normal_map.h"
 
 using namespace glassbench;
 

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "glassbench/error.h"
-#include "glassbench/glass.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/glass.h"
+#include "glassbench/scene/scene_file.h"
 
 using namespace glassbench;
 using nlohmann::json;

@@ -9,9 +9,9 @@
 #include <glm/geometric.hpp>
 #include <xmmintrin.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/error.h"
-#include "glassbench/scene_file.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/error.h"
+#include "glassbench/scene/scene_file.h"
 
 using namespace glassbench;
 

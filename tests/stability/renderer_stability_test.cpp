@@ -15,9 +15,9 @@
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
-#include "glassbench/environment.h"
-#include "glassbench/raster.h"
-#include "glassbench/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/raster/raster.h"
+#include "glassbench/raytrace/reference.h"
 
 using namespace glassbench;
 

@@ -1,0 +1,71 @@
+// Bounds for regression tests: warn and fail limits (upper, and optionally lower: an approximation
+// that suddenly becomes exact is as suspicious as one that gets worse) on comparison quantities
+// per region, read from a strict JSON file (format in docs/compare.md), and their evaluation into
+// a verdict and an exit code. Depends on the foundation's JSON reader and error codes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/compare/comparison.h"
+#include "glassbench/core/error.h"
+
+namespace glassbench {
+
+struct Bound {
+    std::string where;                 // position in the file, e.g. "bounds[2]", for messages
+    std::string region;                // "image", "object", "background" or "silhouette"
+    std::string quantity;              // a name accepted by is_quantity_name(), e.g. "flip.mean"
+    std::optional<double> warn_above;  // warn when value > warn_above
+    std::optional<double> fail_above;  // fail when value > fail_above
+    std::optional<double> warn_below;  // warn when value < warn_below
+    std::optional<double> fail_below;  // fail when value < fail_below
+};
+
+struct Bounds {
+    std::string path;
+    std::vector<Bound> bounds;
+};
+
+// Reads a bounds file; throws InputError "path: bounds[i].key: problem" for anything malformed,
+// unknown (keys, regions, quantities) or inconsistent (warn beyond fail, lower above upper).
+Bounds load_bounds(const std::string& path);
+
+enum class Verdict { pass, warn, fail };
+
+const char* verdict_name(Verdict v);  // "PASS", "WARN", "FAIL"
+ExitCode exit_code(Verdict v);        // ok, check_warn, check_fail
+Verdict worst(Verdict a, Verdict b);
+
+struct BoundResult {
+    Bound bound;
+    double value = 0;
+    Verdict verdict = Verdict::pass;
+    std::string limit;  // the limit crossed, e.g. "fail_above 0.2"; empty on pass
+};
+
+struct CheckResult {
+    std::string reference;
+    std::string test;
+    std::vector<BoundResult> results;
+    Verdict verdict = Verdict::pass;  // the worst result
+};
+
+// Evaluates every bound on the comparison. A bound on a region the comparison lacks (no coverage
+// or mask) or that has no pixels is bad input (InputError), not a pass.
+CheckResult check_bounds(const Bounds& bounds, const Comparison& comparison);
+
+// One line per bound and a summary line.
+std::string check_report(const CheckResult& result);
+nlohmann::ordered_json check_json(const std::vector<CheckResult>& results, const Bounds& bounds);
+
+// The pairs of `glassbench check --dir DIR`: DIR/reference/NAME with DIR/test/NAME for every
+// regular, non-hidden file NAME, sorted by name. Throws InputError if either directory is missing,
+// a file has no partner, or there is no pair.
+std::vector<std::pair<std::string, std::string>> pairs_in_directory(const std::string& dir);
+
+}  // namespace glassbench

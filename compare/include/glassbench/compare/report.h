@@ -1,0 +1,34 @@
+// Reports of a Comparison: the JSON document (schema in docs/compare.md), a readable table for
+// stdout and rows appended to a CSV file. Depends on nlohmann-json.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/compare/comparison.h"
+
+namespace glassbench {
+
+// Every input, option and statistic of the comparison; infinite values (PSNR of identical images)
+// are written as null.
+nlohmann::ordered_json comparison_json(const Comparison& comparison);
+
+// A table with one row per region: pixels, mean |d|, RMSE, PSNR, SSIM, FLIP mean and weighted
+// median, then median, p95, p99, max (with location) and fractions over thresholds of `metric`.
+std::string comparison_table(const Comparison& comparison, const std::string& metric);
+
+// The CSV columns, in order: reference, test, flip, region, pixels, then the quantities listed
+// in docs/compare.md.
+std::string csv_header();
+
+// Appends one row per region to the CSV file at path, writing the header first if the file does
+// not exist or is empty. The file is rewritten atomically; an existing file whose first line is
+// not csv_header() is refused (InputError) rather than extended with mismatched columns.
+void append_csv(const std::string& path, const Comparison& comparison);
+
+// The checks append_csv makes before writing (directory writable, existing header matches), so a
+// caller can refuse before producing any output.
+void check_csv_appendable(const std::string& path);
+
+}  // namespace glassbench

@@ -1,0 +1,42 @@
+// The error budget: a ladder of raster methods from the seed's `fresnel` program to the exact
+// sphere, each rung adding one piece of physics (analytic silhouette, exact Fresnel, the second
+// refraction, internal bounces, per-channel dispersion), evaluated against the reference like
+// sweep points; each step's error reduction is its share of the seed's total error.
+// Depends on sweep.h (evaluation), charts.h and the scene library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/scene/scene.h"
+#include "glassbench/experiments/sweep_spec.h"
+
+namespace glassbench {
+
+struct BudgetOptions {
+    std::string out_dir;   // must exist; budget.json, charts/, orders/ and budget/ (the rungs) go here
+    int bounces = 4;       // internal bounces of the sphere-exact rung, [1, 16]
+    int truth_spp = 16;    // samples per pixel of the reference (a perfect square)
+    int raster_frames = 3; // timed frames per rung (median), >= 1
+    int size = 0;          // image width and height, pixels, [0, 4096] (0: the scene's)
+};
+
+// The rungs, in order (index = rung), each a point with params {"step": label} and its truth: the
+// scene (at `size`) with the analytic reference at truth_spp. Throws InputError for a mirror (nothing
+// refracts), bounces outside [1, 16] or a size outside [0, 4096].
+std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& options);
+
+// Shares (percent) of the total error E_0 from the rung errors E_0..E_n: step k removes
+// E_{k-1} - E_k (negative if the step makes it worse), the residual E_n remains; they sum to 100.
+std::vector<double> budget_shares(const std::vector<double>& errors);
+
+// Evaluates the ladder as a sweep in out_dir/budget/ (results.json, points/, ref/: `glassbench
+// report out_dir/budget` shows the rungs), then writes out_dir/budget.json, the bar chart
+// out_dir/charts/05_error_budget.*, and the reference's per-order images
+// out_dir/orders/{R,TT,TRT,3plus,total}.png at one shared exposure, so a sweep's directory can
+// hold its budget. Returns the budget document.
+nlohmann::ordered_json run_budget(const Scene& scene, const BudgetOptions& options);
+
+}  // namespace glassbench

@@ -1,0 +1,45 @@
+// The stability sweep: where each raster method breaks. Built-in axes, each varied alone from the
+// base scene: the index of refraction over [0.5, 3] (below ior_outside too: a bubble, where
+// refraction meets total internal reflection), grazing views (the camera zoomed onto the
+// silhouette rim), and the mesh tessellation. Per point: pixel counts (undefined directions, TIR,
+// NaN/Inf, Fresnel clamp saturation), the error, a failure map; per method and axis the values
+// where it fails. Depends on sweep.h (evaluation) and the scene library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/scene/scene.h"
+#include "glassbench/experiments/sweep_spec.h"
+
+namespace glassbench {
+
+struct StabilityOptions {
+    std::string out_dir;               // must exist; results.json, stability.json, failures/, points/, ref/ go here
+    std::vector<std::string> methods;  // raster methods; empty = every method but "background"
+    std::vector<double> iors{0.5, 0.67, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.33, 1.52, 2.0, 2.5, 3.0};  // material.ior values
+    bool grazing = true;               // add the rim views ("rim 20deg", "rim 8deg" fields of view)
+    std::vector<int> segments{6, 12, 24, 48, 128};  // mesh tessellations (rings = segments / 2)
+    int size = 96;                     // image width and height, pixels (0: the scene's)
+    int truth_spp = 4;                 // reference samples per pixel (a perfect square)
+    double error_threshold = 0.1;      // a point fails when its object mean |error| exceeds this
+    double clamp_fraction = 0.01;      // ... or when more than this fraction of object pixels clamp
+    double facet_factor = 2.0;         // ... or (tessellation) its error exceeds this x the finest mesh's
+};
+
+// The points, in order: for each method, the IOR axis, the grazing views, the tessellations. Each
+// point's params hold "axis" ("ior", "view", "tessellation"), "raster.method" and the axis value.
+std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options);
+
+// Runs the points, writes results.json, one failure map per point (failures/NNNNN.png: red =
+// undefined direction, magenta = NaN/Inf, cyan = TIR, blue = Fresnel clamped, orange = |error|
+// over the threshold, grey = sphere), and stability.json (per point the counts and failure
+// reasons, per method and axis the failing values). Returns stability.json's document.
+nlohmann::ordered_json run_stability(const Scene& scene, const StabilityOptions& options);
+
+// The summary as a text table: method, axis, failing values with their reasons.
+std::string stability_table(const nlohmann::ordered_json& stability);
+
+}  // namespace glassbench

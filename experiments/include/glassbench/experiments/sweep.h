@@ -1,0 +1,54 @@
+// Sweeps: renders, times and compares every point of a sweep spec and records one row per point
+// (parameters, timings, statistics per region, NaN/Inf/undefined counts), keeping every image.
+// The reference is rendered once per distinct physical scene and cached on disk by its key, so
+// shards running as separate processes share it. Depends on the raytrace, raster and compare
+// libraries; the output layout is documented in docs/experiments.md.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/experiments/sweep_spec.h"
+
+namespace glassbench {
+
+struct SweepOptions {
+    std::string out_dir;   // results, images and the reference cache go here; must exist
+    int shard = 0;         // this process runs the points with index % shards == shard
+    int shards = 1;        // number of shards, >= 1
+    // Called after each point with (points done, points in this shard, a short description).
+    std::function<void(std::size_t, std::size_t, const std::string&)> progress;
+};
+
+// Name of the pseudo-method that measures the reference itself (at the point's reference settings)
+// against the truth (the point's scene with the spec's "truth" reference settings).
+inline const char* reference_method() { return "reference"; }
+
+// What an evaluation measures besides the images.
+struct EvaluationSettings {
+    int raster_frames = 5;                            // timed frames per raster point (median), >= 1
+    std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
+};
+
+// Renders, times and compares each point as a sweep does and returns one row per point (the row
+// schema of results.json); images go to out_dir/points/<index>/, the truth cache to out_dir/ref/.
+// The built-in experiments (budget, stability) evaluate their own lists of labelled scenes with it.
+nlohmann::ordered_json evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir,
+                                       const EvaluationSettings& settings,
+                                       const std::function<void(std::size_t, std::size_t, const std::string&)>& progress = {});
+
+// Runs the shard's points and writes out_dir/results.json and results.csv (or, with shards > 1,
+// results.shard-<i>-of-<n>.json/.csv). Returns the results document.
+nlohmann::ordered_json run_sweep(const SweepSpec& spec, const SweepOptions& options);
+
+// Joins the shard result files of one sweep (same spec hash, every index exactly once) into
+// out_dir/results.json and results.csv. Throws InputError naming the offending file.
+nlohmann::ordered_json merge_sweep_results(const std::vector<std::string>& shard_files, const std::string& out_dir);
+
+// The CSV rendering of a results document: one line per row and region.
+std::string results_csv(const nlohmann::ordered_json& results);
+
+}  // namespace glassbench

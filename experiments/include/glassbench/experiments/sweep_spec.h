@@ -1,0 +1,66 @@
+// Sweep specifications: a base scene and axes to vary, expanded into a deterministic list of
+// points (the Cartesian product, first axis slowest), sharded for independent processes.
+// Each point is the base scene's JSON with the axes' values set at their JSON paths, validated
+// as a scene. Depends on the scene library and nlohmann-json; format in docs/experiments.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassbench/scene/scene.h"
+
+namespace glassbench {
+
+// One axis: either one path and its values, or "variants", each an object {path: value, ...}
+// setting several paths together (e.g. a method with its own settings).
+struct SweepAxis {
+    std::string path;                   // dotted JSON path into the scene, e.g. "material.ior"
+    std::vector<nlohmann::json> values;  // the values it takes, in order (variants: the objects)
+    bool variants = false;              // values are {path: value} objects
+};
+
+struct SweepSpec {
+    std::string source;                 // the spec file, for messages
+    std::string base_dir;               // directory relative scene paths resolve against
+    nlohmann::json base_scene;          // the base scene document (before axes are applied)
+    std::vector<SweepAxis> axes;        // varied in order; the first varies slowest
+    int raster_frames = 5;              // frames timed per raster point (median reported), [1, 1000]
+    std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
+    nlohmann::json truth = nlohmann::json::object();  // reference settings of the ground truth, over the scene's
+    std::uint64_t hash = 0;             // hash of the whole spec: shards of one sweep share it
+};
+
+struct SweepPoint {
+    std::size_t index = 0;              // position in the full product, stable across shards
+    nlohmann::json params;              // {"material.ior": 1.33, ...} the axes' values
+    Scene scene;                        // the validated scene of this point
+    Scene truth;                        // the same scene with the spec's truth reference settings
+};
+
+// Reads and validates a sweep spec; every axis value must yield a valid scene (errors name the
+// spec, the axis and the value).
+SweepSpec load_sweep_spec(const std::string& path);
+SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir);
+
+// Every point of the sweep, in index order.
+std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
+
+// Shard `i` of `n` (0 <= i < n): the points whose index % n == i. Parses "i/n" with `parse_shard`.
+std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n);
+void parse_shard(const std::string& text, int& i, int& n);
+
+// Sets a dotted path in a JSON object, creating intermediate objects.
+void set_json_path(nlohmann::json& document, const std::string& path, const nlohmann::json& value);
+
+// 64-bit FNV-1a of a string; stable across runs and machines (cache keys, spec identity).
+std::uint64_t fnv1a64(const std::string& text);
+std::string hex64(std::uint64_t value);
+
+// The key of what the reference image depends on: the scene without its raster settings and
+// without the empirical Fresnel parameters (which only the raster uses).
+std::string reference_cache_key(const Scene& scene);
+
+}  // namespace glassbench

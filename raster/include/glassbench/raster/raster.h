@@ -1,0 +1,94 @@
+// Raster approximation: the scene's sphere and background drawn by OpenGL 4.5 core through OSMesa
+// (llvmpipe) with the seed's environment-mapping programs and exact variants (docs/raster.md).
+// GL and OSMesa types stay behind a pimpl. Depends on the scene library (scene, environment,
+// normal maps, camera, image).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
+#include "glassbench/scene/scene.h"
+
+namespace glassbench {
+
+// Valid RasterSettings::method names: background (no sphere), the seed's normal, reflect,
+// refract, fresnel, dispersion, and fresnel-exact, sphere-exact.
+const std::vector<std::string>& raster_methods();
+
+// Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed above.
+void check_raster_method(const std::string& method, const std::string& where);
+
+// Channels of a raster image, in order: linear colour, the sphere's covered fraction of the pixel,
+// and three per-pixel fractions (of MSAA samples) flagging the methods' failure points:
+// undefined = the program did what GLSL leaves undefined (cube lookup with refract()'s zero vector
+// at total internal reflection, or pow() of a negative base); tir = refract() met total internal
+// reflection (guarded or not); fresnel_clamped = the empirical coefficient was clamped to [0, 1].
+const std::vector<std::string>& raster_channels();
+
+// Per-frame counts of the flag channels (pixels with a value > 0).
+struct RasterStats {
+    std::size_t object_pixels = 0;           // coverage > 0
+    std::size_t undefined_pixels = 0;        // undefined > 0
+    std::size_t tir_pixels = 0;              // tir > 0
+    std::size_t fresnel_clamped_pixels = 0;  // fresnel_clamped > 0
+};
+RasterStats raster_stats(const Image& image);
+
+// A program's two stages as GLSL ES 3.00 text for WebGL2 (the live page): the same embedded files
+// and #define switches the OSMesa renderer compiles, headed by the ES prelude instead of GL 4.5's.
+struct ShaderProgramSource {
+    std::string vertex;
+    std::string fragment;
+};
+// The background pass for scene.raster.method "background", else the method's sphere program with
+// the scene's switches (normal map, analytic silhouette, guarded TIR, dispersion, polarisation).
+// Throws InputError for an unknown method.
+ShaderProgramSource raster_program_source_es300(const Scene& scene);
+
+class RasterRenderer {
+public:
+    // Creates the OpenGL context (BackendError if OSMesa cannot), then checks scene.raster and the
+    // camera against the GL limits (InputError naming the field) and loads the normal map. Nothing
+    // is drawn yet.
+    explicit RasterRenderer(const Scene& scene);
+    ~RasterRenderer();
+    RasterRenderer(const RasterRenderer&) = delete;
+    RasterRenderer& operator=(const RasterRenderer&) = delete;
+
+    // Uploads the environment's cube map (RGBA32F, GL_LINEAR, no mipmaps, seamless) and rotation.
+    // Throws InputError if the face size exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+    void set_environment(const Environment& environment);
+    // Draws one frame and reads it back: raster_channels(), rows top-down. The first call also
+    // compiles the shaders (llvmpipe compiles at the first draw). Throws BackendError naming the
+    // pass on any GL error; Error if set_environment() was not called.
+    Image render();
+    // The same frame written into `image`, reusing its storage when it already has the frame's
+    // size and channels (for repeated frames, as in benchmarks).
+    void render_into(Image& image);
+    // Changes the empirical Fresnel parameters used from the next frame on (the fit evaluates many
+    // without a new context and shader compile). Throws InputError if power is negative or any
+    // value is not finite.
+    void set_fresnel_approx(const FresnelApprox& approx);
+    // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    std::string gl_renderer() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+// RasterRenderer(scene), set_environment(environment), render().
+Image render_raster(const Scene& scene, const Environment& environment);
+
+// Looks each direction up in `cube` through llvmpipe with the raster's texture set-up (RGBA32F,
+// seamless, no mipmaps, no rotation): the GPU side of the CPU sampler's fidelity tests. The
+// renderer always filters linearly; nearest exposes which face and texel GL selects.
+enum class CubeFilter { linear, nearest };
+std::vector<glm::vec3> gl_cube_lookup(const CubeMap& cube, const std::vector<glm::vec3>& directions,
+                                      CubeFilter filter = CubeFilter::linear);
+
+}  // namespace glassbench

@@ -1,0 +1,100 @@
+// Reference renderer, the ground truth: one glass or mirror sphere under a distant environment.
+// Every interface splits into its reflected and transmitted branch with exact Fresnel weights (s and
+// p carried separately, or averaged), with TIR, dispersion, Beer-Lambert absorption and normal maps;
+// or one path per channel is sampled with the same expectation. Stratified pixels in TBB tiles.
+// Depends on ray_caster.h, fresnel.h and the scene library.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "glassbench/scene/camera.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/core/image.h"
+#include "glassbench/raytrace/ray_caster.h"
+#include "glassbench/scene/scene.h"
+
+namespace glassbench {
+
+// One path of the ray tree that leaves to the environment.
+struct PathLeaf {
+    glm::dvec3 direction{0.0};  // unit world direction in which the path leaves
+    glm::dvec3 weight_s{0.0};   // s-polarised throughput per channel (R, G, B), in [0, 1] in split mode
+    glm::dvec3 weight_p{0.0};   // p-polarised throughput per channel
+    int order = -1;             // internal segments: 0 external reflection, 1 TT, 2 TRT, ...; -1 primary miss
+    // Radiance weight for unpolarised incident light.
+    glm::dvec3 weight() const { return 0.5 * (weight_s + weight_p); }
+};
+
+struct RayTree {
+    std::vector<PathLeaf> leaves;  // every path that reached the environment
+    glm::dvec3 tail{0.0};          // throughput of the branches cut by min_weight or max_depth, per channel
+    long long segments = 0;        // rays cast (primary and secondary)
+    bool hit = false;              // the primary ray hit the sphere
+};
+
+struct RenderOptions {
+    int threads = 0;  // worker threads, 0 = as many as TBB allows
+    // Called after each finished tile with (tiles done, tiles in total), from a worker thread but
+    // never concurrently. May be empty.
+    std::function<void(int done, int total)> progress;
+};
+
+struct RenderStats {
+    long long rays = 0;                // rays cast over the image (primary and secondary)
+    long long samples = 0;             // camera samples (pixels x spp)
+    double render_seconds = 0.0;       // wall time of tracing and shading
+    double max_tail = 0.0;             // largest per-pixel mean throughput of the cut branches
+    double tail_radiance_bound = 0.0;  // max_tail x the brightest environment texel: bounds any pixel's skipped radiance
+};
+
+struct ReferenceImage {
+    Image image;  // channels as reference_channels()
+    RenderStats stats;
+};
+
+// Channels of a reference image: R, G, B (linear total, background included), coverage (fraction
+// of the pixel's samples that hit the sphere), rays (rays cast for the pixel), tail (mean cut
+// throughput, the largest channel), then order0.R/G/B (external reflection), order1.* (TT),
+// order2.* (TRT) and order3plus.* (three or more internal segments).
+const std::vector<std::string>& reference_channels();
+
+// Throws InputError naming the field ("reference.spp: ...") for settings the renderer cannot take.
+void validate_reference_settings(const ReferenceSettings& settings);
+
+// The counter-based RNG key of sample `sample` of pixel (x, y): a pure function of its arguments,
+// so every image is the same whatever the thread count or tile order.
+std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample);
+
+class ReferenceRenderer {
+public:
+    // Uses scene.reference for the settings. Keeps a pointer to `environment`, which must outlive the
+    // renderer. Throws InputError for values the physics cannot take, BackendError if Embree fails.
+    ReferenceRenderer(const Scene& scene, const Environment& environment);
+    ~ReferenceRenderer();
+    ReferenceRenderer(ReferenceRenderer&&) noexcept;
+
+    const ReferenceSettings& settings() const;
+    const Camera& camera() const;
+    const RayCaster& caster() const;
+    double build_seconds() const;  // Embree scene build and normal-map set-up in the constructor
+
+    // The ray tree of one camera ray. Split mode: every branch; path mode: one sampled path per
+    // group of channels sharing an index, drawn from the counter-based RNG keyed by path_key.
+    RayTree trace(const Ray& ray, std::uint64_t path_key = 0) const;
+    // Sum over the leaves of weight x environment radiance.
+    glm::dvec3 radiance(const RayTree& tree) const;
+
+    ReferenceImage render(const RenderOptions& options = {}) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace glassbench
