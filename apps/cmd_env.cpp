@@ -1,16 +1,20 @@
 // `glassbench env`: converts a scene's environment to six cube faces and/or an equirect image,
-// exactly the texels both renderers sample.
+// exactly the texels the raster samples, and measures the cube map's resampling error against the
+// source the reference samples.
 #include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "app_common.h"
 #include "commands.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
+#include "glassbench/core/atomic_file.h"
+#include "glassbench/scene/camera.h"
 #include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
@@ -21,7 +25,10 @@ struct EnvOptions {
     std::string scene;
     std::string faces;     // e.g. out/env.exr -> out/env_px.exr ... out/env_nz.exr
     std::string equirect;  // e.g. out/env_equirect.exr
+    std::string json;      // resampling report
+    bool error = false;    // print the resampling error on stdout
     int width = 2048;
+    int directions = 1 << 20;
 };
 
 std::string face_path(const std::string& pattern, const char* suffix) {
@@ -32,8 +39,50 @@ std::string face_path(const std::string& pattern, const char* suffix) {
     return pattern.substr(0, dot) + "_" + suffix + pattern.substr(dot);
 }
 
+const char* kind_name(EnvironmentKind kind) {
+    switch (kind) {
+    case EnvironmentKind::equirect: return "equirect";
+    case EnvironmentKind::faces: return "faces";
+    case EnvironmentKind::procedural: return "procedural";
+    default: return "constant";
+    }
+}
+
+nlohmann::ordered_json error_json(const ResamplingError& e) {
+    return {{"directions", e.directions}, {"mean", e.mean}, {"p99", e.p99}, {"max", e.max}, {"max_relative", e.max_relative}};
+}
+
+// The resampling report: what the cube map is, what it costs, and how far it is from the source
+// over the whole sphere and over the scene camera's background pixels.
+nlohmann::ordered_json resampling_report(const Scene& scene, const Environment& env, int directions) {
+    const ResamplingError sphere = resampling_error(env, static_cast<std::size_t>(directions));
+    const ResamplingError view = resampling_error(env, background_directions(scene));
+    return {{"scene", scene.source},
+            {"environment", {{"kind", kind_name(env.kind())},
+                             {"face_size", env.face_size()},
+                             {"face_size_rule", scene.environment.face_size == 0 ? "automatic" : "scene"},
+                             {"cube_bytes", env.cube_bytes()},
+                             {"source_bytes", env.source_bytes()}}},
+            {"resampling_error", {{"sphere", error_json(sphere)}, {"view_background", error_json(view)}}}};
+}
+
+void print_report(const nlohmann::ordered_json& r) {
+    const auto& e = r["environment"];
+    fmt::print("environment: {}, cube face size {} ({}), cube {:.1f} MB, source {:.1f} MB\n", e["kind"].get<std::string>(),
+               e["face_size"].get<int>(), e["face_size_rule"].get<std::string>(), e["cube_bytes"].get<double>() / 1e6,
+               e["source_bytes"].get<double>() / 1e6);
+    for (const char* where : {"sphere", "view_background"}) {
+        const auto& x = r["resampling_error"][where];
+        fmt::print("resampling error over {} ({} directions): mean {:.3g}, p99 {:.3g}, max {:.3g}, max relative {:.3g}\n", where,
+                   x["directions"].get<std::size_t>(), x["mean"].get<double>(), x["p99"].get<double>(),
+                   x["max"].get<double>(), x["max_relative"].get<double>());
+    }
+}
+
 void run_env(const EnvOptions& o) {
-    if (o.faces.empty() && o.equirect.empty()) throw InputError("env: give --faces and/or --equirect");
+    if (o.faces.empty() && o.equirect.empty() && o.json.empty() && !o.error)
+        throw InputError("env: give --faces, --equirect, --error and/or --json");
+    if (!o.json.empty()) check_output_path(o.json);
     if (o.width < 2 || o.width > 32768) throw InputError(fmt::format("--width: must be in [2, 32768], got {}", o.width));
     if (!o.faces.empty())
         for (const char* s : face_suffixes()) check_image_output_path(face_path(o.faces, s));
@@ -52,6 +101,13 @@ void run_env(const EnvOptions& o) {
         write_image(o.equirect, cube_to_equirect(env.cube(), o.width));
         fmt::print("{}\n", o.equirect);
     }
+    if (o.json.empty() && !o.error) return;
+    const nlohmann::ordered_json report = resampling_report(scene, env, o.directions);
+    if (o.error) print_report(report);
+    if (!o.json.empty()) {
+        write_text_file(o.json, report.dump(2) + "\n");
+        fmt::print("{}\n", o.json);
+    }
 }
 
 }  // namespace
@@ -63,6 +119,10 @@ void add_env_command(CLI::App& root) {
     cmd->add_option("--faces", o->faces, "Write six faces: PATH.ext becomes PATH_px.ext ... PATH_nz.ext");
     cmd->add_option("--equirect", o->equirect, "Write the cube map resampled to an equirect image");
     cmd->add_option("--width", o->width, "Width of the equirect export, pixels (height = width/2)");
+    cmd->add_flag("--error", o->error, "Print the cube map's resampling error against the source on stdout");
+    cmd->add_option("--json", o->json, "Write the resampling report (face size, memory, error) as JSON");
+    cmd->add_option("--directions", o->directions, "Directions over the sphere for the error, [1024, 2^26]")
+        ->check(CLI::Range(1024, 1 << 26));
     cmd->callback([o] { run_env(*o); });
 }
 

@@ -57,7 +57,7 @@ void add_raster_command(CLI::App& root) {
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")
-        ->check(CLI::IsMember(raster_methods()));
+        ->check(CLI::IsMember(raster_method_names()));
     cmd->add_option("--msaa", o->msaa, "Samples per pixel: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}));
     cmd->add_option("--geometry", o->geometry, "mesh (UV sphere) or analytic (exact silhouette)")
         ->check(CLI::IsMember({"mesh", "analytic"}));

@@ -13,6 +13,7 @@
 #include "glassbench/core/error.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench::app {
 
@@ -47,7 +48,7 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
     const auto t_load = std::chrono::steady_clock::now();
     Scene scene = load_scene(o.scene);
     apply_overrides(cmd, o, scene.reference);
-    validate_reference_settings(scene.reference);
+    validate_scene(scene);
     const Environment env = load_environment_noted(scene);
     const double load_s = seconds_since(t_load);
     const ReferenceRenderer renderer(scene, env);

@@ -2,9 +2,11 @@ add_library(glassbench_scene STATIC
   src/camera.cpp
   src/cube_map.cpp
   src/environment.cpp
+  src/equirect_map.cpp
   src/glass.cpp
   src/normal_map.cpp
   src/scene_file.cpp
+  src/validate.cpp
 )
 add_library(glassbench::scene ALIAS glassbench_scene)
 target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -20,3 +22,6 @@ set_source_files_properties(src/environment.cpp PROPERTIES COMPILE_OPTIONS -fno-
 # No trapping math (values are unchanged; FP exception flags are never read), so that sample_many's
 # branch-free face selection vectorises (GCC keeps floor out of vector loops otherwise).
 set_source_files_properties(src/cube_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
+# The equirect lookup's sample_many is cloned per vector width (simd_clones.h): without contraction
+# every clone gives the same bits; sqrt without errno and selects without traps let it vectorise.
+set_source_files_properties(src/equirect_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-fno-math-errno")

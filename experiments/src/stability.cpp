@@ -106,7 +106,7 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
     check_options(scene, options);
     std::vector<std::string> methods = options.methods;
     if (methods.empty())
-        for (const auto& m : raster_methods())
+        for (const auto& m : raster_method_names())
             if (m != "background") methods.push_back(m);
     Scene base = scene;
     if (options.size > 0) base.camera.width = base.camera.height = options.size;

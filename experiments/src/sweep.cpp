@@ -18,6 +18,7 @@
 #include "glassbench/raster/raster.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/validate.h"
 #include "glassbench/experiments/sweep_charts.h"
 #include "sweep_detail.h"
 
@@ -128,13 +129,8 @@ Comparison compare_to_truth(const Image& truth, const Image& approx, const std::
 }
 
 void check_truth_spp(int spp, const std::string& option) {
-    ReferenceSettings settings;
-    settings.spp = spp;
-    try {
-        validate_reference_settings(settings);
-    } catch (const InputError& e) {
-        throw InputError(option + ": " + e.what());
-    }
+    if (spp_side(spp) == 0)
+        throw InputError(fmt::format("{}: must be a perfect square n*n in [{}, {}], got {}", option, kSppRange.lo, kSppRange.hi, spp));
 }
 
 }  // namespace sweep_detail

@@ -71,7 +71,7 @@ nlohmann::json page_programs(const Scene& scene) {
     const auto to_json = [](const ShaderProgramSource& p) { return nlohmann::json{{"vertex", p.vertex}, {"fragment", p.fragment}}; };
     Scene s = scene;
     s.material.dispersion.reset();  // sphere-exact follows the glass references: one index
-    for (const auto& method : raster_methods()) {
+    for (const auto& method : raster_method_names()) {
         s.raster.method = method;
         if (method == "background") {
             programs[method] = to_json(raster_program_source_es300(s));

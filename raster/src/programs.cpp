@@ -12,18 +12,6 @@
 
 namespace glassbench {
 
-const std::vector<std::string>& raster_methods() {
-    static const std::vector<std::string> names = {"background", "normal", "reflect", "refract", "fresnel",
-                                                   "dispersion", "fresnel-exact", "sphere-exact"};
-    return names;
-}
-
-void check_raster_method(const std::string& method, const std::string& where) {
-    const auto& names = raster_methods();
-    if (std::find(names.begin(), names.end(), method) == names.end())
-        throw InputError(fmt::format("{}: unknown raster method \"{}\" (valid: {})", where, method, fmt::join(names, ", ")));
-}
-
 ShaderProgramSource raster_program_source_es300(const Scene& scene) {
     using namespace raster_detail;
     if (scene.raster.method == "background")

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -28,6 +29,7 @@ namespace {
 // rather than failing inside the driver.
 constexpr double kMaxTargetBytes = 4.0 * (1 << 30);
 
+// The frame's limits on this GL context (the scene itself is checked by validate_scene).
 void check_limits(const Scene& s, const GlLimits& l) {
     const int max_size = std::min({l.max_renderbuffer_size, l.max_viewport[0], l.max_viewport[1]});
     if (s.camera.width > max_size || s.camera.height > max_size)
@@ -38,13 +40,34 @@ void check_limits(const Scene& s, const GlLimits& l) {
     if (bytes > kMaxTargetBytes)
         throw InputError(fmt::format("{}: camera.width/height: {}x{} with raster.msaa {} needs {:.1f} GiB of render target (limit {:.0f} GiB)",
                                      s.source, s.camera.width, s.camera.height, s.raster.msaa, bytes / (1 << 30), kMaxTargetBytes / (1 << 30)));
-    if (s.raster.msaa != 1 && s.raster.msaa != 2 && s.raster.msaa != 4)
-        throw InputError(fmt::format("{}: raster.msaa: must be 1, 2 or 4, got {}", s.source, s.raster.msaa));
     if (s.raster.msaa > l.max_samples)
         throw InputError(fmt::format("{}: raster.msaa: {} exceeds GL_MAX_SAMPLES = {}", s.source, s.raster.msaa, l.max_samples));
-    if (s.raster.bounces < 0 || s.raster.bounces > 64)
-        throw InputError(fmt::format("{}: raster.bounces: must be in [0, 64], got {}", s.source, s.raster.bounces));
-    check_raster_method(s.raster.method, s.source + ": raster.method");
+}
+
+// The scene as the GL frame sees it: raster.ssaa times the pixels per side, the same frustum.
+Scene frame_scene(const Scene& scene) {
+    validate_scene(scene);
+    Scene frame = scene;
+    frame.camera.width *= scene.raster.ssaa;
+    frame.camera.height *= scene.raster.ssaa;
+    return frame;
+}
+
+// Each pixel of `out` is the mean of its n x n block of `frame`, every channel (colour, coverage
+// and the flag fractions alike: a mean of fractions is the fraction over all samples).
+void box_filter(const Image& frame, int n, Image& out) {
+    const int channels = out.num_channels();
+    const double inv = 1.0 / (static_cast<double>(n) * n);
+    tbb::parallel_for(0, out.height, [&](int y) {
+        std::vector<double> sum(static_cast<std::size_t>(channels));
+        for (int x = 0; x < out.width; ++x) {
+            std::fill(sum.begin(), sum.end(), 0.0);
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i)
+                    for (int c = 0; c < channels; ++c) sum[static_cast<std::size_t>(c)] += frame.at(x * n + i, y * n + j, c);
+            for (int c = 0; c < channels; ++c) out.at(x, y, c) = static_cast<float>(sum[static_cast<std::size_t>(c)] * inv);
+        }
+    });
 }
 
 // Writes the read-back (RGBA rows bottom-up, alpha packed by sphere_main.glsl) into the image's
@@ -72,8 +95,11 @@ void unpack_frame(const std::vector<float>& rgba, int samples, Image& image) {
 }  // namespace
 
 struct RasterRenderer::Impl {
-    Scene scene;
+    Scene scene;   // the frame's scene: camera.width/height are the output's times raster.ssaa
     Camera camera;
+    int ssaa = 1;
+    int width = 0, height = 0;  // the output image's size
+    Image frame;                // the supersampled frame before box_filter (ssaa > 1)
     GlContext context;
     std::optional<NormalMap> normal_map;
     std::unique_ptr<RenderTarget> target;
@@ -85,7 +111,8 @@ struct RasterRenderer::Impl {
     bool has_environment = false;
     bool uniforms_stale = true;  // the scene's material or the environment changed since they were set
 
-    explicit Impl(const Scene& s) : scene(s), camera(s.camera) {}
+    explicit Impl(const Scene& s)
+        : scene(frame_scene(s)), camera(scene.camera), ssaa(s.raster.ssaa), width(s.camera.width), height(s.camera.height) {}
     ~Impl();
     void upload_geometry();
     void upload_normal_map();
@@ -157,11 +184,12 @@ void RasterRenderer::Impl::draw_sphere() {
 }
 
 RasterRenderer::RasterRenderer(const Scene& scene) : m_impl(std::make_unique<Impl>(scene)) {
-    check_limits(scene, m_impl->context.limits());
-    m_impl->normal_map = load_normal_map(scene);
+    const Scene& frame = m_impl->scene;
+    check_limits(frame, m_impl->context.limits());
+    m_impl->normal_map = load_normal_map(frame);
     m_impl->upload_geometry();
     m_impl->upload_normal_map();
-    m_impl->target = std::make_unique<RenderTarget>(scene.camera.width, scene.camera.height, scene.raster.msaa);
+    m_impl->target = std::make_unique<RenderTarget>(frame.camera.width, frame.camera.height, frame.raster.msaa);
 }
 
 RasterRenderer::~RasterRenderer() = default;
@@ -214,9 +242,17 @@ void RasterRenderer::render_into(Image& image) {
     check_gl("background pass");
     if (impl.sphere) impl.draw_sphere();
     impl.target->resolve_and_read();
-    const int w = impl.scene.camera.width, h = impl.scene.camera.height;
-    if (image.width != w || image.height != h || image.channels != raster_channels()) image = Image(w, h, raster_channels());
-    unpack_frame(impl.target->colour(), impl.scene.raster.msaa, image);
+    const auto sized = [](Image& i, int w, int h) {
+        if (i.width != w || i.height != h || i.channels != raster_channels()) i = Image(w, h, raster_channels());
+    };
+    sized(image, impl.width, impl.height);
+    if (impl.ssaa == 1) {
+        unpack_frame(impl.target->colour(), impl.scene.raster.msaa, image);
+        return;
+    }
+    sized(impl.frame, impl.scene.camera.width, impl.scene.camera.height);
+    unpack_frame(impl.target->colour(), impl.scene.raster.msaa, impl.frame);
+    box_filter(impl.frame, impl.ssaa, image);
 }
 
 const std::vector<std::string>& raster_channels() {

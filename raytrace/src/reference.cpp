@@ -14,6 +14,7 @@
 
 #include "float_mode.h"
 #include "glassbench/core/error.h"
+#include "glassbench/scene/validate.h"
 #include "transport.h"
 
 namespace glassbench {
@@ -29,30 +30,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void validate_material(const MaterialSettings& m) {
-    const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-    if (!positive(m.ior)) throw InputError(fmt::format("material.ior: must be > 0, got {}", m.ior));
-    if (!positive(m.ior_outside)) throw InputError(fmt::format("material.ior_outside: must be > 0, got {}", m.ior_outside));
-    if (m.dispersion)
-        for (int c = 0; c < 3; ++c)
-            if (!positive((*m.dispersion)[c]))
-                throw InputError(fmt::format("material.dispersion.ior: every index must be > 0, got {}", (*m.dispersion)[c]));
-    for (int c = 0; c < 3; ++c)
-        if (!(std::isfinite(m.absorption[c]) && m.absorption[c] >= 0.0))
-            throw InputError(fmt::format("material.absorption: every coefficient must be finite and >= 0, got {}", m.absorption[c]));
-}
-
 const ReferenceSettings& validated(const Scene& scene) {
-    validate_reference_settings(scene.reference);
-    validate_material(scene.material);
+    validate_scene(scene);
     return scene.reference;
-}
-
-float brightest_texel(const CubeMap& cube) {
-    float m = 0.0f;
-    for (int f = 0; f < 6; ++f)
-        for (float v : cube.face_data(f)) m = std::max(m, v);
-    return m;
 }
 
 // A pixel's sums over its samples: the total, the per-order layers and the counters.
@@ -70,7 +50,8 @@ struct TileWorkspace {
     detail::TraceCounters counters;
     detail::TraceWorkspace trace;
     std::vector<detail::Leaf> leaves;  // the batch's leaves; their radiance is looked up afterwards (shade)
-    std::vector<glm::vec3> radiance;   // the leaves' directions, then their radiance (shade)
+    std::vector<glm::vec3> radiance;   // the leaves' directions (cube lookup), then their radiance (shade)
+    std::vector<glm::dvec3> directions;  // the leaves' directions (source lookup)
     std::vector<PixelSums> pixels;
     std::vector<int> pixel_of_root;    // the pixel (index in the row's run) of each camera ray: a table
                                        // rather than root / spp, an integer division per leaf
@@ -86,16 +67,6 @@ const std::vector<std::string>& reference_channels() {
     return names;
 }
 
-void validate_reference_settings(const ReferenceSettings& s) {
-    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(std::max(s.spp, 0)))));
-    if (s.spp < 1 || s.spp > (1 << 16) || n * n != s.spp)
-        throw InputError(fmt::format("reference.spp: must be a perfect square n*n in [1, 65536], got {}", s.spp));
-    if (s.max_depth < 1 || s.max_depth > 1024)
-        throw InputError(fmt::format("reference.max_depth: must be in [1, 1024], got {}", s.max_depth));
-    if (!(s.min_weight > 0.0 && s.min_weight < 1.0))
-        throw InputError(fmt::format("reference.min_weight: must be in (0, 1), got {}", s.min_weight));
-}
-
 std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample) {
     const std::uint64_t pixel = static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(width) + static_cast<std::uint64_t>(x);
     return CounterRng::mix(CounterRng::mix(CounterRng::mix(seed) ^ pixel) ^ static_cast<std::uint64_t>(sample));
@@ -105,7 +76,7 @@ struct ReferenceRenderer::Impl {
     Impl(const Scene& scene, const Environment& env)
         : settings(validated(scene)),
           camera(scene.camera), environment(env), transport(scene, scene.reference),
-          brightest(brightest_texel(env.cube())) {}
+          brightest(env.brightest(scene.reference.environment)) {}
 
     void render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const;
     void render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const;
@@ -126,13 +97,20 @@ void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, T
 }
 
 // Adds each leaf's weight x environment radiance to its pixel. The batch's leaves are looked up
-// together (Environment::radiance_many): their directions are scattered over the cube, so a lookup
-// one at a time spends most of its time on mispredicted face choices.
+// together (Environment::source_radiance_many, Environment::radiance_many): their directions are
+// scattered over the environment, so a lookup one at a time spends most of its time on
+// mispredicted branches and cache misses.
 void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
     const auto& leaves = work.leaves;
     work.radiance.resize(leaves.size());
-    for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(leaves[k].path.direction);
-    environment.radiance_many(work.radiance.data(), leaves.size(), work.radiance.data());
+    if (settings.environment == EnvironmentLookup::source) {
+        work.directions.resize(leaves.size());
+        for (std::size_t k = 0; k < leaves.size(); ++k) work.directions[k] = leaves[k].path.direction;
+        environment.source_radiance_many(work.directions.data(), leaves.size(), work.radiance.data());
+    } else {
+        for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(leaves[k].path.direction);
+        environment.radiance_many(work.radiance.data(), leaves.size(), work.radiance.data());
+    }
     for (std::size_t k = 0; k < leaves.size(); ++k) {
         const PathLeaf& l = leaves[k].path;
         const glm::dvec3 radiance = l.weight() * glm::dvec3(work.radiance[k]);
@@ -142,23 +120,22 @@ void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
     }
 }
 
-// One pixel = the mean of spp = n*n stratified samples, jittered within their cells by the
-// sample's counter-based RNG; spp = 1 is the pixel centre exactly. The samples of pixels x0..x1-1 of
-// row y are traced as one batch.
+// One pixel = the mean of spp = n*n samples, one per cell of an n x n grid: jittered within its
+// cell by the sample's counter-based RNG (stratified), or at the cell's centre (grid, the raster's
+// ssaa = n points); spp = 1 is the pixel centre exactly. The samples of pixels x0..x1-1 of row y are
+// traced as one batch.
 void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const {
     const int spp = settings.spp;
-    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(spp))));
+    const int n = spp_side(spp);
+    const bool jitter = spp > 1 && settings.sampling == PixelSampling::stratified;
     work.roots.clear();
     work.pixel_of_root.clear();
     for (int x = x0; x < x1; ++x)
         for (int s = 0; s < spp; ++s) {
             work.pixel_of_root.push_back(x - x0);
             CounterRng rng(sample_key(settings.seed, x, y, image.width, s));
-            double px = x + 0.5, py = y + 0.5;
-            if (spp > 1) {
-                px = x + (s % n + rng.next()) / n;
-                py = y + (s / n + rng.next()) / n;
-            }
+            const double jx = jitter ? rng.next() : 0.5, jy = jitter ? rng.next() : 0.5;
+            const double px = x + (s % n + jx) / n, py = y + (s / n + jy) / n;
             work.roots.push_back(detail::Root{camera.ray(px, py), rng});
         }
     work.leaves.clear();
@@ -215,7 +192,8 @@ RayTree ReferenceRenderer::trace(const Ray& ray, std::uint64_t path_key) const {
 
 glm::dvec3 ReferenceRenderer::radiance(const RayTree& tree) const {
     glm::dvec3 sum(0.0);
-    for (const PathLeaf& l : tree.leaves) sum += l.weight() * glm::dvec3(m_impl->environment.radiance(glm::vec3(l.direction)));
+    for (const PathLeaf& l : tree.leaves)
+        sum += l.weight() * glm::dvec3(m_impl->environment.radiance(l.direction, m_impl->settings.environment));
     return sum;
 }
 

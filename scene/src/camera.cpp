@@ -1,6 +1,7 @@
 #include "glassbench/scene/camera.h"
 
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -51,6 +52,25 @@ glm::dvec2 Camera::project(const glm::dvec3& world, double near_plane, double fa
     const double ndc_x = clip.x / clip.w;
     const double ndc_y = clip.y / clip.w;
     return {(ndc_x + 1.0) * 0.5 * m_width, (1.0 - ndc_y) * 0.5 * m_height};
+}
+
+std::vector<glm::dvec3> background_directions(const Scene& scene, int n) {
+    const Camera camera(scene.camera);
+    const glm::dvec3 c = scene.sphere.center;
+    const double r2 = scene.sphere.radius * scene.sphere.radius;
+    std::vector<glm::dvec3> out;
+    for (int y = 0; y < camera.height(); ++y)
+        for (int x = 0; x < camera.width(); ++x)
+            for (int s = 0; s < n * n; ++s) {
+                const Ray ray = camera.ray(x + (s % n + 0.5) / n, y + (s / n + 0.5) / n);
+                // The ray misses when the sphere's centre is farther than r from the line, or the
+                // closest approach lies behind the eye (the eye is outside the sphere).
+                const glm::dvec3 f = c - ray.origin;
+                const double along = glm::dot(f, ray.direction);
+                const double miss2 = glm::dot(f, f) - along * along;
+                if (along < 0.0 || miss2 > r2) out.push_back(ray.direction);
+            }
+    return out;
 }
 
 }  // namespace glassbench

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -81,41 +82,159 @@ CubeMap build_cube(int size, int ss, const Fn& radiance) {
     return cube;
 }
 
+// world_to_env rotates by -deg so that an environment feature at e appears at R_y(deg) e.
+glm::dmat3 rotation_about_y_exact(double deg) {
+    const double a = glm::radians(-deg), c = std::cos(a), s = std::sin(a);
+    return glm::dmat3(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
+}
+
 glm::mat3 rotation_about_y(double deg) {
-    // world_to_env rotates by -deg so that an environment feature at e appears at R_y(deg) e.
     const double a = glm::radians(-deg);
     const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
     return glm::mat3(glm::vec3(c, 0.0f, -s), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(s, 0.0f, c));
 }
 
+float max_texel(const CubeMap& cube) {
+    float m = 0.0f;
+    for (int f = 0; f < 6; ++f)
+        for (float v : cube.face_data(f)) m = std::max(m, v);
+    return m;
+}
+
 }  // namespace
 
+// The scene's environment as given. For faces (and a wrapped cube) the cube map is the source.
+struct Environment::Source {
+    EnvironmentKind kind = EnvironmentKind::faces;
+    EquirectMap equirect;
+    ProceduralEnv procedural = ProceduralEnv::sky;
+    glm::vec3 constant{0.0f};
+};
+
+// The cube map, built once on first use by whichever thread asks first.
+struct Environment::CubeCache {
+    std::once_flag once;
+    CubeMap cube;
+    float brightest = 0.0f;
+};
+
 Environment::Environment(CubeMap cube, double rotation_deg)
-    : m_cube(std::move(cube)), m_rotation_deg(rotation_deg), m_world_to_env(rotation_about_y(rotation_deg)) {}
+    : m_source(std::make_shared<Source>()), m_cube(std::make_shared<CubeCache>()), m_face_size(cube.size()),
+      m_rotation_deg(rotation_deg), m_world_to_env(rotation_about_y(rotation_deg)),
+      m_world_to_env_exact(rotation_about_y_exact(rotation_deg)) {
+    m_cube->brightest = max_texel(cube);
+    m_cube->cube = std::move(cube);
+    std::call_once(m_cube->once, [] {});
+}
+
+const CubeMap& Environment::cube() const {
+    std::call_once(m_cube->once, [this] {
+        const Source& src = *m_source;
+        switch (src.kind) {
+        case EnvironmentKind::equirect: m_cube->cube = equirect_to_cube(src.equirect, m_face_size); break;
+        case EnvironmentKind::procedural: m_cube->cube = procedural_to_cube(src.procedural, m_face_size); break;
+        case EnvironmentKind::constant:
+            m_cube->cube = build_cube(m_face_size, 1, [&](const glm::dvec3&) { return src.constant; });
+            break;
+        case EnvironmentKind::faces: break;  // built at load
+        }
+        m_cube->brightest = max_texel(m_cube->cube);
+    });
+    return m_cube->cube;
+}
+
+EnvironmentKind Environment::kind() const { return m_source->kind; }
 
 void Environment::radiance_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const {
+    const CubeMap& c = cube();
     for (std::size_t k = 0; k < n; ++k) out[k] = m_world_to_env * directions[k];
-    m_cube.sample_many(out, n, out);
+    c.sample_many(out, n, out);
+}
+
+glm::vec3 Environment::source_radiance(const glm::dvec3& direction) const {
+    const Source& src = *m_source;
+    const glm::dvec3 d = m_world_to_env_exact * direction;
+    switch (src.kind) {
+    case EnvironmentKind::equirect: return src.equirect.sample(d);
+    case EnvironmentKind::procedural: return procedural_radiance(src.procedural, d);
+    case EnvironmentKind::constant: return src.constant;
+    case EnvironmentKind::faces: break;
+    }
+    return cube().sample(glm::vec3(d));
+}
+
+void Environment::source_radiance_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const {
+    const Source& src = *m_source;
+    if (src.kind != EnvironmentKind::equirect) {
+        for (std::size_t k = 0; k < n; ++k) out[k] = source_radiance(directions[k]);
+        return;
+    }
+    constexpr std::size_t kChunk = 256;
+    glm::dvec3 rotated[kChunk];
+    for (std::size_t first = 0; first < n; first += kChunk) {
+        const std::size_t count = std::min(kChunk, n - first);
+        for (std::size_t k = 0; k < count; ++k) rotated[k] = m_world_to_env_exact * directions[first + k];
+        src.equirect.sample_many(rotated, count, out + first);
+    }
+}
+
+glm::vec3 Environment::radiance(const glm::dvec3& direction, EnvironmentLookup lookup) const {
+    return lookup == EnvironmentLookup::cube ? radiance(glm::vec3(direction)) : source_radiance(direction);
+}
+
+float Environment::brightest(EnvironmentLookup lookup) const {
+    const Source& src = *m_source;
+    if (lookup == EnvironmentLookup::cube || src.kind == EnvironmentKind::faces) {
+        cube();
+        return m_cube->brightest;
+    }
+    if (src.kind == EnvironmentKind::equirect) return src.equirect.max_value();
+    if (src.kind == EnvironmentKind::constant) return std::max({src.constant.x, src.constant.y, src.constant.z});
+    // The procedural sky's sun adds (40, 36, 30) to a sky of at most 1 (procedural_radiance).
+    return src.procedural == ProceduralEnv::sky ? 41.0f : 1.0f;
+}
+
+std::size_t Environment::cube_bytes() const { return std::size_t{6} * m_face_size * m_face_size * 3 * sizeof(float); }
+
+std::size_t Environment::source_bytes() const {
+    if (m_source->kind == EnvironmentKind::equirect) return m_source->equirect.bytes();
+    return m_source->kind == EnvironmentKind::faces ? cube_bytes() : 0;
+}
+
+int automatic_face_size(EnvironmentKind kind, int source_width) {
+    switch (kind) {
+    case EnvironmentKind::equirect: return std::clamp(source_width / 2, 16, 2048);
+    case EnvironmentKind::faces: return source_width;
+    default: return 512;
+    }
 }
 
 Environment Environment::load(const Scene& scene) {
     const auto& e = scene.environment;
-    EnvironmentReport report;
-    CubeMap cube;
+    Environment env;
+    auto src = std::make_shared<Source>();
+    src->kind = e.kind;
+    env.m_cube = std::make_shared<CubeCache>();
+    int width = 0;
     switch (e.kind) {
     case EnvironmentKind::equirect:
-        cube = equirect_to_cube(read_rgb(resolve_path(scene, e.equirect), report), e.face_size);
+        src->equirect = EquirectMap(read_rgb(resolve_path(scene, e.equirect), env.m_report));
+        width = src->equirect.width();
         break;
-    case EnvironmentKind::faces: cube = faces_to_cube(scene, report); break;
-    case EnvironmentKind::procedural: cube = procedural_to_cube(e.procedural, e.face_size); break;
-    case EnvironmentKind::constant: {
-        const glm::vec3 c(e.constant);
-        cube = build_cube(e.face_size, 1, [&](const glm::dvec3&) { return c; });
+    case EnvironmentKind::faces:
+        env.m_cube->cube = faces_to_cube(scene, env.m_report);
+        env.m_cube->brightest = max_texel(env.m_cube->cube);
+        width = env.m_cube->cube.size();
+        std::call_once(env.m_cube->once, [] {});
         break;
+    case EnvironmentKind::procedural: src->procedural = e.procedural; break;
+    case EnvironmentKind::constant: src->constant = glm::vec3(e.constant); break;
     }
-    }
-    Environment env(std::move(cube), e.rotation_deg);
-    env.m_report = report;
+    env.m_source = std::move(src);
+    env.m_face_size = e.kind == EnvironmentKind::faces ? width : (e.face_size > 0 ? e.face_size : automatic_face_size(e.kind, width));
+    env.m_rotation_deg = e.rotation_deg;
+    env.m_world_to_env = rotation_about_y(e.rotation_deg);
+    env.m_world_to_env_exact = rotation_about_y_exact(e.rotation_deg);
     return env;
 }
 
@@ -130,25 +249,12 @@ glm::dvec3 equirect_to_direction(double u, double v) {
 }
 
 glm::vec3 sample_equirect(const Image& img, double u, double v) {
-    const double x = u * img.width - 0.5, y = v * img.height - 0.5;
-    const double fx = std::floor(x), fy = std::floor(y);
-    const float a = static_cast<float>(x - fx), b = static_cast<float>(y - fy);
-    const auto texel = [&](long i, long j) {
-        i = ((i % img.width) + img.width) % img.width;
-        j = std::clamp<long>(j, 0, img.height - 1);
-        return glm::vec3(img.at(int(i), int(j), 0), img.at(int(i), int(j), 1), img.at(int(i), int(j), 2));
-    };
-    const long i0 = static_cast<long>(fx), j0 = static_cast<long>(fy);
-    const glm::vec3 top = glm::mix(texel(i0, j0), texel(i0 + 1, j0), a);
-    const glm::vec3 bottom = glm::mix(texel(i0, j0 + 1), texel(i0 + 1, j0 + 1), a);
-    return glm::mix(top, bottom, b);
+    if (img.num_channels() < 3 || img.width < 1 || img.height < 1) throw InputError("sample_equirect: needs an RGB image");
+    return equirect_bilinear(img.pixels.data(), img.num_channels(), img.width, img.height, u, v);
 }
 
-CubeMap equirect_to_cube(const Image& equirect, int face_size, int supersample) {
-    return build_cube(face_size, supersample, [&](const glm::dvec3& d) {
-        const glm::dvec2 uv = direction_to_equirect(d);
-        return sample_equirect(equirect, uv.x, uv.y);
-    });
+CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample) {
+    return build_cube(face_size, supersample, [&](const glm::dvec3& d) { return equirect.sample(d); });
 }
 
 CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample) {
@@ -216,6 +322,57 @@ std::array<Image, 6> cube_to_face_images(const CubeMap& cube) {
 const std::array<const char*, 6>& face_suffixes() {
     static const std::array<const char*, 6> names = {"px", "nx", "py", "ny", "pz", "nz"};
     return names;
+}
+
+namespace {
+
+ResamplingError summarise(std::vector<double>& d, const std::vector<double>& relative) {
+    ResamplingError e;
+    e.directions = d.size();
+    if (d.empty()) return e;
+    double sum = 0.0;
+    for (double v : d) sum += v;
+    e.mean = sum / static_cast<double>(d.size());
+    e.max = *std::max_element(d.begin(), d.end());
+    e.max_relative = *std::max_element(relative.begin(), relative.end());
+    const std::size_t k = std::min(d.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(d.size()))) - 1);
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+    e.p99 = d[k];
+    return e;
+}
+
+}  // namespace
+
+ResamplingError resampling_error(const Environment& environment, const std::vector<glm::dvec3>& directions) {
+    const CubeMap& cube = environment.cube();
+    std::vector<double> diff(directions.size()), relative(directions.size());
+    tbb::parallel_for(std::size_t{0}, directions.size(), [&](std::size_t k) {
+        const glm::vec3 c = cube.sample(environment.world_to_env() * glm::vec3(directions[k]));
+        const glm::vec3 s = environment.source_radiance(directions[k]);
+        double sum = 0.0, largest = 0.0, source = 0.0;
+        for (int ch = 0; ch < 3; ++ch) {
+            const double d = std::abs(double(c[ch]) - double(s[ch]));
+            sum += d;
+            largest = std::max(largest, d);
+            source = std::max(source, std::abs(double(s[ch])));
+        }
+        diff[k] = sum / 3.0;
+        relative[k] = largest / std::max(source, 1.0);
+    });
+    return summarise(diff, relative);
+}
+
+ResamplingError resampling_error(const Environment& environment, std::size_t count) {
+    // Fibonacci lattice: z uniform in (-1, 1) at cell centres, the azimuth advancing by the golden
+    // angle, so each point stands for the same solid angle 4 pi / count.
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    std::vector<glm::dvec3> directions(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double z = 1.0 - (2.0 * static_cast<double>(k) + 1.0) / static_cast<double>(count);
+        const double r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = golden * static_cast<double>(k);
+        directions[k] = glm::dvec3(r * std::cos(phi), r * std::sin(phi), z);
+    }
+    return resampling_error(environment, directions);
 }
 
 }  // namespace glassbench

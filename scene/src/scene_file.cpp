@@ -12,6 +12,7 @@
 #include "glassbench/scene/glass.h"
 #include "glassbench/core/json_file.h"
 #include "glassbench/scene/normal_map.h"
+#include "glassbench/scene/validate.h"
 
 namespace fs = std::filesystem;
 
@@ -29,8 +30,8 @@ void parse_camera(const JsonReader& r, CameraSettings& c) {
     c.target = r.vec3("target", c.target);
     c.up = r.vec3("up", c.up);
     c.fov_y = r.number("fov_y", c.fov_y, [](double v) { return v > 0.0 && v < 180.0; }, "must be in (0, 180) degrees");
-    c.width = static_cast<int>(r.integer("width", c.width, 1, 16384));
-    c.height = static_cast<int>(r.integer("height", c.height, 1, 16384));
+    c.width = static_cast<int>(r.integer("width", c.width, kImageSideRange.lo, kImageSideRange.hi));
+    c.height = static_cast<int>(r.integer("height", c.height, kImageSideRange.lo, kImageSideRange.hi));
     c.orbit_deg = r.number("orbit_deg", c.orbit_deg);
     r.finish();
 }
@@ -39,8 +40,8 @@ void parse_sphere(const JsonReader& r, SphereSettings& s) {
     s.center = r.vec3("center", s.center);
     s.radius = r.number("radius", s.radius, positive, "must be > 0");
     const JsonReader t = r.object("tessellation");
-    s.segments = static_cast<int>(t.integer("segments", s.segments, 3, 4096));
-    s.rings = static_cast<int>(t.integer("rings", s.rings, 2, 4096));
+    s.segments = static_cast<int>(t.integer("segments", s.segments, kSegmentsRange.lo, kSegmentsRange.hi));
+    s.rings = static_cast<int>(t.integer("rings", s.rings, kRingsRange.lo, kRingsRange.hi));
     t.finish();
     r.finish();
 }
@@ -71,9 +72,6 @@ void parse_environment(const JsonReader& r, EnvironmentSettings& e) {
     } else if (r.has("constant")) {
         e.kind = EnvironmentKind::constant;
         e.constant = r.vec3("constant", e.constant);
-        const double m = std::max({e.constant.x, e.constant.y, e.constant.z});
-        if (!finite3(e.constant) || e.constant.x < 0 || e.constant.y < 0 || e.constant.z < 0 || m > kMaxRadiance)
-            r.fail("constant", fmt::format("must be finite and >= 0, and at most {}", kMaxRadiance));
     } else {
         e.kind = EnvironmentKind::procedural;
         e.procedural = r.choice("procedural", "sky", {"sky", "direction"}) == "sky" ? ProceduralEnv::sky
@@ -81,7 +79,12 @@ void parse_environment(const JsonReader& r, EnvironmentSettings& e) {
     }
     if (r.has("face_size") && e.kind == EnvironmentKind::faces)
         r.fail("face_size", "not allowed with faces: the faces' own size is used");
-    e.face_size = static_cast<int>(r.integer("face_size", e.face_size, 1, 4096));
+    if (r.has("face_size") && r.raw("face_size").is_string()) {
+        r.choice("face_size", "auto", {"auto"});
+        e.face_size = 0;
+    } else {
+        e.face_size = static_cast<int>(r.integer("face_size", e.face_size, 1, kFaceSizeRange.hi));
+    }
     e.rotation_deg = r.number("rotation_deg", e.rotation_deg);
     r.finish();
 }
@@ -96,8 +99,8 @@ void parse_dispersion(const JsonReader& r, MaterialSettings& m) {
         m.dispersion_glass = r.choice("glass", "", glass_names());
         m.wavelengths_nm = r.vec3("wavelengths_nm", m.wavelengths_nm);
         for (int i = 0; i < 3; ++i)
-            if (!(m.wavelengths_nm[i] >= 300.0 && m.wavelengths_nm[i] <= 2500.0))
-                r.fail("wavelengths_nm", "must lie in [300, 2500] nm");
+            if (!(m.wavelengths_nm[i] >= kMinWavelengthNm && m.wavelengths_nm[i] <= kMaxWavelengthNm))
+                r.fail("wavelengths_nm", fmt::format("must lie in [{}, {}] nm", kMinWavelengthNm, kMaxWavelengthNm));
         m.dispersion = sellmeier_indices(m.dispersion_glass, m.wavelengths_nm);
     }
     r.finish();
@@ -108,7 +111,8 @@ void parse_normal_map(const JsonReader& r, NormalMapSettings& n) {
     n.builtin = r.has("name") ? r.choice("name", "", NormalMap::builtin_names()) : "";
     n.image = r.string("image", "");
     if (r.has("image") && n.image.empty()) r.fail("image", "must be an image path");
-    n.strength = r.number("strength", n.strength, [](double v) { return v >= 0.0 && v <= 16.0; }, "must be in [0, 16]");
+    n.strength = r.number("strength", n.strength, [](double v) { return v >= 0.0 && v <= kMaxNormalStrength; },
+                          fmt::format("must be in [0, {}]", kMaxNormalStrength));
     r.finish();
 }
 
@@ -137,42 +141,29 @@ GeometryMode parse_geometry(const JsonReader& r, GeometryMode fallback) {
 }
 
 void parse_reference(const JsonReader& r, ReferenceSettings& s) {
-    s.spp = static_cast<int>(r.integer("spp", s.spp, 1, 1 << 16));
-    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(s.spp))));
-    if (n * n != s.spp) r.fail("spp", fmt::format("must be a perfect square (n*n stratified samples), got {}", s.spp));
-    s.max_depth = static_cast<int>(r.integer("max_depth", s.max_depth, 1, 1024));
+    s.spp = static_cast<int>(r.integer("spp", s.spp, kSppRange.lo, kSppRange.hi));
+    if (spp_side(s.spp) == 0) r.fail("spp", fmt::format("must be a perfect square (n*n samples), got {}", s.spp));
+    s.sampling = r.choice("sampling", "stratified", {"stratified", "grid"}) == "grid" ? PixelSampling::grid
+                                                                                    : PixelSampling::stratified;
+    s.environment = r.choice("environment", "source", {"source", "cube"}) == "cube" ? EnvironmentLookup::cube
+                                                                                  : EnvironmentLookup::source;
+    s.max_depth = static_cast<int>(r.integer("max_depth", s.max_depth, kDepthRange.lo, kDepthRange.hi));
     s.min_weight = r.number("min_weight", s.min_weight, [](double v) { return v > 0.0 && v < 1.0; }, "must be in (0, 1)");
     s.geometry = parse_geometry(r, s.geometry);
     s.mode = r.choice("mode", "split", {"split", "path"}) == "split" ? TransportMode::split : TransportMode::path;
-    s.seed = static_cast<unsigned long long>(r.integer("seed", 0, 0, (1LL << 53)));
+    s.seed = static_cast<unsigned long long>(r.integer("seed", 0, kSeedRange.lo, kSeedRange.hi));
     r.finish();
 }
 
 void parse_raster(const JsonReader& r, RasterSettings& s) {
     s.method = r.string("method", s.method);
-    s.msaa = static_cast<int>(r.integer("msaa", s.msaa, 1, 4));
+    s.msaa = static_cast<int>(r.integer("msaa", s.msaa, kMsaaRange.lo, kMsaaRange.hi));
     if (s.msaa == 3) r.fail("msaa", "must be 1, 2 or 4, got 3");
+    s.ssaa = static_cast<int>(r.integer("ssaa", s.ssaa, kSsaaRange.lo, kSsaaRange.hi));
     s.geometry = parse_geometry(r, s.geometry);
     s.guard_tir = r.boolean("guard_tir", s.guard_tir);
-    s.bounces = static_cast<int>(r.integer("bounces", s.bounces, 0, 64));
+    s.bounces = static_cast<int>(r.integer("bounces", s.bounces, kBouncesRange.lo, kBouncesRange.hi));
     r.finish();
-}
-
-// Checks that need several sections at once.
-void validate_scene(const Scene& s) {
-    const auto& c = s.camera;
-    const auto fail = [&](const std::string& what) { throw InputError(s.source + ": " + what); };
-    if (!finite3(c.eye) || !finite3(c.target) || !finite3(c.up) || !finite3(s.sphere.center))
-        fail("camera/sphere: positions must be finite");
-    if (glm::length(c.target - c.eye) < 1e-9) fail("camera.target: must differ from camera.eye");
-    if (glm::length(c.up) < 1e-12) fail("camera.up: must not be the zero vector");
-    const glm::dvec3 view = glm::normalize(c.target - c.eye);
-    if (glm::length(glm::cross(view, glm::normalize(c.up))) < 1e-6)
-        fail("camera.up: must not be parallel to the view direction (target - eye)");
-    const glm::dvec3 eye = orbited_eye(c);
-    const double d = glm::length(eye - s.sphere.center);
-    if (d <= s.sphere.radius * (1.0 + 1e-9))
-        fail(fmt::format("camera.eye: is inside the sphere (distance {} <= radius {})", d, s.sphere.radius));
 }
 
 }  // namespace
@@ -217,7 +208,7 @@ nlohmann::json environment_json(const EnvironmentSettings& e) {
     case EnvironmentKind::procedural: j["procedural"] = e.procedural == ProceduralEnv::sky ? "sky" : "direction"; break;
     case EnvironmentKind::constant: j["constant"] = vec(e.constant); break;
     }
-    if (e.kind != EnvironmentKind::faces) j["face_size"] = e.face_size;
+    if (e.kind != EnvironmentKind::faces) j["face_size"] = e.face_size == 0 ? nlohmann::json("auto") : nlohmann::json(e.face_size);
     j["rotation_deg"] = e.rotation_deg;
     return j;
 }
@@ -255,11 +246,15 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"tessellation", {{"segments", s.sphere.segments}, {"rings", s.sphere.rings}}}}},
         {"environment", environment_json(s.environment)},
         {"material", material_json(s.material)},
-        {"reference", {{"spp", s.reference.spp}, {"max_depth", s.reference.max_depth},
+        {"reference", {{"spp", s.reference.spp},
+                       {"sampling", s.reference.sampling == PixelSampling::grid ? "grid" : "stratified"},
+                       {"environment", s.reference.environment == EnvironmentLookup::cube ? "cube" : "source"},
+                       {"max_depth", s.reference.max_depth},
                        {"min_weight", s.reference.min_weight}, {"geometry", geometry(s.reference.geometry)},
                        {"mode", s.reference.mode == TransportMode::split ? "split" : "path"},
                        {"seed", s.reference.seed}}},
-        {"raster", {{"method", s.raster.method}, {"msaa", s.raster.msaa}, {"geometry", geometry(s.raster.geometry)},
+        {"raster", {{"method", s.raster.method}, {"msaa", s.raster.msaa}, {"ssaa", s.raster.ssaa},
+                    {"geometry", geometry(s.raster.geometry)},
                     {"guard_tir", s.raster.guard_tir}, {"bounces", s.raster.bounces}}},
     };
 }

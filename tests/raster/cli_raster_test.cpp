@@ -28,7 +28,7 @@ struct CliFixture : ::testing::Test {
 };
 
 TEST_F(CliFixture, EveryMethodWritesTheDocumentedChannels) {
-    for (const std::string& method : raster_methods()) {
+    for (const std::string& method : raster_method_names()) {
         const std::string out = dir + "/" + method + ".exr";
         const RunResult r = run_glassbench({"raster", "--scene", scene, "--method", method, "-o", out, "--msaa", "2",
                                             "--geometry", "analytic", "--bounces", "3"});

@@ -17,7 +17,7 @@ TEST(ShaderSources, EveryProgramBuildsForGl45AndGlslEs300) {
     GlContext context;
     for (ShaderTarget target : {ShaderTarget::gl45, ShaderTarget::es300}) {
         EXPECT_NO_THROW(GlProgram("background", background_vertex(target), background_fragment(target)));
-        for (const std::string& method : raster_methods()) {
+        for (const std::string& method : raster_method_names()) {
             if (method == "background") continue;
             for (int switches = 0; switches < 32; switches += 7) {  // a spread of define combinations
                 Scene s = test::small_scene(8, method);

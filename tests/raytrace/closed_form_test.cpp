@@ -176,8 +176,8 @@ TEST_P(ClosedFormSphere, EveryPixelAgreesToOnePartIn1e5) {
             for (int ch = 0; ch < 3; ++ch) {
                 const ClosedForm cf = closed_form(ray, 1.0, c.ior_outside, ior[ch], c.sigma, c.polarization == Polarization::average,
                                                   scene.reference.max_depth, scene.reference.min_weight);
-                if (!cf.hit) expected[ch] = env.radiance(glm::vec3(ray.direction))[ch];
-                for (const Outgoing& o : cf.rays) expected[ch] += 0.5 * (o.ws + o.wp) * env.radiance(glm::vec3(o.direction))[ch];
+                if (!cf.hit) expected[ch] = env.radiance(ray.direction, scene.reference.environment)[ch];
+                for (const Outgoing& o : cf.rays) expected[ch] += 0.5 * (o.ws + o.wp) * env.radiance(o.direction, scene.reference.environment)[ch];
                 sphere_pixels += (cf.hit && ch == 0) ? 1 : 0;
             }
             // Relative to the pixel's brightest channel: the image is float (6e-8) and the

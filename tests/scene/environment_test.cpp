@@ -60,7 +60,7 @@ namespace {
 
 // Mean relative difference between cube-map lookups and direct bilinear lookups of the equirect.
 double conversion_error(const Image& eq, int face_size) {
-    const CubeMap cube = equirect_to_cube(eq, face_size);
+    const CubeMap cube = equirect_to_cube(EquirectMap(eq), face_size);
     std::mt19937 rng(11);
     double err = 0.0, ref = 0.0;
     for (int k = 0; k < 20000; ++k) {

@@ -128,7 +128,7 @@ TEST(EnvironmentStability, SunOf1e5GivesFiniteRadianceWithinItsRange) {
     for (int y = 10; y < 12; ++y)
         for (int x = 20; x < 22; ++x)
             for (int c = 0; c < 3; ++c) eq.at(x, y, c) = 1e5f;
-    const CubeMap cube = equirect_to_cube(eq, 16);
+    const CubeMap cube = equirect_to_cube(EquirectMap(eq), 16);
     float peak = 0.0f;
     for (int f = 0; f < 6; ++f)
         for (float v : cube.face_data(f)) {

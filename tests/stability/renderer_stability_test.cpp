@@ -121,7 +121,7 @@ Environment sun_environment() {
     for (int y = 14; y < 18; ++y)
         for (int x = 46; x < 50; ++x)
             for (int c = 0; c < 3; ++c) eq.at(x, y, c) = 1e5f;
-    return Environment(equirect_to_cube(eq, 16), 0.0);
+    return Environment(equirect_to_cube(EquirectMap(eq), 16), 0.0);
 }
 
 Environment constant_environment(double radiance) {
@@ -148,7 +148,7 @@ TEST(RasterStability, EveryMethodIsFiniteOverIorSweep) {
 TEST(RasterStability, EveryMethodIsFiniteInExtremeViews) {
     for (const View& v : extreme_views()) {
         const Environment env = Environment::load(v.scene);
-        for (const auto& method : raster_methods()) {
+        for (const auto& method : raster_method_names()) {
             const Image image = raster(v.scene, method, env);
             EXPECT_EQ(nonfinite_channels(image), "") << method << ", " << v.name;
             if (method == "background") continue;
@@ -163,7 +163,7 @@ TEST(RasterStability, EveryMethodIsFiniteUnderHugeRadiance) {
     const Scene s = base_scene();
     const Environment sun = sun_environment();
     const Environment brightest = constant_environment(kMaxRadiance);
-    for (const auto& method : raster_methods()) {
+    for (const auto& method : raster_method_names()) {
         Scene m = s;
         m.raster.method = method;
         m.raster.bounces = method == "sphere-exact" ? 8 : 0;

@@ -12,15 +12,9 @@
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/image.h"
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench {
-
-// Valid RasterSettings::method names: background (no sphere), the seed's normal, reflect,
-// refract, fresnel, dispersion, and fresnel-exact, sphere-exact.
-const std::vector<std::string>& raster_methods();
-
-// Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed above.
-void check_raster_method(const std::string& method, const std::string& where);
 
 // Channels of a raster image, in order: linear colour, the sphere's covered fraction of the pixel,
 // and three per-pixel fractions (of MSAA samples) flagging the methods' failure points:
@@ -51,9 +45,10 @@ ShaderProgramSource raster_program_source_es300(const Scene& scene);
 
 class RasterRenderer {
 public:
-    // Creates the OpenGL context (BackendError if OSMesa cannot), then checks scene.raster and the
-    // camera against the GL limits (InputError naming the field) and loads the normal map. Nothing
-    // is drawn yet.
+    // Validates the scene (validate_scene), creates the OpenGL context (BackendError if OSMesa
+    // cannot), checks the frame against the GL limits (InputError naming the field) and loads the
+    // normal map. With raster.ssaa = n the frame is drawn at n*W x n*H and box-filtered to W x H, so
+    // each pixel averages the n x n sub-pixel centres a "grid" reference samples. Nothing is drawn yet.
     explicit RasterRenderer(const Scene& scene);
     ~RasterRenderer();
     RasterRenderer(const RasterRenderer&) = delete;

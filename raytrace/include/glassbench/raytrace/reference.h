@@ -1,7 +1,8 @@
 // Reference renderer, the ground truth: one glass or mirror sphere under a distant environment.
 // Every interface splits into its reflected and transmitted branch with exact Fresnel weights (s and
 // p carried separately, or averaged), with TIR, dispersion, Beer-Lambert absorption and normal maps;
-// or one path per channel is sampled with the same expectation. Stratified pixels in TBB tiles.
+// or one path per channel is sampled with the same expectation. The leaving rays read the scene's
+// environment as given (or the raster's cube map); pixels are stratified or grid-sampled, in TBB tiles.
 // Depends on ray_caster.h, fresnel.h and the scene library.
 #pragma once
 
@@ -64,9 +65,6 @@ struct ReferenceImage {
 // order2.* (TRT) and order3plus.* (three or more internal segments).
 const std::vector<std::string>& reference_channels();
 
-// Throws InputError naming the field ("reference.spp: ...") for settings the renderer cannot take.
-void validate_reference_settings(const ReferenceSettings& settings);
-
 // The counter-based RNG key of sample `sample` of pixel (x, y): a pure function of its arguments,
 // so every image is the same whatever the thread count or tile order.
 std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample);
@@ -74,7 +72,8 @@ std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample
 class ReferenceRenderer {
 public:
     // Uses scene.reference for the settings. Keeps a pointer to `environment`, which must outlive the
-    // renderer. Throws InputError for values the physics cannot take, BackendError if Embree fails.
+    // renderer. Throws InputError (validate_scene) for values the physics cannot take, BackendError
+    // if Embree fails.
     ReferenceRenderer(const Scene& scene, const Environment& environment);
     ~ReferenceRenderer();
     ReferenceRenderer(ReferenceRenderer&&) noexcept;
@@ -87,7 +86,7 @@ public:
     // The ray tree of one camera ray. Split mode: every branch; path mode: one sampled path per
     // group of channels sharing an index, drawn from the counter-based RNG keyed by path_key.
     RayTree trace(const Ray& ray, std::uint64_t path_key = 0) const;
-    // Sum over the leaves of weight x environment radiance.
+    // Sum over the leaves of weight x environment radiance (reference.environment's lookup).
     glm::dvec3 radiance(const RayTree& tree) const;
 
     ReferenceImage render(const RenderOptions& options = {}) const;

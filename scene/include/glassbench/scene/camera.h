@@ -3,6 +3,8 @@
 // [i, i+1] x [j, j+1] in continuous pixel coordinates, row 0 at the top. Depends on GLM.
 #pragma once
 
+#include <vector>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -45,6 +47,11 @@ private:
     double m_fov_y_rad;
     glm::dvec3 m_eye, m_target, m_forward, m_right, m_up;
 };
+
+// The directions of the n x n sub-pixel centres (x + (i + 0.5)/n, y + (j + 0.5)/n) whose camera
+// rays miss the sphere: what the background shows to a grid reference at spp n*n and to a raster
+// at ssaa n, pixel by pixel.
+std::vector<glm::dvec3> background_directions(const Scene& scene, int n = 1);
 
 // Eye position after rotating settings.eye by orbit_deg about the up axis through the target.
 glm::dvec3 orbited_eye(const CameraSettings& settings);

@@ -1,16 +1,21 @@
-// Environment: the scene's infinitely distant radiance, always held as one float cube map that both
-// renderers sample with the same texels. Builds it from an equirect image, six faces, a procedural
-// sky or a constant, and converts back to equirect. Depends on cube_map.h, image.h, scene.h, GLM.
+// Environment: the scene's infinitely distant radiance, held as its source (an equirect's texels,
+// six faces, a procedural function, a constant), which the reference samples by default, and as the
+// float cube map built from it that the raster samples (and the reference with "cube"). Converts
+// back to equirect and measures the cube's resampling error. Depends on cube_map.h,
+// equirect_map.h, image.h, scene.h, GLM.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec2.hpp>
 
 #include "glassbench/scene/cube_map.h"
+#include "glassbench/scene/equirect_map.h"
 #include "glassbench/core/image.h"
 #include "glassbench/scene/scene.h"
 
@@ -25,40 +30,84 @@ struct EnvironmentReport {
 
 class Environment {
 public:
-    // Builds the cube map the scene describes. Throws InputError naming the file or field.
+    // Reads the scene's source (an equirect image, six faces, a procedural or a constant). The cube
+    // map is built from it on first use (cube()), at environment.face_size or, for 0, at
+    // automatic_face_size. Throws InputError naming the file or field.
     static Environment load(const Scene& scene);
-    // Wraps an existing cube map (rotation_deg about +Y).
+    // A cube map as the source itself (as six faces are), rotated by rotation_deg about +Y.
     Environment(CubeMap cube, double rotation_deg);
 
-    const CubeMap& cube() const { return m_cube; }
+    // The cube map the raster samples, built on the first call (thread-safe) unless the source is one.
+    const CubeMap& cube() const;
+    int face_size() const { return m_face_size; }  // the cube's face size, known without building it
+    EnvironmentKind kind() const;
     const EnvironmentReport& report() const { return m_report; }
     double rotation_deg() const { return m_rotation_deg; }
-    // Rotates world directions into the cube map's frame: env = world_to_env * world.
+    // Rotates world directions into the environment's frame: env = world_to_env * world.
     glm::mat3 world_to_env() const { return m_world_to_env; }
-    // Radiance arriving from world direction `direction` (not necessarily normalised).
-    glm::vec3 radiance(const glm::vec3& direction) const { return m_cube.sample(m_world_to_env * direction); }
+    // Radiance arriving from world direction `direction` (not necessarily normalised), through the cube.
+    glm::vec3 radiance(const glm::vec3& direction) const { return cube().sample(m_world_to_env * direction); }
     // radiance(directions[k]) into out[k] for k < n, bitwise the same, vectorised over the
     // directions (CubeMap::sample_many). out may alias directions.
     void radiance_many(const glm::vec3* directions, std::size_t n, glm::vec3* out) const;
+    // Radiance from the source itself, with no resampling: an equirect's own texels (EquirectMap),
+    // the faces as given, the procedural function, the constant.
+    glm::vec3 source_radiance(const glm::dvec3& direction) const;
+    // source_radiance(directions[k]) into out[k] for k < n; for an equirect, EquirectMap::sample_many.
+    void source_radiance_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const;
+    // The lookup `lookup` names (world directions).
+    glm::vec3 radiance(const glm::dvec3& direction, EnvironmentLookup lookup) const;
+    // Largest radiance the lookup can return (bounds the reference's cut tail).
+    float brightest(EnvironmentLookup lookup) const;
+    // Bytes the cube map occupies (built or not), and the source's own texels (0 for a function).
+    std::size_t cube_bytes() const;
+    std::size_t source_bytes() const;
 
 private:
-    CubeMap m_cube;
+    struct Source;
+    struct CubeCache;
+    Environment() = default;
+    std::shared_ptr<const Source> m_source;
+    std::shared_ptr<CubeCache> m_cube;
+    int m_face_size = 0;
     double m_rotation_deg = 0.0;
     glm::mat3 m_world_to_env{1.0f};
+    glm::dmat3 m_world_to_env_exact{1.0};
     EnvironmentReport m_report;
 };
+
+// The face size a cube map gets when environment.face_size is 0: for an equirect W texels wide,
+// W / 2 clamped to [16, 2048] (two cube texels per equirect texel along the equator at a face's
+// centre, where cube texels are largest; 2048 keeps the cube at 302 MB, below llvmpipe's limits);
+// the faces' own size for faces; 512 for a procedural or constant environment.
+int automatic_face_size(EnvironmentKind kind, int source_width);
+
+// The cube map's resampling error against the source over a set of directions: per direction the
+// mean over R, G, B of |cube - source|.
+struct ResamplingError {
+    std::size_t directions = 0;
+    double mean = 0.0;          // mean |d|
+    double p99 = 0.0;           // 99th percentile of |d|
+    double max = 0.0;           // largest |d|
+    double max_relative = 0.0;  // largest |d| / max(|source|, 1), as the renderers' agreement is stated
+};
+// Over `count` directions spread evenly over the sphere (a Fibonacci lattice: equal solid angle each).
+ResamplingError resampling_error(const Environment& environment, std::size_t count = std::size_t{1} << 20);
+// Over the given world directions (for instance a camera's background rays).
+ResamplingError resampling_error(const Environment& environment, const std::vector<glm::dvec3>& directions);
 
 // Equirect convention (docs/conventions.md): u = 0.5 + atan2(d.z, d.x)/(2 pi), v = acos(d.y)/pi,
 // v measured from the top row.
 glm::dvec2 direction_to_equirect(const glm::dvec3& direction);
 glm::dvec3 equirect_to_direction(double u, double v);
 
-// Bilinear lookup of an equirect image at (u, v): u wraps, v clamps, texel centres at (i+0.5)/w.
+// Bilinear lookup of an equirect image at (u, v): u wraps, v clamps, texel centres at (i+0.5)/w
+// (equirect_bilinear on the image's first three channels).
 glm::vec3 sample_equirect(const Image& equirect, double u, double v);
 
-// Resamples an equirect image to a cube map: each texel is the mean of supersample^2 bilinear
-// lookups spread over the texel's square (a box filter over its footprint).
-CubeMap equirect_to_cube(const Image& equirect, int face_size, int supersample = 3);
+// Resamples an equirect map to a cube map: each texel is the mean of supersample^2 bilinear
+// lookups (EquirectMap::sample) spread over the texel's square (a box filter over its footprint).
+CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample = 3);
 
 // Evaluates a procedural environment into a cube map with supersample^2 samples per texel.
 CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample = 3);

@@ -1,6 +1,6 @@
 // Scene model: the one sphere, one distant environment and one pinhole camera that both renderers
 // see, plus the per-renderer settings a scene file may carry. Plain data with documented defaults;
-// validation lives in scene_file.h. Depends on GLM.
+// the limits and the one validation every consumer calls live in validate.h. Depends on GLM.
 #pragma once
 
 #include <array>
@@ -16,8 +16,8 @@ struct CameraSettings {
     glm::dvec3 target{0.0, 0.0, 0.0};  // point the camera looks at
     glm::dvec3 up{0.0, 1.0, 0.0};      // up hint; must not be parallel to target - eye
     double fov_y = 40.0;               // vertical field of view, degrees, in (0, 180)
-    int width = 512;                   // image width, pixels, [1, 16384]
-    int height = 512;                  // image height, pixels, [1, 16384]
+    int width = 512;                   // image width, pixels, [1, kMaxImageSide]
+    int height = 512;                  // image height, pixels, [1, kMaxImageSide]
     double orbit_deg = 0.0;            // rotates the eye about the up axis through the target, degrees
 };
 
@@ -41,7 +41,8 @@ struct EnvironmentSettings {
     std::array<std::string, 6> faces;          // +X -X +Y -Y +Z -Z image paths (kind faces)
     ProceduralEnv procedural = ProceduralEnv::sky;  // built-in environment (kind procedural)
     glm::dvec3 constant{1.0, 1.0, 1.0};        // linear RGB radiance (kind constant), [0, kMaxRadiance]
-    int face_size = 512;                       // cube-map face size when converting, texels, [1, 4096]
+    int face_size = 0;                         // cube-map face size when converting, texels, [1, 4096];
+                                               // 0 = automatic (environment.h, automatic_face_size)
     double rotation_deg = 0.0;                 // rotation of the environment about +Y, degrees
 };
 
@@ -76,12 +77,20 @@ struct MaterialSettings {
 
 enum class GeometryMode { analytic, mesh };
 enum class TransportMode { split, path };
+// Where the reference reads the environment: the scene's own source (an equirect's texels, the
+// given faces, the procedural function, the constant) or the cube map the raster samples.
+enum class EnvironmentLookup { source, cube };
+// How the reference places a pixel's n*n samples: jittered within their cells, or at the cells'
+// centres (the same points as a raster at raster.ssaa = n).
+enum class PixelSampling { stratified, grid };
 
 // Settings of the reference renderer (raytrace/); the CLI may override them.
 struct ReferenceSettings {
-    int spp = 16;                  // samples per pixel, a perfect square n*n (stratified); 1 = pixel centre
-    int max_depth = 32;            // maximum number of interfaces along a path, [1, 1024]
-    double min_weight = 1e-6;      // split branches below this throughput are cut, (0, 1)
+    int spp = 16;                  // samples per pixel, a perfect square n*n; 1 = pixel centre
+    PixelSampling sampling = PixelSampling::stratified;        // placement of the n*n samples
+    EnvironmentLookup environment = EnvironmentLookup::source;  // what the leaving rays look up
+    int max_depth = 4096;          // safety net on interfaces along a path, [1, kMaxDepth]; min_weight cuts first
+    double min_weight = 1e-7;      // split branches below this throughput are cut, (0, 1)
     GeometryMode geometry = GeometryMode::analytic;  // exact sphere, or the raster's triangle mesh
     TransportMode mode = TransportMode::split;       // deterministic ray tree, or stochastic paths
     unsigned long long seed = 0;   // RNG key for jitter and path sampling
@@ -91,9 +100,11 @@ struct ReferenceSettings {
 struct RasterSettings {
     std::string method = "fresnel";  // program name, see docs/raster.md
     int msaa = 1;                    // samples per pixel: 1, 2 or 4
+    int ssaa = 1;                    // supersampling: n*W x n*H rendered, box-filtered to W x H, [1, kMaxSsaa]
     GeometryMode geometry = GeometryMode::mesh;  // UV-sphere mesh, or analytic silhouette
     bool guard_tir = false;          // false: seed-faithful (refract() may return 0); true: guarded
-    int bounces = 0;                 // sphere-exact: internal bounces followed, [0, 64]
+    int bounces = 4096;              // sphere-exact: internal bounces followed at most, [0, kMaxBounces];
+                                     // the shader stops earlier once the weight inside is below 5e-8
 };
 
 struct Scene {

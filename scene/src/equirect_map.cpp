@@ -1,0 +1,129 @@
+#include "glassbench/scene/equirect_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/gtc/constants.hpp>
+
+#include "glassbench/core/error.h"
+#include "glassbench/core/simd_clones.h"
+#include "glassbench/scene/environment.h"
+
+namespace glassbench {
+
+namespace {
+
+constexpr double kPi = glm::pi<double>();
+constexpr double kTanPi8 = 0.41421356237309504880;  // tan(pi/8) = sqrt(2) - 1
+
+// atan(x)/x = Q(x^2) on [0, tan(pi/8)]: least squares on 2000 Chebyshev nodes in x^2 (a
+// near-minimax fit), max |x Q(x^2) - atan x| = 8.1e-12 on 200001 uniform points.
+constexpr double kAtanQ[7] = {0.9999999999791953, -0.33333332128123655, 0.19999885910003334, -0.14281639484333297,
+                              0.11041056333311522, -0.08459119247264273, 0.04713015269968788};
+
+// atan(a) for a in [0, 1]: above tan(pi/8), atan a = pi/4 + atan((a - 1)/(a + 1)) brings the
+// argument into [-tan(pi/8), tan(pi/8)], where the polynomial holds (it is odd).
+inline double atan_unit(double a) {
+    const bool high = a > kTanPi8;
+    const double x = high ? (a - 1.0) / (a + 1.0) : a;
+    const double t = x * x;
+    double q = kAtanQ[6];
+    for (int k = 5; k >= 0; --k) q = q * t + kAtanQ[k];
+    return (high ? 0.25 * kPi : 0.0) + x * q;
+}
+
+// Where a lookup reads: the first float of the four texels and the bilinear weights.
+struct Footprint {
+    std::int64_t t00, t10, t01, t11;
+    float a, b;
+};
+
+// The bilinear footprint of texel coordinates (u, v) on a w x h map of `stride` floats per texel:
+// u wraps, v clamps.
+inline Footprint footprint(double u, double v, int w, int h, std::int64_t stride) {
+    const double x = u * w - 0.5, y = v * h - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
+    const std::int64_t i0 = i < 0 ? w - 1 : (i >= w ? i - w : i);
+    const std::int64_t i1 = i0 + 1 >= w ? 0 : i0 + 1;
+    const std::int64_t j0 = std::clamp<std::int64_t>(j, 0, h - 1), j1 = std::clamp<std::int64_t>(j + 1, 0, h - 1);
+    return {(j0 * w + i0) * stride, (j0 * w + i1) * stride, (j1 * w + i0) * stride, (j1 * w + i1) * stride,
+            static_cast<float>(x - fx), static_cast<float>(y - fy)};
+}
+
+// glm::mix(x, y, a) = x (1 - a) + y a, per channel, across then down.
+inline glm::vec3 blend(const float* texels, const Footprint& f) {
+    glm::vec3 out;
+    for (int c = 0; c < 3; ++c) {
+        const float top = texels[f.t00 + c] * (1.0f - f.a) + texels[f.t10 + c] * f.a;
+        const float bottom = texels[f.t01 + c] * (1.0f - f.a) + texels[f.t11 + c] * f.a;
+        out[c] = top * (1.0f - f.b) + bottom * f.b;
+    }
+    return out;
+}
+
+// A direction the lookup can locate: non-finite and zero ones read (1, 0, 0), the texel at (0.5, 0.5).
+inline glm::dvec3 locatable(const glm::dvec3& d) {
+    const bool ok = std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && (d.x != 0.0 || d.y != 0.0 || d.z != 0.0);
+    return ok ? d : glm::dvec3(1.0, 0.0, 0.0);
+}
+
+}  // namespace
+
+double polynomial_atan2(double y, double x) {
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double big = std::max(ax, ay), small = std::min(ax, ay);
+    const double r = atan_unit(big > 0.0 ? small / big : 0.0);
+    const double octant = ay > ax ? 0.5 * kPi - r : r;    // atan2 for x, y >= 0
+    const double half = std::signbit(x) ? kPi - octant : octant;  // x < 0 (or -0): the left half-plane
+    return std::signbit(y) ? -half : half;
+}
+
+EquirectMap::EquirectMap(const Image& image) : m_width(image.width), m_height(image.height) {
+    if (image.width < 1 || image.height < 1 || image.num_channels() < 3)
+        throw InputError("equirect map: needs an RGB image of at least 1x1 texels");
+    const std::size_t n = static_cast<std::size_t>(m_width) * m_height;
+    m_texels.resize(3 * n);
+    for (std::size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) {
+            m_texels[3 * p + c] = image.pixels[p * image.channels.size() + c];
+            m_max = std::max(m_max, m_texels[3 * p + c]);
+        }
+}
+
+glm::vec3 equirect_bilinear(const float* texels, int stride, int width, int height, double u, double v) {
+    // footprint() wraps one period and clamps; any finite (u, v) is first brought into [0, 1].
+    if (!std::isfinite(u) || !std::isfinite(v)) u = v = 0.5;
+    return blend(texels, footprint(u - std::floor(u), std::clamp(v, 0.0, 1.0), width, height, stride));
+}
+
+glm::vec3 EquirectMap::sample(const glm::dvec3& direction) const {
+    const glm::dvec2 uv = direction_to_equirect(locatable(direction));
+    return equirect_bilinear(m_texels.data(), 3, m_width, m_height, uv.x, uv.y);
+}
+
+// Two passes over blocks: the footprints of a block (vectorised: polynomial atan2, no branches),
+// with their texels prefetched, then the blends, which wait on memory.
+GLASSBENCH_SIMD_CLONES void EquirectMap::sample_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const {
+    constexpr std::size_t kBlock = 64;
+    Footprint fp[kBlock];
+    const float* texels = m_texels.data();
+    for (std::size_t first = 0; first < n; first += kBlock) {
+        const std::size_t count = std::min(kBlock, n - first);
+        for (std::size_t k = 0; k < count; ++k) {
+            const glm::dvec3 d = locatable(directions[first + k]);
+            const double x = d.x, y = d.y, z = d.z;
+            const double u = 0.5 + polynomial_atan2(z, x) / (2.0 * kPi);
+            const double v = polynomial_atan2(std::sqrt(x * x + z * z), y) / kPi;
+            fp[k] = footprint(u, v, m_width, m_height, 3);
+        }
+        for (std::size_t k = 0; k < count; ++k) {
+            __builtin_prefetch(texels + fp[k].t00);
+            __builtin_prefetch(texels + fp[k].t01);
+        }
+        for (std::size_t k = 0; k < count; ++k) out[first + k] = blend(texels, fp[k]);
+    }
+}
+
+}  // namespace glassbench
