@@ -6,9 +6,12 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
+#include "app_common.h"
 #include "commands.h"
+#include "glassbench/scene/provenance.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/comparison.h"
@@ -46,6 +49,13 @@ bool apply_out_dir(CompareArgs& a) {
     return true;
 }
 
+// One line on stderr when the inputs' footprints or environment lookups differ: the background's
+// error then measures sampling or the cube map's resampling, not the method (docs/compare.md).
+void warn_provenance(const Comparison& c) {
+    const std::vector<std::string> m = provenance_mismatches(c.reference.provenance, c.test.provenance);
+    if (!m.empty()) warning(fmt::format("compare: {} (the background's error includes them)", fmt::join(m, "; ")));
+}
+
 void run_compare(CompareArgs a) {
     map_index(a.metric);
     heatmap_options(a.heat, a.metric, false);
@@ -56,6 +66,7 @@ void run_compare(CompareArgs a) {
             check_output_path(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
+    warn_provenance(c);
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
     const auto& values = c.maps.get(a.metric).values;

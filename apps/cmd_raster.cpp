@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/raster/raster.h"
+#include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
@@ -22,6 +23,7 @@ struct RasterOptions {
     std::string output;
     std::optional<std::string> method;
     std::optional<int> msaa;
+    std::optional<int> ssaa;
     std::optional<std::string> geometry;
     bool guard_tir = false;
     std::optional<int> bounces;
@@ -30,6 +32,7 @@ struct RasterOptions {
 void apply_overrides(const RasterOptions& o, RasterSettings& s) {
     if (o.method) s.method = *o.method;
     if (o.msaa) s.msaa = *o.msaa;
+    if (o.ssaa) s.ssaa = *o.ssaa;
     if (o.geometry) s.geometry = *o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
     if (o.guard_tir) s.guard_tir = true;
     if (o.bounces) s.bounces = *o.bounces;
@@ -40,8 +43,10 @@ void run_raster(const RasterOptions& o) {
     Scene scene = load_scene(o.scene);
     apply_overrides(o, scene.raster);
     RasterRenderer renderer(scene);  // checks the method and the GL limits before any real work
-    renderer.set_environment(load_environment_noted(scene));
-    const Image image = renderer.render();
+    const Environment env = load_environment_noted(scene);
+    renderer.set_environment(env);
+    Image image = renderer.render();
+    image.attributes = raster_provenance(scene, env.face_size());
     write_image(o.output, image);
     const RasterStats s = raster_stats(image);
     note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",
@@ -59,10 +64,11 @@ void add_raster_command(CLI::App& root) {
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")
         ->check(CLI::IsMember(raster_method_names()));
     cmd->add_option("--msaa", o->msaa, "Samples per pixel: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}));
+    cmd->add_option("--ssaa", o->ssaa, "Supersampling: draw n*W x n*H, box-filter to W x H (the reference's grid n x n)");
     cmd->add_option("--geometry", o->geometry, "mesh (UV sphere) or analytic (exact silhouette)")
         ->check(CLI::IsMember({"mesh", "analytic"}));
     cmd->add_flag("--guard-tir", o->guard_tir, "Replace refract()'s zero vector at total internal reflection");
-    cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed")->check(CLI::Range(0, 64));
+    cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed at most");
     cmd->callback([o] { run_raster(*o); });
 }
 

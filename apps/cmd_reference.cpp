@@ -12,6 +12,7 @@
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
 
@@ -23,7 +24,7 @@ struct ReferenceOptions {
     std::string scene;
     std::string output;
     ReferenceSettings overrides;  // fields given on the command line replace the scene's
-    std::string geometry, mode;
+    std::string geometry, mode, sampling, environment;
     int threads = 0;
     bool stats = false;
 };
@@ -39,6 +40,8 @@ void apply_overrides(const CLI::App& cmd, const ReferenceOptions& o, ReferenceSe
     if (cmd.count("--seed")) s.seed = o.overrides.seed;
     if (cmd.count("--geometry")) s.geometry = o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
     if (cmd.count("--mode")) s.mode = o.mode == "path" ? TransportMode::path : TransportMode::split;
+    if (cmd.count("--sampling")) s.sampling = o.sampling == "grid" ? PixelSampling::grid : PixelSampling::stratified;
+    if (cmd.count("--environment")) s.environment = o.environment == "cube" ? EnvironmentLookup::cube : EnvironmentLookup::source;
 }
 
 void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
@@ -55,7 +58,8 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
     RenderOptions options;
     options.threads = o.threads;
     options.progress = progress_bar("reference");
-    const ReferenceImage result = renderer.render(options);
+    ReferenceImage result = renderer.render(options);
+    result.image.attributes = reference_provenance(scene, env.face_size());
     const auto t_write = std::chrono::steady_clock::now();
     write_exr(o.output, result.image);
     const double write_s = seconds_since(t_write);
@@ -79,11 +83,15 @@ void add_reference_command(CLI::App& root) {
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
     cmd->add_option("--spp", o->overrides.spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
-    cmd->add_option("--max-depth", o->overrides.max_depth, "Maximum interfaces along a path, [1, 1024]");
+    cmd->add_option("--max-depth", o->overrides.max_depth, "Safety net on interfaces along a path (min-weight cuts first)");
     cmd->add_option("--min-weight", o->overrides.min_weight, "Cut branches below this throughput, (0, 1)");
     cmd->add_option("--geometry", o->geometry, "analytic sphere or the raster's mesh")->check(CLI::IsMember({"analytic", "mesh"}));
     cmd->add_option("--mode", o->mode, "split (deterministic ray tree) or path (stochastic)")->check(CLI::IsMember({"split", "path"}));
     cmd->add_option("--seed", o->overrides.seed, "RNG key for jitter and path sampling");
+    cmd->add_option("--sampling", o->sampling, "stratified (jittered n x n) or grid (n x n sub-pixel centres, as raster --ssaa n)")
+        ->check(CLI::IsMember({"stratified", "grid"}));
+    cmd->add_option("--environment", o->environment, "source (the scene's environment as given) or cube (the raster's cube map)")
+        ->check(CLI::IsMember({"source", "cube"}));
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
     cmd->callback([o, cmd] { run_reference(*cmd, *o); });

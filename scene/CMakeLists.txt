@@ -7,6 +7,7 @@ add_library(glassbench_scene STATIC
   src/normal_map.cpp
   src/scene_file.cpp
   src/validate.cpp
+  src/provenance.cpp
 )
 add_library(glassbench::scene ALIAS glassbench_scene)
 target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -25,3 +26,4 @@ set_source_files_properties(src/cube_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-co
 # The equirect lookup's sample_many is cloned per vector width (simd_clones.h): without contraction
 # every clone gives the same bits; sqrt without errno and selects without traps let it vectorise.
 set_source_files_properties(src/equirect_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-fno-math-errno")
+target_compile_definitions(glassbench_scene PRIVATE GLASSBENCH_VERSION="${PROJECT_VERSION}")

@@ -224,6 +224,7 @@ InputInfo describe_input(const std::string& path, const Image& image) {
     info.height = image.height;
     info.channels = image.channels;
     info.nonfinite = count_nonfinite(image);
+    info.provenance = image.attributes;
     return info;
 }
 

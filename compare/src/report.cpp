@@ -20,9 +20,11 @@ double shortest(float v) { return std::stod(fmt::format("{}", v)); }
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
 nlohmann::ordered_json input_json(const InputInfo& in) {
+    nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : in.provenance) provenance[key] = value;
     return {{"path", in.path},        {"width", in.width},         {"height", in.height},
             {"channels", in.channels}, {"float_file", in.float_file}, {"max_value", shortest(in.max_value)},
-            {"nonfinite", in.nonfinite}};
+            {"nonfinite", in.nonfinite}, {"provenance", provenance}};
 }
 
 std::string threshold_key(double t) { return fmt::format("{}", t); }

@@ -19,6 +19,10 @@ namespace fs = std::filesystem;
 
 namespace glassbench {
 
+namespace {
+const std::string kAttributePrefix = "glassbench:";  // EXR header attributes holding Image::attributes
+}  // namespace
+
 Image::Image(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channels(std::move(names)),
       pixels(static_cast<std::size_t>(w) * h * channels.size(), 0.0f) {}
@@ -177,6 +181,9 @@ Image read_image(const std::string& path, const ReadOptions& options) {
         throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                          " pixels exceeds the limit of " + std::to_string(options.max_pixels) + " pixels");
     Image image(spec.width, spec.height, channel_names(spec));
+    for (const OIIO::ParamValue& p : spec.extra_attribs)
+        if (p.type() == OIIO::TypeDesc::STRING && OIIO::Strutil::starts_with(p.name().string(), kAttributePrefix))
+            image.attributes.emplace_back(p.name().string().substr(kAttributePrefix.size()), p.get_string());
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
         std::string why = in->geterror();
         std::replace(why.begin(), why.end(), '\n', ' ');
@@ -222,6 +229,7 @@ void write_exr(const std::string& path, const Image& image) {
     spec.channelnames = image.channels;
     spec.alpha_channel = image.channel_index("A");
     spec.attribute("compression", "zip");
+    for (const auto& [key, value] : image.attributes) spec.attribute(kAttributePrefix + key, value);
     write_atomically(path, [&](const std::string& tmp) {
         write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
     });

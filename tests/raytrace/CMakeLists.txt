@@ -7,6 +7,7 @@ glassbench_add_test(raytrace_tests
   mesh_test.cpp
   cli_test.cpp
   bypass_test.cpp
+  independent_truth_test.cpp
 )
 target_link_libraries(raytrace_tests PRIVATE glassbench::raytrace glassbench::scene TBB::tbb)
 # bypass_test.cpp reaches RayCaster's forced Embree path through an internal header.

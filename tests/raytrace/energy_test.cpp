@@ -1,6 +1,8 @@
 // Energy conservation of the split ray tree: without absorption the weights of all branches of a
 // camera ray, plus the reported cut tail, sum to exactly 1.
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -111,6 +113,42 @@ TEST(Energy, AbsorptionOnlyRemovesLight) {
     // Through the centre: T^2 exp(-2 sigma) dominates; 0.04 of light is reflected first.
     EXPECT_GT(e.z, 0.04);
 }
+
+
+// The white furnace at the default settings (16 stratified samples, min_weight and max_depth as
+// Scene gives them): the depth is cut by weight, so no pixel loses more than 1e-5 of its light,
+// rim pixels included, from nearly index-matched glass to diamond-like indices and for a bubble.
+struct FurnaceCase {
+    const char* name;
+    double ior, outside;
+};
+
+class WhiteFurnace : public ::testing::TestWithParam<FurnaceCase> {};
+
+TEST_P(WhiteFurnace, EveryPixelWithinOnePartIn1e5AtTheDefaults) {
+    Scene scene;
+    scene.source = "<test>";
+    scene.camera.width = scene.camera.height = 64;
+    scene.environment.kind = EnvironmentKind::constant;
+    scene.environment.constant = glm::dvec3(1.0);
+    scene.material.ior = GetParam().ior;
+    scene.material.ior_outside = GetParam().outside;
+    const Environment env = Environment::load(scene);
+    const ReferenceImage out = ReferenceRenderer(scene, env).render();
+    double worst = 0.0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(out.image.at(x, y, c)) - 1.0));
+    EXPECT_LE(worst, 1e-5) << GetParam().name;
+    EXPECT_LE(out.stats.max_tail, 1e-5) << GetParam().name;  // the reported bound says the same
+}
+
+INSTANTIATE_TEST_SUITE_P(Defaults, WhiteFurnace,
+                         ::testing::Values(FurnaceCase{"n1_01", 1.01, 1.0}, FurnaceCase{"n1_2", 1.2, 1.0},
+                                           FurnaceCase{"n1_5", 1.5, 1.0}, FurnaceCase{"n2", 2.0, 1.0},
+                                           FurnaceCase{"n2_5", 2.5, 1.0}, FurnaceCase{"n3", 3.0, 1.0},
+                                           FurnaceCase{"bubble", 1.0, 1.33}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace glassbench

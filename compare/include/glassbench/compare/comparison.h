@@ -39,6 +39,7 @@ struct InputInfo {
     bool float_file = false;     // pixels stored as floating point (EXR, HDR, float TIFF)
     float max_value = 0;         // largest finite value of the compared colour channels
     std::size_t nonfinite = 0;   // NaN or infinite samples, over every channel
+    std::vector<std::pair<std::string, std::string>> provenance;  // the file's glassbench attributes (scene/provenance.h)
 };
 
 struct RegionStats {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace glassbench {
@@ -15,6 +16,9 @@ struct Image {
     int height = 0;                     // pixels
     std::vector<std::string> channels;  // channel names, e.g. {"R","G","B"} or {"R","G","B","A","coverage"}
     std::vector<float> pixels;          // width*height*channels.size() values, row-major from the top
+    // Text metadata, written into EXR headers as "glassbench:<key>" string attributes and read back
+    // from them (provenance.h); other formats drop it.
+    std::vector<std::pair<std::string, std::string>> attributes;
 
     Image() = default;
     Image(int w, int h, std::vector<std::string> names);
