@@ -10,6 +10,7 @@
 #include "glassbench/core/error.h"
 #include "glassbench/compare/heatmap.h"
 #include "glassbench/core/image.h"
+#include "glassbench/scene/environment.h"
 #include "glassbench/compare/metrics.h"
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_charts.h"
@@ -59,6 +60,8 @@ ojson write_order_images(const std::string& work_dir, const std::string& truth_r
     return files;
 }
 
+std::string resampling_step(int face_size) { return fmt::format("environment resampling (face_size {})", face_size); }
+
 double rung_error(const ojson& row) {
     const ojson::json_pointer p(sweep_error_pointer());
     if (!row.contains(p) || !row[p].is_number())
@@ -93,7 +96,11 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
         return s;
     };
     std::vector<SweepPoint> ladder;
-    const auto add = [&](const std::string& label, Scene s) { ladder.push_back(rung_point(ladder.size(), label, std::move(s), truth)); };
+    const auto add = [&](const std::string& label, Scene s) {
+        Scene t = truth;
+        match_footprints(t, s);
+        ladder.push_back(rung_point(ladder.size(), label, std::move(s), t));
+    };
     add("seed fresnel (mesh)", with(mono, "fresnel", GeometryMode::mesh, 0));
     add("analytic silhouette", with(mono, "fresnel", GeometryMode::analytic, 0));
     add("exact Fresnel", with(mono, "fresnel-exact", GeometryMode::analytic, 0));
@@ -104,6 +111,13 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
         dispersed.raster.msaa = 1;
         add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));
     }
+    // The floor of every cube-map method: the truth itself reading the raster's cube map. What is
+    // left at this rung is the environment's resampling, not any method's.
+    Scene cube_truth = truth;
+    cube_truth.raster.method = reference_method();
+    cube_truth.reference.sampling = PixelSampling::grid;
+    cube_truth.reference.environment = EnvironmentLookup::cube;
+    add(resampling_step(Environment::load(sized).face_size()), cube_truth);
     return ladder;
 }
 
@@ -136,12 +150,14 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
                          {"share_percent", k ? ojson(shares[k - 1]) : ojson(nullptr)}});
         if (k) bars.push_back({label, shares[k - 1]});
     }
-    bars.push_back({"residual", shares.back()});
+    // The last rung reads the cube map: what remains below it is the environment's resampling.
+    bars.push_back({rows.back()["params"]["step"].get<std::string>(), shares.back()});
     ojson budget{{"scene", scene.source},
                  {"metric", "object region mean |error| of linear R, G, B (stats.object.abs.mean)"},
                  {"truth_spp", options.truth_spp},
                  {"total_error", errors.front()},
-                 {"residual", {{"error", errors.back()}, {"share_percent", shares.back()}}},
+                 {"residual", {{"error", errors.back()}, {"share_percent", shares.back()},
+                               {"cause", rows.back()["params"]["step"]}}},
                  {"steps", steps},
                  {"orders", write_order_images(work, rows[0]["images"]["reference"], options.out_dir)}};
     const ojson results{{"spec", {{"source", scene.source}, {"budget", true}}}, {"rows", rows}};

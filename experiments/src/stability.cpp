@@ -119,6 +119,7 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
         p.truth = s;
         p.truth.reference.spp = options.truth_spp;
         p.truth.reference.geometry = GeometryMode::analytic;
+        match_footprints(p.truth, s);
         p.scene = std::move(s);
         points.push_back(std::move(p));
     };

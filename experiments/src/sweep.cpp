@@ -135,6 +135,14 @@ void check_truth_spp(int spp, const std::string& option) {
 
 }  // namespace sweep_detail
 
+void match_footprints(Scene& truth, Scene& approx) {
+    const int n = spp_side(truth.reference.spp);
+    truth.reference.sampling = PixelSampling::grid;
+    if (approx.raster.method == reference_method() || n < 1) return;
+    if (static_cast<long long>(std::max(approx.camera.width, approx.camera.height)) * n <= kImageSideRange.hi)
+        approx.raster.ssaa = n;
+}
+
 namespace {
 
 using namespace sweep_detail;

@@ -1,5 +1,7 @@
 #include "glassbench/experiments/sweep_spec.h"
 
+#include "glassbench/experiments/sweep.h"
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -152,6 +154,8 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
         p.scene = parse_scene(doc, where, spec.base_dir);
         for (const auto& item : spec.truth.items()) set_json_path(doc, "reference." + item.key(), item.value());
         p.truth = parse_scene(doc, where + " truth", spec.base_dir);
+        // A spec that sets the truth's sampling or a point's ssaa itself keeps what it set.
+        if (!spec.truth.contains("sampling") && !p.params.contains("raster.ssaa")) match_footprints(p.truth, p.scene);
         points.push_back(std::move(p));
     }
     return points;

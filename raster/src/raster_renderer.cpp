@@ -47,6 +47,7 @@ void check_limits(const Scene& s, const GlLimits& l) {
 // The scene as the GL frame sees it: raster.ssaa times the pixels per side, the same frustum.
 Scene frame_scene(const Scene& scene) {
     validate_scene(scene);
+    check_raster_method(scene.raster.method, scene.source + ": raster.method");
     Scene frame = scene;
     frame.camera.width *= scene.raster.ssaa;
     frame.camera.height *= scene.raster.ssaa;

@@ -107,7 +107,7 @@ void check_reference(const Checker& c, const ReferenceSettings& r) {
 
 void check_raster(const Checker& c, const Scene& s) {
     const RasterSettings& r = s.raster;
-    check_raster_method(r.method, s.source + ": raster.method");
+    if (r.method != kReferenceMethod) check_raster_method(r.method, s.source + ": raster.method");
     if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4) c.fail("raster.msaa", fmt::format("must be 1, 2 or 4, got {}", r.msaa));
     c.range("raster.ssaa", r.ssaa, kSsaaRange);
     c.range("raster.bounces", r.bounces, kBouncesRange);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/experiments/sweep_spec.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench {
 
@@ -25,7 +26,13 @@ struct SweepOptions {
 
 // Name of the pseudo-method that measures the reference itself (at the point's reference settings)
 // against the truth (the point's scene with the spec's "truth" reference settings).
-inline const char* reference_method() { return "reference"; }
+inline const char* reference_method() { return kReferenceMethod; }
+
+// Matched footprints: the truth samples the n x n sub-pixel centres (reference.sampling "grid") and
+// a raster approximation draws at raster.ssaa n, where n * n is the truth's spp, so that a
+// background error is the cube map's and nothing else (docs/experiments.md). A raster frame that
+// would exceed kImageSideRange keeps its ssaa.
+void match_footprints(Scene& truth, Scene& approx);
 
 // What an evaluation measures besides the images.
 struct EvaluationSettings {

@@ -32,6 +32,9 @@ inline constexpr double kMaxWavelengthNm = 2500.0;
 // The raster programs (docs/raster.md), in the order charts and tables list them: background (no
 // sphere), the seed's normal, reflect, refract, fresnel, dispersion, and fresnel-exact, sphere-exact.
 const std::vector<std::string>& raster_method_names();
+// The method name that stands for the reference itself in sweeps (a point rendered by the
+// reference at its own settings, compared with the truth); a scene may name it, the raster not.
+inline constexpr const char* kReferenceMethod = "reference";
 // Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed.
 void check_raster_method(const std::string& method, const std::string& where);
 
