@@ -8,13 +8,13 @@
 #include <fstream>
 #include <iterator>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/oiio_module.h"
+#include "image_files.h"
 
-namespace OIIO = OIIO_NAMESPACE;
 namespace fs = std::filesystem;
 
 namespace glassbench {
@@ -52,16 +52,6 @@ float linear_to_srgb(float v) {
 }
 
 namespace {
-
-std::vector<std::string> channel_names(const OIIO::ImageSpec& spec) {
-    std::vector<std::string> names;
-    for (int c = 0; c < spec.nchannels; ++c) {
-        std::string n = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
-        if (n.empty()) n = "C" + std::to_string(c);
-        names.push_back(n);
-    }
-    return names;
-}
 
 void check_readable(const std::string& path) {
     std::error_code ec;
@@ -159,38 +149,30 @@ void check_png_structure(const std::string& path) {
 
 }  // namespace
 
-Image read_image(const std::string& path, const ReadOptions& options) {
+ImageFile read_image_file(const std::string& path, const ReadOptions& options) {
     check_readable(path);
     check_exr_header(path);
     check_png_structure(path);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        std::string why = OIIO::geterror();
-        if (why.empty()) why = "not a readable image";
-        std::replace(why.begin(), why.end(), '\n', ' ');
-        throw InputError(path + ": " + why);
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw InputError(path + ": image has no pixels");
-    if (static_cast<long long>(spec.width) * spec.height > options.max_pixels)
-        throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                         " pixels exceeds the limit of " + std::to_string(options.max_pixels) + " pixels");
-    Image image(spec.width, spec.height, channel_names(spec));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-        std::string why = in->geterror();
-        std::replace(why.begin(), why.end(), '\n', ' ');
-        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
-    }
-    const bool integer_format = !spec.format.is_floating_point();
-    if (integer_format && options.decode == Decode::srgb_to_linear) {
-        const int alpha = spec.alpha_channel;
-        const int nc = spec.nchannels;
+    oiio_module::DecodedImage file;
+    if (!image_files::read_exr(path, options.max_pixels, file) && !image_files::read_png(path, options.max_pixels, file))
+        oiio_module::functions().read(path, options.max_pixels, file);
+    ImageFile result;
+    Image& image = result.image;
+    image.width = file.width;
+    image.height = file.height;
+    image.channels = std::move(file.channels);
+    image.pixels = std::move(file.pixels);
+    result.float_format = file.float_format;
+    if (!file.float_format && options.decode == Decode::srgb_to_linear) {
+        const int alpha = file.alpha_channel;
+        const int nc = image.num_channels();
         for (std::size_t i = 0; i < image.pixels.size(); ++i)
             if (static_cast<int>(i % nc) != alpha) image.pixels[i] = srgb_to_linear(image.pixels[i]);
     }
-    return image;
+    return result;
 }
+
+Image read_image(const std::string& path, const ReadOptions& options) { return read_image_file(path, options).image; }
 
 std::size_t count_nonfinite(const Image& image) {
     return static_cast<std::size_t>(std::count_if(image.pixels.begin(), image.pixels.end(),
@@ -199,13 +181,14 @@ std::size_t count_nonfinite(const Image& image) {
 
 namespace {
 
-void write_with_oiio(const std::string& path, const std::string& tmp, const OIIO::ImageSpec& spec,
-                     OIIO::TypeDesc format, const void* data) {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw OutputError(path + ": no image writer for this file extension");
-    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
-    if (!out->write_image(format, data)) throw OutputError(path + ": " + out->geterror());
-    if (!out->close()) throw OutputError(path + ": " + out->geterror());
+oiio_module::Encoding encoding(int width, int height, int nchannels, bool uint8, const void* data) {
+    oiio_module::Encoding e;
+    e.width = width;
+    e.height = height;
+    e.nchannels = nchannels;
+    e.uint8 = uint8;
+    e.data = data;
+    return e;
 }
 
 void check_image(const std::string& path, const Image& image) {
@@ -218,13 +201,11 @@ void check_image(const std::string& path, const Image& image) {
 
 void write_exr(const std::string& path, const Image& image) {
     check_image(path, image);
-    OIIO::ImageSpec spec(image.width, image.height, image.num_channels(), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = image.channels;
-    spec.alpha_channel = image.channel_index("A");
-    spec.attribute("compression", "zip");
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
-    });
+    oiio_module::Encoding e = encoding(image.width, image.height, image.num_channels(), false, image.pixels.data());
+    e.channels = image.channels;
+    e.alpha_channel = image.channel_index("A");
+    e.compression = "zip";
+    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
 }
 
 void write_png(const std::string& path, const Image& image, const PngOptions& options) {
@@ -246,12 +227,10 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
                 bytes[(static_cast<std::size_t>(y) * image.width + x) * nc + c] =
                     static_cast<unsigned char>(std::lround(v * 255.0f));
             }
-    OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
-    if (alpha >= 0) spec.alpha_channel = 3;
-    spec.attribute("oiio:ColorSpace", options.srgb ? "sRGB" : "Linear");
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::UINT8, bytes.data());
-    });
+    oiio_module::Encoding e = encoding(image.width, image.height, nc, true, bytes.data());
+    if (alpha >= 0) e.alpha_channel = 3;
+    e.colour_space = options.srgb ? "sRGB" : "Linear";
+    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
 }
 
 namespace {
@@ -279,10 +258,8 @@ void write_image(const std::string& path, const Image& image, const PngOptions& 
     // .hdr, the only other extension output_extension accepts.
     if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
     const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
-    OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
-    });
+    const oiio_module::Encoding e = encoding(rgb.width, rgb.height, 3, false, rgb.pixels.data());
+    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
 }
 
 }  // namespace glassbench

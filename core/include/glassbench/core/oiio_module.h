@@ -1,0 +1,48 @@
+// The OpenImageIO module: every call into OIIO goes through this table, which loads
+// libglassbench_oiio.so (and with it OIIO's ~260 shared libraries) on first use, so that commands
+// that never need OIIO (--help, check and compare of EXR and RGB PNG files) never map them.
+// The table's types are the standard library's only; the module throws glassbench::Error types.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace glassbench::oiio_module {
+
+// The first subimage of a file, read as float.
+struct DecodedImage {
+    int width = 0, height = 0;
+    std::vector<std::string> channels;
+    std::vector<float> pixels;   // interleaved, row 0 at the top
+    bool float_format = false;   // stored as half/float/double
+    int alpha_channel = -1;      // OIIO's alpha channel, or -1
+};
+
+// An image to write: 8-bit or float pixels, interleaved.
+struct Encoding {
+    int width = 0, height = 0, nchannels = 0;
+    std::vector<std::string> channels;  // empty: the format's default names
+    bool uint8 = false;                 // data holds unsigned char, else float
+    const void* data = nullptr;
+    int alpha_channel = -1;
+    std::string compression;  // "" for the format's default
+    std::string colour_space; // "" for none
+};
+
+struct Functions {
+    // Reads `path` (InputError naming it when unreadable, empty or over max_pixels pixels).
+    void (*read)(const std::string& path, long long max_pixels, DecodedImage& out);
+    // Writes `tmp` in the format of `path`'s extension (OutputError naming `path`).
+    void (*write)(const std::string& path, const std::string& tmp, const Encoding& image);
+    // OIIO's colour map `name` of n positions in [0, 1]: 3n linear RGB floats (Error when unknown).
+    void (*colour_map)(const float* t, std::size_t n, const std::string& name, float* rgb);
+    // Draws white text with its baseline's left end at (x, y) into a w x h RGB float canvas.
+    void (*draw_text)(float* rgb, int w, int h, int x, int y, const std::string& text, int size,
+                      const std::string& font);
+};
+
+// The module's functions; loads it on the first call (BackendError if it cannot be loaded).
+const Functions& functions();
+
+}  // namespace glassbench::oiio_module

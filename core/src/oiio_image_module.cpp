@@ -1,0 +1,95 @@
+// libglassbench_oiio.so: the OIIO calls behind glassbench::oiio_module::functions(). Built as a
+// module of its own so that OIIO and its dependencies load only when a command needs them.
+#include <algorithm>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include "glassbench/core/error.h"
+#include "glassbench/core/oiio_module.h"
+
+namespace OIIO = OIIO_NAMESPACE;
+
+namespace glassbench::oiio_module {
+
+namespace {
+
+std::vector<std::string> channel_names(const OIIO::ImageSpec& spec) {
+    std::vector<std::string> names;
+    for (int c = 0; c < spec.nchannels; ++c) {
+        std::string n = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
+        if (n.empty()) n = "C" + std::to_string(c);
+        names.push_back(n);
+    }
+    return names;
+}
+
+// OIIO's messages may span lines; a glassbench error is one line.
+std::string one_line(std::string why) {
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    return why;
+}
+
+void read(const std::string& path, long long max_pixels, DecodedImage& out) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        std::string why = OIIO::geterror();
+        if (why.empty()) why = "not a readable image";
+        throw InputError(path + ": " + one_line(why));
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(path + ": image has no pixels");
+    if (static_cast<long long>(spec.width) * spec.height > max_pixels)
+        throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");
+    out.width = spec.width;
+    out.height = spec.height;
+    out.channels = channel_names(spec);
+    out.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels, 0.0f);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data()))
+        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + one_line(in->geterror()));
+    out.float_format = spec.format.is_floating_point();
+    out.alpha_channel = spec.alpha_channel;
+}
+
+void write(const std::string& path, const std::string& tmp, const Encoding& image) {
+    const OIIO::TypeDesc format = image.uint8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+    OIIO::ImageSpec spec(image.width, image.height, image.nchannels, format);
+    if (!image.channels.empty()) spec.channelnames = image.channels;
+    spec.alpha_channel = image.alpha_channel;
+    if (!image.compression.empty()) spec.attribute("compression", image.compression);
+    if (!image.colour_space.empty()) spec.attribute("oiio:ColorSpace", image.colour_space);
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw OutputError(path + ": no image writer for this file extension");
+    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
+    if (!out->write_image(format, image.data)) throw OutputError(path + ": " + out->geterror());
+    if (!out->close()) throw OutputError(path + ": " + out->geterror());
+}
+
+void colour_map(const float* t, std::size_t n, const std::string& name, float* rgb) {
+    OIIO::ImageBuf src(OIIO::ImageSpec(static_cast<int>(n), 1, 1, OIIO::TypeDesc::FLOAT));
+    src.set_pixels(OIIO::ROI(0, static_cast<int>(n), 0, 1, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, t);
+    const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(src, 0, name);
+    if (mapped.has_error()) throw Error("colour map " + name + ": " + mapped.geterror());
+    mapped.get_pixels(OIIO::ROI(0, static_cast<int>(n), 0, 1, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb);
+}
+
+void draw_text(float* rgb, int w, int h, int x, int y, const std::string& text, int size, const std::string& font) {
+    // The ImageBuf wraps the caller's canvas, so the text is drawn into it in place.
+    OIIO::ImageBuf canvas(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT), rgb);
+    const float white[3] = {1, 1, 1};
+    if (!OIIO::ImageBufAlgo::render_text(canvas, x, y, text, size, font, white))
+        throw Error("cannot draw text with font " + font + ": " + canvas.geterror());
+}
+
+const Functions table{read, write, colour_map, draw_text};
+
+}  // namespace
+
+}  // namespace glassbench::oiio_module
+
+extern "C" __attribute__((visibility("default"))) const glassbench::oiio_module::Functions* glassbench_oiio_functions() {
+    return &glassbench::oiio_module::table;
+}
