@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "command_list.h"
 #include "commands.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
@@ -59,9 +60,12 @@ void run_compare(CompareArgs a) {
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
     const auto& values = c.maps.get(a.metric).values;
-    const Image heat = render_heatmap(values, c.maps.width, c.maps.height, c.valid,
-                                      heatmap_range(values, c.valid, a.metric, ho), ho);
-    const double ev = a.exposure == "auto" ? automatic_exposure(c.reference_colour) : exposure;
+    // The heatmap is drawn only for the outputs that show it: drawing loads OIIO (oiio_module.h).
+    const bool drawn = !a.heatmap.empty() || !a.sheet.empty();
+    const Image heat = drawn ? render_heatmap(values, c.maps.width, c.maps.height, c.valid,
+                                              heatmap_range(values, c.valid, a.metric, ho), ho)
+                             : Image();
+    const double ev = a.sheet.empty() || a.exposure != "auto" ? exposure : automatic_exposure(c.reference_colour);
     std::error_code ec;
     if (create_out_dir && !fs::create_directories(a.out_dir, ec))
         throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
@@ -77,7 +81,7 @@ void run_compare(CompareArgs a) {
 
 void add_compare_command(CLI::App& root) {
     auto a = std::make_shared<CompareArgs>();
-    CLI::App* cmd = root.add_subcommand("compare", "Error maps, statistics per region, heatmaps of TEST against REF");
+    CLI::App* cmd = root.add_subcommand("compare", command_description("compare"));
     cmd->add_option("REF", a->reference, "Reference image (EXR, HDR, PNG, JPEG, TIFF)")->required();
     cmd->add_option("TEST", a->test, "Test image: same size and channels as REF")->required();
     cmd->add_option("-o,--out", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");
