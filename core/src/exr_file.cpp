@@ -2,12 +2,15 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include "glassbench/core/error.h"
 #include "image_files.h"
@@ -80,6 +83,9 @@ std::string one_line(std::string why) {
 bool read_exr(const std::string& path, long long max_pixels, oiio_module::DecodedImage& out) {
     if (!has_exr_magic(path)) return false;
     // OIIO's wording of OpenEXR's failures, so that messages do not depend on which reader ran.
+    // Chunks decompress on every core, as OIIO has OpenEXR do (its exr_threads default).
+    static std::once_flag threads;
+    std::call_once(threads, [] { Imf::setGlobalThreadCount(static_cast<int>(std::thread::hardware_concurrency())); });
     std::unique_ptr<Imf::InputFile> opened;
     try {
         opened = std::make_unique<Imf::InputFile>(path.c_str());

@@ -126,8 +126,12 @@ std::uint32_t big_endian(const unsigned char* p) {
 // left to OIIO, which names the format problem.
 void check_png_structure(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
     static const char signature[] = "\x89PNG\r\n\x1a\n";
+    // Only a PNG is read whole: other files are not copied into memory to learn they are not one.
+    char head[8] = {};
+    if (!in.read(head, 8) || std::string(head, 8) != std::string(signature, 8)) return;
+    in.seekg(0);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
     if (bytes.size() < 8 || bytes.compare(0, 8, signature, 8) != 0) return;
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
     const auto fail = [&](const std::string& why) {
