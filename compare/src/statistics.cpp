@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 namespace glassbench {
 
@@ -38,13 +40,14 @@ double weighted_percentile(const std::vector<float>& sorted, double p) {
 
 namespace {
 
-// Orders floats as unsigned integers: flips every bit of negatives and the sign bit of the rest.
-// -0 is taken as +0 (they compare equal); NaN never reaches the statistics (inputs are sanitised).
+// Orders floats as unsigned integers: flips every bit of negatives and the sign bit of the rest,
+// branch-free. v + 0 turns -0 into +0 (they compare equal); NaN never reaches the statistics
+// (inputs are sanitised).
 std::uint32_t order_key(float v) {
+    const float w = v + 0.0f;
     std::uint32_t u;
-    std::memcpy(&u, &v, sizeof u);
-    if (u == 0x80000000u) u = 0;
-    return (u & 0x80000000u) ? ~u : u | 0x80000000u;
+    std::memcpy(&u, &w, sizeof u);
+    return u ^ ((0u - (u >> 31)) | 0x80000000u);
 }
 
 float from_key(std::uint32_t key) {
@@ -52,6 +55,25 @@ float from_key(std::uint32_t key) {
     float v;
     std::memcpy(&v, &u, sizeof v);
     return v;
+}
+
+// Sorts ascending by order key (so as std::sort does for non-NaN floats, -0 and +0 being equal)
+// in three stable counting passes of 11 bits, several times faster than comparison sorting.
+void radix_sort(std::vector<float>& values) {
+    thread_local std::vector<std::uint32_t> keys, spare;
+    const std::size_t n = values.size();
+    keys.resize(n);
+    spare.resize(n);
+    for (std::size_t i = 0; i < n; ++i) keys[i] = order_key(values[i]);
+    for (int shift = 0; shift < 32; shift += 11) {
+        std::size_t counts[2048] = {};
+        for (std::size_t i = 0; i < n; ++i) ++counts[(keys[i] >> shift) & 2047];
+        std::size_t at = 0;
+        for (auto& c : counts) at += std::exchange(c, at);
+        for (std::size_t i = 0; i < n; ++i) spare[counts[(keys[i] >> shift) & 2047]++] = keys[i];
+        keys.swap(spare);
+    }
+    for (std::size_t i = 0; i < n; ++i) values[i] = from_key(keys[i]);
 }
 
 constexpr std::size_t half_count = std::size_t{1} << 16;  // 256 KB of counts per histogram, in L2
@@ -131,9 +153,12 @@ MapStats compute_map_stats(FloatView values, int width, const std::vector<unsign
         sum_sq += static_cast<double>(v) * v;
     }
     for (std::size_t t = 0; t < nt; ++t) {
+        // v > limit exactly when v > the largest float not above limit: a float compare vectorises.
         const double limit = options.thresholds[t];
+        float below_limit = static_cast<float>(limit);
+        if (static_cast<double>(below_limit) > limit) below_limit = std::nextafter(below_limit, -INFINITY);
         std::size_t above = 0;
-        for (std::size_t i = 0; i < n; ++i) above += picked[i] > limit;
+        for (std::size_t i = 0; i < n; ++i) above += picked[i] > below_limit;
         s.fraction_over[t] = static_cast<double>(above) / static_cast<double>(n);
     }
     s.max = max;
@@ -149,7 +174,7 @@ MapStats compute_map_stats(FloatView values, int width, const std::vector<unsign
     if (options.weighted && s.min >= 0) {
         std::vector<float>& sorted = picked_buffer;
         sorted.resize(n);  // shrinks: the buffer keeps its storage
-        std::sort(sorted.begin(), sorted.end());
+        radix_sort(sorted);
         s.has_weighted = true;
         s.weighted_median = weighted_percentile(sorted, 0.5);
         s.weighted_q1 = weighted_percentile(sorted, 0.25);
