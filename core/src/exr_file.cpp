@@ -2,7 +2,6 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -78,23 +77,32 @@ std::string one_line(std::string why) {
     return why;
 }
 
+// OIIO's wording of OpenEXR's failures, so that messages do not depend on which reader ran.
+std::unique_ptr<Imf::InputFile> open_exr(const std::string& path, int threads) {
+    try {
+        return std::make_unique<Imf::InputFile>(path.c_str(), threads);
+    } catch (const std::exception& e) {
+        throw InputError(path + ": OpenEXR exception: " + one_line(e.what()));
+    }
+}
+
+// Sizes OpenEXR's global thread pool to the cores, once; returns its size.
+int pool_threads() {
+    static const int threads = [] {
+        const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        Imf::setGlobalThreadCount(n);
+        return n;
+    }();
+    return threads;
+}
+
 }  // namespace
 
 bool read_exr(const std::string& path, long long max_pixels, oiio_module::DecodedImage& out) {
     if (!has_exr_magic(path)) return false;
-    // OIIO's wording of OpenEXR's failures, so that messages do not depend on which reader ran.
-    // Chunks decompress on every core, as OIIO has OpenEXR do (its exr_threads default).
-    static std::once_flag threads;
-    std::call_once(threads, [] { Imf::setGlobalThreadCount(static_cast<int>(std::thread::hardware_concurrency())); });
-    std::unique_ptr<Imf::InputFile> opened;
+    std::unique_ptr<Imf::InputFile> file = open_exr(path, 0);
     try {
-        opened = std::make_unique<Imf::InputFile>(path.c_str());
-    } catch (const std::exception& e) {
-        throw InputError(path + ": OpenEXR exception: " + one_line(e.what()));
-    }
-    Imf::InputFile& file = *opened;
-    try {
-        const Imf::Header& header = file.header();
+        const Imf::Header& header = file->header();
         if (header.hasType() && Imf::isDeepData(header.type())) return false;
         const std::vector<Channel> channels = oiio_order(header.channels());
         if (channels.empty()) return false;
@@ -105,6 +113,9 @@ bool read_exr(const std::string& path, long long max_pixels, oiio_module::Decode
         if (width * height > max_pixels)
             throw InputError(path + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
                              " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");
+        // Large files decompress their chunks on every core, as OIIO has OpenEXR do; for small
+        // ones starting the threads costs more than it saves. (header is not used past this.)
+        if (width * height >= (1 << 18)) file = open_exr(path, pool_threads());
         const std::size_t nc = channels.size();
         out.width = static_cast<int>(width);
         out.height = static_cast<int>(height);
@@ -119,8 +130,8 @@ bool read_exr(const std::string& path, long long max_pixels, oiio_module::Decode
             out.channels.push_back(channels[c].name);
             frame.insert(channels[c].name, Imf::Slice(Imf::FLOAT, base + c * sizeof(float), pixel, row));
         }
-        file.setFrameBuffer(frame);
-        file.readPixels(window.min.y, window.max.y);
+        file->setFrameBuffer(frame);
+        file->readPixels(window.min.y, window.max.y);
         out.float_format = true;
         const auto alpha = std::find(out.channels.begin(), out.channels.end(), "A");
         out.alpha_channel = alpha == out.channels.end() ? -1 : static_cast<int>(alpha - out.channels.begin());
