@@ -119,6 +119,26 @@ void ranked_values(const float* values, std::size_t n, const std::size_t (&ranks
     }
 }
 
+// The nearest-rank p25, median, p75, p95 and p99 of picked[0, n); may reorder picked.
+void percentiles(float* picked, std::size_t n, MapStats& s) {
+    const double ps[] = {0.25, 0.5, 0.75, 0.95, 0.99};
+    std::size_t ranks[5];
+    for (int k = 0; k < 5; ++k) ranks[k] = rank_index(n, ps[k]);
+    double* const targets[] = {&s.p25, &s.median, &s.p75, &s.p95, &s.p99};
+    if (n >= (std::size_t{1} << 15)) {
+        ranked_values(picked, n, ranks, targets);
+    } else {
+        // Below this size a histogram's 65536 bins cost more than selecting. Ascending ranks, each
+        // selected within the part right of the previous one (everything there is >= it).
+        float* from = picked;
+        for (int k = 0; k < 5; ++k) {
+            std::nth_element(from, picked + ranks[k], picked + n);
+            *targets[k] = picked[ranks[k]] + 0.0f;  // -0 reads as +0, as ranked_values gives it
+            from = picked + ranks[k];
+        }
+    }
+}
+
 }  // namespace
 
 MapStats compute_map_stats(FloatView values, int width, const std::vector<unsigned char>& select,
@@ -167,22 +187,7 @@ MapStats compute_map_stats(FloatView values, int width, const std::vector<unsign
     s.rms = std::sqrt(sum_sq / static_cast<double>(n));
     s.max_x = static_cast<int>(arg_max % width);
     s.max_y = static_cast<int>(arg_max / width);
-    const double ps[] = {0.25, 0.5, 0.75, 0.95, 0.99};
-    std::size_t ranks[5];
-    for (int k = 0; k < 5; ++k) ranks[k] = rank_index(n, ps[k]);
-    double* const targets[] = {&s.p25, &s.median, &s.p75, &s.p95, &s.p99};
-    if (n >= (std::size_t{1} << 15)) {
-        ranked_values(picked, n, ranks, targets);
-    } else {
-        // Below this size a histogram's 65536 bins cost more than selecting. Ascending ranks, each
-        // selected within the part right of the previous one (everything there is >= it).
-        float* from = picked;
-        for (int k = 0; k < 5; ++k) {
-            std::nth_element(from, picked + ranks[k], picked + n);
-            *targets[k] = picked[ranks[k]] + 0.0f;  // -0 reads as +0, as ranked_values gives it
-            from = picked + ranks[k];
-        }
-    }
+    percentiles(picked, n, s);
     if (options.weighted && s.min >= 0) {
         std::vector<float>& sorted = picked_buffer;
         sorted.resize(n);  // shrinks: the buffer keeps its storage
