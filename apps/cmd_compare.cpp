@@ -9,7 +9,6 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
-#include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
@@ -54,7 +53,7 @@ bool apply_out_dir(CompareArgs& a) {
 // error then measures sampling or the cube map's resampling, not the method (docs/compare.md).
 void warn_provenance(const Comparison& c) {
     const std::vector<std::string> m = provenance_mismatches(c.reference.provenance, c.test.provenance);
-    if (!m.empty()) warning(fmt::format("compare: {} (the background's error includes them)", fmt::join(m, "; ")));
+    if (!m.empty()) fmt::print(stderr, "glassbench: warning: compare: {} (the background's error includes them)\n", fmt::join(m, "; "));
 }
 
 void run_compare(CompareArgs a) {
