@@ -259,7 +259,7 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
     const bool path = m_settings.mode == TransportMode::path, analytic = m_analytic;
     const LaneColumns out(next);
     std::size_t count = next.count;
-    // Inlined at both calls: as a call per child it costs more than the rest of emission.
+    // Always inlined: GCC otherwise keeps it as a call per child in the loop below.
     const auto child = [&](std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp, double probability,
                            const CounterRng& rng) __attribute__((always_inline)) {
         const std::size_t k = b.lane[j];
