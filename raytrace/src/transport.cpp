@@ -254,9 +254,9 @@ struct LaneColumns {
 // tree would cut the same branch, so the expectation equals the split result including the cut.
 // A child that escapes the analytic sphere is a leaf at once (what casting it would give:
 // RayCaster::cast's closed form, the same bits); the others are lanes of the next generation.
+template <bool path, bool analytic>
 void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
                      TraceCounters& counters) const {
-    const bool path = m_settings.mode == TransportMode::path, analytic = m_analytic;
     const LaneColumns out(next);
     std::size_t count = next.count;
     // Always inlined: GCC otherwise keeps it as a call per child in the loop below.
@@ -323,7 +323,8 @@ void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, st
                         TraceCounters& counters) const {
     interfaces(l, n, b);
     next.reserve(next.count + 2 * n);
-    emit(l, n, b, next, leaves, counters);
+    if (m_settings.mode == TransportMode::path) m_analytic ? emit<true, true>(l, n, b, next, leaves, counters) : emit<true, false>(l, n, b, next, leaves, counters);
+    else m_analytic ? emit<false, true>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
 }
 
 // Casts lanes begin..begin+n-1 into b, each counted as a segment of its camera ray: the hits are

@@ -229,6 +229,9 @@ private:
     void load(const Lanes& lanes, std::size_t n, Block& b) const;
     void prepare(const Lanes& lanes, std::size_t n, Block& b) const;
     void scatter(std::size_t n, Block& b) const;
+    // path and analytic are template parameters: compiled with them as run-time flags, the loop's
+    // branches mispredict about six times as often (callgrind's branch simulation).
+    template <bool path, bool analytic>
     void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
               TraceCounters& counters) const;
     void process(const Lanes& lanes, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
