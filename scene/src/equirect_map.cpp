@@ -33,6 +33,18 @@ inline double atan_unit(double a) {
     return (high ? 0.25 * kPi : 0.0) + x * q;
 }
 
+// polynomial_atan2, inlined into the lookup's loop (a call keeps it scalar). The quadrant comes
+// from comparisons, not std::signbit (which keeps GCC's vectoriser out): a signed zero counts as +0,
+// which moves nothing but an exact pole's column, where the map's top or bottom row is read.
+inline double atan2_inline(double y, double x) {
+    const double ax = std::abs(x), ay = std::abs(y);
+    const double big = std::max(ax, ay), small = std::min(ax, ay);
+    const double r = atan_unit(small / (big > 0.0 ? big : 1.0));
+    const double octant = ay > ax ? 0.5 * kPi - r : r;       // atan2 for x, y >= 0
+    const double half = x < 0.0 ? kPi - octant : octant;     // the left half-plane
+    return y < 0.0 ? -half : half;
+}
+
 // Where a lookup reads: the first float of the four texels and the bilinear weights.
 struct Footprint {
     std::int64_t t00, t10, t01, t11;
@@ -64,21 +76,15 @@ inline glm::vec3 blend(const float* texels, const Footprint& f) {
 }
 
 // A direction the lookup can locate: non-finite and zero ones read (1, 0, 0), the texel at (0.5, 0.5).
+// Bitwise & and | and a select per component, so that the loop calling it vectorises.
 inline glm::dvec3 locatable(const glm::dvec3& d) {
-    const bool ok = std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z) && (d.x != 0.0 || d.y != 0.0 || d.z != 0.0);
-    return ok ? d : glm::dvec3(1.0, 0.0, 0.0);
+    const bool ok = (std::isfinite(d.x) & std::isfinite(d.y) & std::isfinite(d.z)) & ((d.x != 0.0) | (d.y != 0.0) | (d.z != 0.0));
+    return {ok ? d.x : 1.0, ok ? d.y : 0.0, ok ? d.z : 0.0};
 }
 
 }  // namespace
 
-double polynomial_atan2(double y, double x) {
-    const double ax = std::abs(x), ay = std::abs(y);
-    const double big = std::max(ax, ay), small = std::min(ax, ay);
-    const double r = atan_unit(big > 0.0 ? small / big : 0.0);
-    const double octant = ay > ax ? 0.5 * kPi - r : r;    // atan2 for x, y >= 0
-    const double half = std::signbit(x) ? kPi - octant : octant;  // x < 0 (or -0): the left half-plane
-    return std::signbit(y) ? -half : half;
-}
+double polynomial_atan2(double y, double x) { return atan2_inline(y, x); }
 
 EquirectMap::EquirectMap(const Image& image) : m_width(image.width), m_height(image.height) {
     if (image.width < 1 || image.height < 1 || image.num_channels() < 3)
@@ -103,22 +109,26 @@ glm::vec3 EquirectMap::sample(const glm::dvec3& direction) const {
     return equirect_bilinear(m_texels.data(), 3, m_width, m_height, uv.x, uv.y);
 }
 
-// Two passes over blocks: the footprints of a block (vectorised: polynomial atan2, no branches),
-// with their texels prefetched, then the blends, which wait on memory.
+// Passes over blocks of plain arrays, the first two loops without branches (they vectorise: the
+// directions deinterleaved, then both polynomial atan2 per direction), then the footprints with
+// their texels prefetched, then the blends, which wait on memory.
 GLASSBENCH_SIMD_CLONES void EquirectMap::sample_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const {
     constexpr std::size_t kBlock = 64;
+    double x[kBlock], y[kBlock], z[kBlock], u[kBlock], v[kBlock];
     Footprint fp[kBlock];
     const float* texels = m_texels.data();
     for (std::size_t first = 0; first < n; first += kBlock) {
         const std::size_t count = std::min(kBlock, n - first);
         for (std::size_t k = 0; k < count; ++k) {
             const glm::dvec3 d = locatable(directions[first + k]);
-            const double x = d.x, y = d.y, z = d.z;
-            const double u = 0.5 + polynomial_atan2(z, x) / (2.0 * kPi);
-            const double v = polynomial_atan2(std::sqrt(x * x + z * z), y) / kPi;
-            fp[k] = footprint(u, v, m_width, m_height, 3);
+            x[k] = d.x, y[k] = d.y, z[k] = d.z;
         }
         for (std::size_t k = 0; k < count; ++k) {
+            u[k] = 0.5 + atan2_inline(z[k], x[k]) / (2.0 * kPi);
+            v[k] = atan2_inline(std::sqrt(x[k] * x[k] + z[k] * z[k]), y[k]) / kPi;
+        }
+        for (std::size_t k = 0; k < count; ++k) {
+            fp[k] = footprint(u[k], v[k], m_width, m_height, 3);
             __builtin_prefetch(texels + fp[k].t00);
             __builtin_prefetch(texels + fp[k].t01);
         }

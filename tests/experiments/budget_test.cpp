@@ -41,13 +41,19 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     Scene scene = test::tiny_glass_scene();
     BudgetOptions options;
     const auto plain = budget_ladder(scene, options);
-    ASSERT_EQ(plain.size(), 5u);
+    ASSERT_EQ(plain.size(), 6u);
+    // The last rung is the truth itself read through the raster's cube map (the resampling floor).
+    EXPECT_EQ(plain[5].scene.raster.method, "reference");
+    EXPECT_EQ(plain[5].scene.reference.environment, EnvironmentLookup::cube);
+    EXPECT_EQ(plain[5].truth.reference.environment, EnvironmentLookup::source);
+    EXPECT_EQ(plain[0].truth.reference.sampling, PixelSampling::grid);  // matched footprints
+    EXPECT_EQ(plain[0].scene.raster.ssaa * plain[0].scene.raster.ssaa, plain[0].truth.reference.spp);
     EXPECT_EQ(plain[0].scene.raster.method, "fresnel");
     EXPECT_EQ(plain[0].scene.raster.geometry, GeometryMode::mesh);
     EXPECT_EQ(plain[4].scene.raster.bounces, options.bounces);
     scene.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
     const auto dispersed = budget_ladder(scene, options);
-    ASSERT_EQ(dispersed.size(), 6u);
+    ASSERT_EQ(dispersed.size(), 7u);
     EXPECT_FALSE(dispersed[4].scene.material.dispersion.has_value());
     EXPECT_DOUBLE_EQ(dispersed[4].scene.material.ior, 1.52);  // the middle channel's index
     EXPECT_TRUE(dispersed[5].scene.material.dispersion.has_value());
@@ -116,7 +122,7 @@ nlohmann::ordered_json dispersion_budget(const glm::dvec3& channel_ior) {
 // (measured: 2.5 % of the seed's error at this size).
 TEST(RunBudget, PerChannelStepRemovesErrorForADispersiveSphere) {
     const auto budget = dispersion_budget({1.60, 1.62, 1.64});
-    ASSERT_EQ(budget["steps"].size(), 6u);
+    ASSERT_EQ(budget["steps"].size(), 7u);
     const auto& step = budget["steps"][5];
     EXPECT_EQ(step["step"], "per-channel paths");
     EXPECT_GT(step["share_percent"].get<double>(), 0.0);
@@ -126,7 +132,7 @@ TEST(RunBudget, PerChannelStepRemovesErrorForADispersiveSphere) {
 // image and error are the previous rung's exactly (the raster is deterministic) and its share is 0.
 TEST(RunBudget, PerChannelStepIsExactlyZeroWithoutDispersion) {
     const auto budget = dispersion_budget({1.52, 1.52, 1.52});
-    ASSERT_EQ(budget["steps"].size(), 6u);
+    ASSERT_EQ(budget["steps"].size(), 7u);
     EXPECT_EQ(budget["steps"][5]["error"].get<double>(), budget["steps"][4]["error"].get<double>());
     EXPECT_EQ(budget["steps"][5]["share_percent"].get<double>(), 0.0);
 }

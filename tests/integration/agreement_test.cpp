@@ -29,6 +29,7 @@ Scene base_scene(EnvironmentKind kind) {
     s.environment.equirect = std::string(GLASSBENCH_SOURCE_DIR) + "/assets/env/courtyard.exr";
     s.environment.face_size = 128;
     s.reference.spp = 1;
+    s.reference.environment = EnvironmentLookup::cube;  // the raster's texels: the methods, not the cube, are measured
     s.reference.max_depth = 64;
     s.reference.min_weight = 1e-9;
     s.raster.geometry = GeometryMode::analytic;

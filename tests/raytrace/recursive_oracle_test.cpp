@@ -7,6 +7,7 @@
 // leaves in the transport's order (by generation, then depth first within one, which is the
 // breadth-first order of one tree), so even the sums round alike.
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <optional>
 #include <ostream>
@@ -130,7 +131,11 @@ Image oracle_image(const Scene& scene, const Environment& env) {
             std::stable_sort(tree.cuts.begin(), tree.cuts.end(), by_generation);
             glm::dvec3 total(0.0), tail(0.0), orders[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
             for (const OracleTree::Leaf& l : tree.leaves) {
-                const glm::dvec3 radiance = l.path.weight() * glm::dvec3(env.radiance(glm::vec3(l.path.direction)));
+                // The lookup the renderer makes, in its batch form (the same bits as in a batch).
+                glm::vec3 seen;
+                if (scene.reference.environment == EnvironmentLookup::source) env.source_radiance_many(&l.path.direction, 1, &seen);
+                else env.radiance_many(std::array<glm::vec3, 1>{glm::vec3(l.path.direction)}.data(), 1, &seen);
+                const glm::dvec3 radiance = l.path.weight() * glm::dvec3(seen);
                 total += radiance;
                 if (l.path.order >= 0) orders[std::min(l.path.order, 3)] += radiance;
             }

@@ -36,9 +36,10 @@ TEST(EquirectMap, PolynomialAtan2AgreesWithTheLibraryToBetterThan1e11) {
     }
     EXPECT_LT(worst, 1e-11);  // the fit's bound is 8.1e-12 (equirect_map.cpp)
     for (const auto& [y, x] : std::vector<std::pair<double, double>>{{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0},
-                                                                      {1.0, 1.0}, {-0.0, -1.0}, {1e-300, 1.0}, {1.0, 1e-300}})
+                                                                      {1.0, 1.0}, {-1e-300, -1.0}, {1e-300, 1.0}, {1.0, 1e-300}})
         EXPECT_NEAR(polynomial_atan2(y, x), std::atan2(y, x), 1e-11) << y << "," << x;
     EXPECT_EQ(polynomial_atan2(0.0, 0.0), 0.0);
+    EXPECT_EQ(polynomial_atan2(-0.0, -1.0), std::atan2(0.0, -1.0));  // a signed zero counts as +0 (documented)
 }
 
 TEST(EquirectMap, VectorisedLookupMatchesThePlainOne) {

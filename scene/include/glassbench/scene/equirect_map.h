@@ -45,7 +45,8 @@ private:
 glm::vec3 equirect_bilinear(const float* texels, int stride, int width, int height, double u, double v);
 
 // atan2(y, x) in radians, branch-free (range reduction to [0, tan(pi/8)] and a degree-13 odd
-// polynomial fitted on Chebyshev nodes), |error| <= 1e-11; atan2(0, 0) = 0. The tuned lookup's
+// polynomial fitted on Chebyshev nodes), |error| <= 1e-11; atan2(0, 0) = 0 and a signed zero counts
+// as +0 (so atan2(-0, -1) is +pi). The tuned lookup's
 // atan2, exposed so that a test can hold it to std::atan2.
 double polynomial_atan2(double y, double x);
 
