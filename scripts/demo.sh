@@ -10,12 +10,16 @@ mkdir -p "$out/sweep"
 
 step() { echo "demo: $*" >&2; }
 
-step "exporting the environment both renderers sample"
-"$bin" env --scene "$scene" --faces "$out/env.exr" --equirect "$out/env_equirect.png" --width 1024 > /dev/null
+step "exporting the raster's cube map and its resampling error against the source (env_resampling.json)"
+"$bin" env --scene "$scene" --faces "$out/env.exr" --equirect "$out/env_equirect.png" --width 1024 \
+  --json "$out/env_resampling.json" > /dev/null
 
+# Matched footprints: the reference's 4x4 grid and the raster's 4x4 supersampling are the same
+# sub-pixel centres, so the comparison's background error is the cube map's and nothing else.
 step "reference (Embree, exact Fresnel, every internal bounce) and the seed's fresnel program"
-"$bin" reference --scene "$scene" -o "$out/reference.exr" > /dev/null
-"$bin" raster --scene "$scene" -o "$out/raster_fresnel.exr" > /dev/null
+"$bin" reference --scene "$scene" --spp 16 --sampling grid -o "$out/reference.exr" > /dev/null
+"$bin" raster --scene "$scene" --ssaa 4 -o "$out/raster_fresnel.exr" > /dev/null
+"$bin" compare "$out/reference.exr" "$out/raster_fresnel.exr" -o "$out/compare" > /dev/null
 
 step "sweep: every raster method x 4 IORs against the reference (assets/sweeps/demo.json)"
 "$bin" sweep assets/sweeps/demo.json -o "$out/sweep" > /dev/null
