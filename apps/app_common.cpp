@@ -9,6 +9,8 @@ namespace glassbench::app {
 
 void note(const std::string& text) { fmt::print(stderr, "glassbench: note: {}\n", text); }
 
+void warning(const std::string& text) { fmt::print(stderr, "glassbench: warning: {}\n", text); }
+
 std::function<void(int, int)> progress_bar(const std::string& label) {
     if (!isatty(STDERR_FILENO)) return {};
     return [label, shown = -1](int done, int total) mutable {

@@ -12,6 +12,8 @@ namespace glassbench::app {
 
 // Prints "glassbench: note: <text>" on stderr.
 void note(const std::string& text);
+// Prints "glassbench: warning: <text>" on stderr.
+void warning(const std::string& text);
 
 // A progress bar "label [####    ] 42%" on stderr, redrawn in place, if stderr is a terminal;
 // otherwise an empty function (no progress output in logs and pipes).

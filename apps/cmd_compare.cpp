@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
@@ -53,7 +54,7 @@ bool apply_out_dir(CompareArgs& a) {
 // error then measures sampling or the cube map's resampling, not the method (docs/compare.md).
 void warn_provenance(const Comparison& c) {
     const std::vector<std::string> m = provenance_mismatches(c.reference.provenance, c.test.provenance);
-    if (!m.empty()) fmt::print(stderr, "glassbench: warning: compare: {} (the background's error includes them)\n", fmt::join(m, "; "));
+    if (!m.empty()) warning(fmt::format("compare: {} (the background's error includes them)", fmt::join(m, "; ")));
 }
 
 void run_compare(CompareArgs a) {
