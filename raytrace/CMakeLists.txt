@@ -14,11 +14,6 @@ target_link_libraries(glassbench_raytrace
 # The transport's and the caster's loops over columns vectorise only when the compiler may evaluate
 # sqrt without errno and if-convert floating-point selects; neither changes a result.
 target_compile_options(glassbench_raytrace PRIVATE -fno-math-errno -fno-trapping-math)
-# Bitwise determinism: the transport's scatter loop runs as SSE2, AVX2 or AVX-512 code, whichever
-# the CPU has (simd_clones.h), and must give the bits of the scalar interface function. Without
-# contraction to FMA every version rounds each operation as the scalar code does; the AVX-512
-# version uses 512-bit vectors. Set for the whole target (its other files have no clones, so on the
-# x86-64 baseline nothing can contract), with a definition transport.cpp requires, so that moving
-# or renaming a file cannot drop them; raytrace_tests checks that the clones do not contract.
-target_compile_options(glassbench_raytrace PRIVATE -ffp-contract=off -mprefer-vector-width=512)
-target_compile_definitions(glassbench_raytrace PRIVATE GLASSBENCH_RAYTRACE_FP_CONTRACT_OFF)
+# transport.cpp's vectorised loop is cloned per vector width (target_clones); without contraction to
+# FMA every clone gives the same bits.
+set_source_files_properties(src/transport.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mprefer-vector-width=512")

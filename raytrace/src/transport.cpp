@@ -9,15 +9,22 @@
 #include "glassbench/raytrace/fresnel.h"
 #include "glassbench/core/simd_clones.h"
 
-// The scatter loop's clones give the same bits only if no clone contracts a * b + c to a fused
-// multiply-add (raytrace/CMakeLists.txt sets the flag and this definition together).
-#ifndef GLASSBENCH_RAYTRACE_FP_CONTRACT_OFF
-#error "transport.cpp must be built with -ffp-contract=off (target glassbench_raytrace)"
-#endif
-
 namespace glassbench::detail {
 
 namespace {
+
+double max_component(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+double sum(const glm::dvec3& v) { return v.x + v.y + v.z; }
+glm::dvec3 select(bool c, const glm::dvec3& a, const glm::dvec3& b) {
+    return glm::dvec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
+}
+
+// The cut of the ray tree: the split tree's throughput (the estimator weight times the path mode's
+// choice probability), averaged over the polarisations, below min_weight in every channel. Free of
+// the Transport, so that the vectorised scatter loop calls it with min_weight in a local.
+bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability, double min_weight) {
+    return max_component(0.5 * (ws + wp)) * probability < min_weight;
+}
 
 // Hit i of one set of columns into entry j of another.
 void copy_hit(const HitColumns& from, std::size_t i, const HitColumns& to, std::size_t j) {
@@ -72,46 +79,24 @@ HitColumns HitStore::columns() {
 
 HitColumns Block::hits() { return HitColumns{hit, t, px, py, pz, gx, gy, gz, sx, sy, sz, primitive}; }
 
-Optics::Optics(const Scene& scene)
-    : mirror(scene.material.kind == MaterialKind::mirror), absorption(scene.material.absorption),
-      normal_map(load_normal_map(scene)), normal_strength(scene.material.normal_map.strength) {
-    average = scene.material.polarization == Polarization::average || normal_map.has_value();
+Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
+    : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_kind(scene.material.kind),
+      m_ior_outside(scene.material.ior_outside), m_absorption(scene.material.absorption),
+      m_normal_map(load_normal_map(scene)), m_normal_strength(scene.material.normal_map.strength) {
+    m_absorbing = max_component(m_absorption) > 0.0;
+    m_analytic = settings.geometry == GeometryMode::analytic;
+    m_center = scene.sphere.center;
+    m_radius = scene.sphere.radius;
+    m_average = scene.material.polarization == Polarization::average || m_normal_map.has_value();
+    // Channels that share an index share their paths; with dispersion each index gets its own tree.
     const glm::dvec3 ior = scene.channel_ior();
     for (int c = 0; c < 3; ++c) {
-        auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.indices.sphere == ior[c]; });
-        if (it == groups.end())
-            it = groups.insert(groups.end(), Group{interface_indices(scene.material.ior_outside, ior[c]), glm::dvec3(0.0)});
+        auto it = std::find_if(m_groups.begin(), m_groups.end(), [&](const Group& g) { return g.ior == ior[c]; });
+        if (it == m_groups.end())
+            it = m_groups.insert(m_groups.end(), Group{ior[c], glm::dvec3(0.0), m_ior_outside / ior[c], ior[c] / m_ior_outside});
         it->mask[c] = 1.0;
     }
 }
-
-bool Optics::absorbing() const { return max_component(absorption) > 0.0; }
-
-glm::dvec3 beer_lambert(const glm::dvec3& sigma, double length) {
-    return glm::dvec3(std::exp(-sigma.x * length), std::exp(-sigma.y * length), std::exp(-sigma.z * length));
-}
-
-glm::dvec3 shading_normal(const Optics& optics, const glm::dvec3& n) {
-    if (!optics.normal_map) return n;
-    const SurfaceFrame frame = sphere_frame(n);
-    return perturb_normal(frame, glm::dvec3(optics.normal_map->sample(frame.u, frame.v)), optics.normal_strength);
-}
-
-ArrivedSplit interface_optics(const Optics& optics, std::size_t group, const Arrival& a) {
-    ArrivedSplit out{a.ws, a.wp, {}};
-    if (a.inside) {
-        const glm::dvec3 t = beer_lambert(optics.absorption, a.length);
-        out.ws *= t;
-        out.wp *= t;
-    }
-    out.split = split_at_interface(a.direction, a.geometric_normal, shading_normal(optics, a.interpolated_normal), out.ws, out.wp,
-                                   optics.groups[group].indices, optics.mirror, optics.average);
-    return out;
-}
-
-Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
-    : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_optics(scene),
-      m_analytic(settings.geometry == GeometryMode::analytic), m_center(scene.sphere.center), m_radius(scene.sphere.radius) {}
 
 // Copies what the interfaces read from the lanes of the block's entries into the block.
 void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
@@ -133,51 +118,43 @@ void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
     }
 }
 
-// The first steps of interface_optics for the block's entries, each only when the scene has it:
-// absorption along the segment just cast (inside the sphere), and the normal map's shading normals.
+// Beer-Lambert absorption along the segment just cast (exp(-sigma * length) per channel), and the
+// normal map's shading normals: per entry, and only when the scene has them.
 void Transport::prepare(const Lanes& l, std::size_t n, Block& b) const {
-    if (m_optics.absorbing())
+    if (m_absorbing)
         for (std::size_t j = 0; j < n; ++j) {
             if (!l.inside[b.lane[j]]) continue;
-            const glm::dvec3 a = beer_lambert(m_optics.absorption, b.t[j]);
             for (int c = 0; c < 3; ++c) {
-                b.ws[c][j] *= a[c];
-                b.wp[c][j] *= a[c];
+                const double a = std::exp(-m_absorption[c] * b.t[j]);
+                b.ws[c][j] *= a;
+                b.wp[c][j] *= a;
             }
         }
-    if (m_optics.normal_map)
+    if (m_normal_map)
         for (std::size_t j = 0; j < n; ++j) {
-            const glm::dvec3 ns = shading_normal(m_optics, glm::dvec3(b.sx[j], b.sy[j], b.sz[j]));
+            const SurfaceFrame frame = sphere_frame(glm::dvec3(b.sx[j], b.sy[j], b.sz[j]));
+            const glm::dvec3 ns = perturb_normal(frame, glm::dvec3(m_normal_map->sample(frame.u, frame.v)), m_normal_strength);
             b.sx[j] = ns.x, b.sy[j] = ns.y, b.sz[j] = ns.z;
         }
 }
 
 // What the loop over a block's interfaces reads besides the block, as a local copy (so that the
-// loop's stores cannot alias it). The indices are per channel group, a column per field; entries
-// past the scene's groups are never selected.
+// loop's stores cannot alias it).
 struct ScatterConstants {
     int max_depth;
-    double min_weight;
+    double min_weight, outside;
     glm::dvec3 center;  // of the sphere
     double radius;
-    double outside;     // the index around the sphere
-    double sphere[kMaxGroups], eta_enter[kMaxGroups], eta_leave[kMaxGroups];
+    double ior[3], eta_enter[3], eta_leave[3];  // per channel group (at most 3), padded with the last
 };
 
-// Entry g < kMaxGroups of a per-group column, as a chain of selects (a vector blend at every
-// width) rather than an indexed load, which would be a gather.
-inline double group_value(const double (&column)[kMaxGroups], int g) {
-    double v = column[0];
-    for (std::size_t i = 1; i < kMaxGroups; ++i) v = g == static_cast<int>(i) ? column[i] : v;
-    return v;
-}
-
-// split_at_interface for every entry of the block, in one loop without branches, which the
-// compiler vectorises: both children are computed even where one will not be used, and flags are
-// stored as 1.0 or 0.0. Besides the split, each entry's cut flags (below_cut, max_depth) and, for
-// the analytic sphere, each child's next hit as RayCaster::cast finds it (chord_projection,
-// sphere_point). kMirror and kAverage are template parameters: GCC does not vectorise the loop
-// with a run-time flag among a lane's conditions.
+// Both children of every entry of the block, in one loop without branches, which the compiler
+// vectorises (it computes both children even where one will not be used). The reflected child and, unless the sphere is a mirror
+// or the light is totally internally reflected, the transmitted one, weighted by the Fresnel
+// reflectance R and transmittance 1 - R per polarisation. The (n_t/n_i)^2 radiance factors of the
+// two refractions of a path cancel (camera and environment are both outside) and are left out.
+// kMirror and kAverage are template parameters: a run-time flag mixed into a lane's flags stops
+// GCC from vectorising.
 template <bool kMirror, bool kAverage>
 [[gnu::always_inline]] inline void scatter_lanes(const ScatterConstants k, std::size_t n, Block& b) {
     for (std::size_t j = 0; j < n; ++j) {
@@ -186,18 +163,33 @@ template <bool kMirror, bool kAverage>
         const glm::dvec3 ws(b.ws[0][j], b.ws[1][j], b.ws[2][j]), wp(b.wp[0][j], b.wp[1][j], b.wp[2][j]);
         const double p = b.probability[j];
         b.live[j] = b.depth[j] < k.max_depth && !below_cut(ws, wp, p, k.min_weight) ? 1.0 : 0.0;
+        // The shading normal facing the incident side; one turned away from the ray is flipped to
+        // the side the ray comes from.
+        const bool entering = glm::dot(d, ng) < 0.0;
+        glm::dvec3 nf = select(entering, ns, -ns);
+        double cos_i = -glm::dot(d, nf);
+        const bool away = cos_i < 0.0;
+        nf = select(away, -nf, nf);
+        cos_i = away ? -cos_i : cos_i;
         const int g = b.group[j];
-        const InterfaceIndices indices{k.outside, group_value(k.sphere, g), group_value(k.eta_enter, g), group_value(k.eta_leave, g)};
-        const InterfaceSplit s = split_at_interface(d, ng, ns, ws, wp, indices, kMirror, kAverage);
-        b.tir[j] = s.transmits ? 0.0 : 1.0;
+        const double gi = g == 0 ? k.ior[0] : (g == 1 ? k.ior[1] : k.ior[2]);
+        const double eta = entering ? (g == 0 ? k.eta_enter[0] : (g == 1 ? k.eta_enter[1] : k.eta_enter[2]))
+                                    : (g == 0 ? k.eta_leave[0] : (g == 1 ? k.eta_leave[1] : k.eta_leave[2]));
+        const FresnelTerms f = fresnel_dielectric(cos_i, entering ? k.outside : gi, entering ? gi : k.outside, eta);
+        const double rs = kMirror ? 1.0 : (kAverage ? f.average() : f.rs), rp = kMirror ? 1.0 : (kAverage ? f.average() : f.rp);
+        const bool tir = kMirror || f.tir;
+        const glm::dvec3 dir[2] = {reflect_direction(d, nf), refract_direction(d, nf, eta, cos_i, f.cos_t)};
+        const glm::dvec3 cws[2] = {ws * rs, ws * (1.0 - rs)}, cwp[2] = {wp * rp, wp * (1.0 - rp)};
+        b.tir[j] = tir ? 1.0 : 0.0;
         for (int c = 0; c < 2; ++c) {
-            for (int ch = 0; ch < 3; ++ch) b.cws[c][ch][j] = s.ws[c][ch], b.cwp[c][ch][j] = s.wp[c][ch];
-            b.cdx[c][j] = s.direction[c].x, b.cdy[c][j] = s.direction[c].y, b.cdz[c][j] = s.direction[c].z;
-            b.inside[c][j] = s.inside[c] ? 1.0 : 0.0;
-            b.keep[c][j] = (c == 0 || s.transmits) && !below_cut(s.ws[c], s.wp[c], p, k.min_weight) ? 1.0 : 0.0;
-            const double projection = chord_projection(k.center, hit, s.direction[c]);
+            for (int ch = 0; ch < 3; ++ch) b.cws[c][ch][j] = cws[c][ch], b.cwp[c][ch][j] = cwp[c][ch];
+            b.cdx[c][j] = dir[c].x, b.cdy[c][j] = dir[c].y, b.cdz[c][j] = dir[c].z;
+            b.inside[c][j] = glm::dot(dir[c], ng) < 0.0 ? 1.0 : 0.0;
+            b.keep[c][j] = !(c == 1 && tir) && !below_cut(cws[c], cwp[c], p, k.min_weight) ? 1.0 : 0.0;
+            // Analytic sphere: the child's next hit, as RayCaster::cast would find it.
+            const double projection = chord_projection(k.center, hit, dir[c]);
             const double t = -2.0 * projection;
-            const SpherePoint next = sphere_point(k.center, k.radius, hit, s.direction[c], t);
+            const SpherePoint next = sphere_point(k.center, k.radius, hit, dir[c], t);
             b.escape[c][j] = projection < 0.0 ? 0.0 : 1.0;
             b.ct[c][j] = t;
             b.cpx[c][j] = next.position.x, b.cpy[c][j] = next.position.y, b.cpz[c][j] = next.position.z;
@@ -206,29 +198,22 @@ template <bool kMirror, bool kAverage>
     }
 }
 
-// The loop compiled for SSE2, AVX2 and AVX-512, the widest the CPU has picked when the program
-// loads (simd_clones.h); every version gives the same bits (see CMakeLists.txt for the flags).
+// The loop is compiled for SSE2, AVX2 and AVX-512 and the widest the CPU has is picked when the
+// program loads (simd_clones.h). With AVX2 or AVX-512 the whole render runs 1.2-1.4x as fast as
+// with SSE2 alone (docs/reference.md); every version gives the same bits.
 GLASSBENCH_SIMD_CLONES_WIDE void scatter_glass(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, false>(k, n, b); }
 GLASSBENCH_SIMD_CLONES_WIDE void scatter_average(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<false, true>(k, n, b); }
 GLASSBENCH_SIMD_CLONES_WIDE void scatter_mirror(const ScatterConstants k, std::size_t n, Block& b) { scatter_lanes<true, false>(k, n, b); }
 
-GLASSBENCH_SIMD_CLONES_WIDE double multiply_add_as_scatter(double a, double b, double c) { return a * b + c; }
-
 void Transport::scatter(std::size_t n, Block& b) const {
-    ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_center, m_radius, m_optics.groups[0].indices.outside, {}, {}, {}};
-    for (std::size_t g = 0; g < m_optics.groups.size(); ++g) {
-        const InterfaceIndices& i = m_optics.groups[g].indices;
-        k.sphere[g] = i.sphere, k.eta_enter[g] = i.eta_enter, k.eta_leave[g] = i.eta_leave;
+    ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_ior_outside, m_center, m_radius, {}, {}, {}};
+    for (std::size_t g = 0; g < 3; ++g) {
+        const Group& group = m_groups[std::min(g, m_groups.size() - 1)];
+        k.ior[g] = group.ior, k.eta_enter[g] = group.eta_enter, k.eta_leave[g] = group.eta_leave;
     }
-    if (m_optics.mirror) scatter_mirror(k, n, b);
-    else if (m_optics.average) scatter_average(k, n, b);
+    if (m_kind == MaterialKind::mirror) scatter_mirror(k, n, b);
+    else if (m_average) scatter_average(k, n, b);
     else scatter_glass(k, n, b);
-}
-
-void Transport::interfaces(const Lanes& l, std::size_t n, Block& b) const {
-    load(l, n, b);
-    prepare(l, n, b);
-    scatter(n, b);
 }
 
 // Raw pointers to the columns of a generation being filled, fetched once per block: the compiler
@@ -254,25 +239,24 @@ struct LaneColumns {
 // tree would cut the same branch, so the expectation equals the split result including the cut.
 // A child that escapes the analytic sphere is a leaf at once (what casting it would give:
 // RayCaster::cast's closed form, the same bits); the others are lanes of the next generation.
-template <bool path, bool analytic>
+template <bool kPath, bool kAnalytic>
 void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
                      TraceCounters& counters) const {
     const LaneColumns out(next);
     std::size_t count = next.count;
-    // Always inlined: GCC otherwise keeps it as a call per child in the loop below.
     const auto child = [&](std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp, double probability,
-                           const CounterRng& rng) __attribute__((always_inline)) {
+                           const CounterRng& rng) {
         const std::size_t k = b.lane[j];
         const int root = l.root[k];
         const int inside = b.inside[c][j] != 0.0 ? 1 : 0;
-        if (analytic && b.escape[c][j] != 0.0) {
+        if (kAnalytic && b.escape[c][j] != 0.0) {
             ++counters.segments[static_cast<std::size_t>(root)];
             leaves.emplace_back(root, glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws, wp, l.order[k] + inside);
             return;
         }
         const std::size_t i = count++;
         out.dx[i] = b.cdx[c][j], out.dy[i] = b.cdy[c][j], out.dz[i] = b.cdz[c][j];
-        if (analytic) {
+        if (kAnalytic) {
             out.t[i] = b.ct[c][j];
             out.px[i] = b.cpx[c][j], out.py[i] = b.cpy[c][j], out.pz[i] = b.cpz[c][j];
             out.nx[i] = b.cnx[c][j], out.ny[i] = b.cny[c][j], out.nz[i] = b.cnz[c][j];
@@ -282,7 +266,7 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         }
         for (int ch = 0; ch < 3; ++ch) out.ws[ch][i] = ws[ch], out.wp[ch][i] = wp[ch];
         out.probability[i] = probability;
-        if (path) out.rng[i] = rng;
+        if (kPath) out.rng[i] = rng;
         out.root[i] = root;
         out.group[i] = l.group[k];
         out.order[i] = l.order[k] + inside;
@@ -299,8 +283,9 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         const auto child_ws = [&](int c) { return glm::dvec3(b.cws[c][0][j], b.cws[c][1][j], b.cws[c][2][j]); };
         const auto child_wp = [&](int c) { return glm::dvec3(b.cwp[c][0][j], b.cwp[c][1][j], b.cwp[c][2][j]); };
         const bool tir = b.tir[j] != 0.0;
-        if (path && !tir) {
-            const double q = reflection_probability(child_ws(0), child_wp(0), child_ws(1), child_wp(1));
+        if (kPath && !tir) {
+            const double reflected = sum(child_ws(0) + child_wp(0));
+            const double q = reflected / (reflected + sum(child_ws(1) + child_wp(1)));
             CounterRng rng = l.rng[k];
             const int c = rng.next() < q ? 0 : 1;
             const double p = c == 0 ? q : 1.0 - q;
@@ -321,10 +306,13 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
 // The interfaces of the block's n entries, whose hits are in b.
 void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
                         TraceCounters& counters) const {
-    interfaces(l, n, b);
+    load(l, n, b);
+    prepare(l, n, b);
+    scatter(n, b);
     next.reserve(next.count + 2 * n);
-    if (m_settings.mode == TransportMode::path) m_analytic ? emit<true, true>(l, n, b, next, leaves, counters) : emit<true, false>(l, n, b, next, leaves, counters);
-    else m_analytic ? emit<false, true>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
+    const bool path = m_settings.mode == TransportMode::path;
+    if (m_analytic) path ? emit<true, true>(l, n, b, next, leaves, counters) : emit<false, true>(l, n, b, next, leaves, counters);
+    else path ? emit<true, false>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
 }
 
 // Casts lanes begin..begin+n-1 into b, each counted as a segment of its camera ray: the hits are
@@ -381,7 +369,7 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     m_caster.cast(r.rays(0), n, hits.columns());
     Lanes& a = work.generations[0];
     a.count = 0;
-    a.reserve(n * m_optics.groups.size());
+    a.reserve(n * m_groups.size());
     for (std::size_t k = 0; k < n; ++k) {
         const Ray& ray = roots[k].ray;
         if (!hits.hit[k]) {
@@ -389,10 +377,10 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
             continue;
         }
         counters.hit[k] = 1;
-        for (std::size_t g = 0; g < m_optics.groups.size(); ++g) {
+        for (std::size_t g = 0; g < m_groups.size(); ++g) {
             const std::size_t i = a.count++;
             a.dx[i] = ray.direction.x, a.dy[i] = ray.direction.y, a.dz[i] = ray.direction.z;
-            for (int c = 0; c < 3; ++c) a.ws[c][i] = a.wp[c][i] = m_optics.groups[g].mask[c];
+            for (int c = 0; c < 3; ++c) a.ws[c][i] = a.wp[c][i] = m_groups[g].mask[c];
             a.probability[i] = 1.0;
             a.rng[i] = roots[k].rng.stream(g);
             a.root[i] = static_cast<int>(k);

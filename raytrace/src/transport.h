@@ -5,7 +5,6 @@
 // Depends on ray_caster.h, fresnel.h, normal_map.h.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -16,7 +15,6 @@
 
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/normal_map.h"
-#include "glassbench/raytrace/fresnel.h"
 #include "glassbench/raytrace/ray_caster.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene.h"
@@ -38,77 +36,6 @@ private:
     std::uint64_t m_key = 0;
     std::uint64_t m_counter = 0;
 };
-
-// At most one group of channels per colour channel (R, G, B): channels that share an index of
-// refraction share their paths; with dispersion each index gets its own ray tree.
-constexpr std::size_t kMaxGroups = 3;
-
-// The sphere's optics as the transport applies them, from the scene.
-struct Optics {
-    struct Group {
-        InterfaceIndices indices;  // the sphere's index for these channels, and the outside's
-        glm::dvec3 mask;           // 1 for the channels traced with this index, else 0
-    };
-    bool mirror;                            // an ideal mirror: everything is reflected
-    bool average;                           // unpolarised average at every interface (polarization
-                                            // average, or a normal map)
-    glm::dvec3 absorption;                  // Beer-Lambert coefficient per channel, per scene unit
-    std::optional<NormalMap> normal_map;
-    double normal_strength;
-    std::vector<Group> groups;              // at most kMaxGroups, in the order of the channels
-
-    explicit Optics(const Scene& scene);
-    bool absorbing() const;                 // some channel absorbs
-};
-
-// Transmittance exp(-sigma * length) per channel of a homogeneous absorbing medium (Beer-Lambert).
-glm::dvec3 beer_lambert(const glm::dvec3& sigma, double length);
-
-// The shading normal at a point of the sphere whose interpolated normal is n: n itself, or n
-// perturbed by the normal map at n's UV (sphere_frame, perturb_normal).
-glm::dvec3 shading_normal(const Optics& optics, const glm::dvec3& n);
-
-// Light arriving at the sphere's surface at the end of a segment.
-struct Arrival {
-    glm::dvec3 direction;        // unit
-    double length;               // of the segment just travelled
-    bool inside;                 // the segment ran inside the sphere
-    glm::dvec3 geometric_normal, interpolated_normal;  // at the hit, unit, outward
-    glm::dvec3 ws, wp;           // s and p weights per channel at the start of the segment
-};
-struct ArrivedSplit {
-    glm::dvec3 ws, wp;           // the weights that arrive (after absorption)
-    InterfaceSplit split;        // what the interface makes of them
-};
-
-// One interface's physics for channel group `group`, stated for one ray: Beer-Lambert absorption
-// along the segment if it ran inside, the normal-mapped shading normal, then split_at_interface
-// (Fresnel per polarisation, Snell, TIR). The transport's block loops (prepare, then the vectorised
-// scatter) apply the same functions to many interfaces at once and give the same bits
-// (tests/raytrace/interface_test.cpp).
-ArrivedSplit interface_optics(const Optics& optics, std::size_t group, const Arrival& a);
-
-inline double max_component(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
-
-// The cut of the ray tree: the split tree's throughput (the estimator weight times the path mode's
-// choice probability), averaged over the polarisations, below min_weight in every channel.
-inline bool below_cut(const glm::dvec3& ws, const glm::dvec3& wp, double probability, double min_weight) {
-    return max_component(0.5 * (ws + wp)) * probability < min_weight;
-}
-
-// Path mode's probability of following the reflected child, whose estimator weights are (rs, rp),
-// rather than the transmitted one, (ts, tp): its share of their summed weight, the choice a Monte
-// Carlo tracer makes with probability F.
-inline double reflection_probability(const glm::dvec3& rs, const glm::dvec3& rp, const glm::dvec3& ts, const glm::dvec3& tp) {
-    const glm::dvec3 r = rs + rp, t = ts + tp;
-    const double reflected = r.x + r.y + r.z;
-    return reflected / (reflected + (t.x + t.y + t.z));
-}
-
-// a * b + c, compiled as the scatter loop is (the same flags and clones, the same one picked at
-// load): fused into one rounding if the clones contract, which would break their bitwise agreement
-// with the scalar code.
-double multiply_add_as_scatter(double a, double b, double c);
 
 // One generation of the ray trees as columns: lane k is a branch about to cast its ray.
 struct Lanes {
@@ -212,16 +139,18 @@ public:
     Transport(const Scene& scene, const ReferenceSettings& settings);
 
     const RayCaster& caster() const { return m_caster; }
-    const Optics& optics() const { return m_optics; }
     // Traces a batch of camera rays breadth first: every branch of one generation of the ray trees
     // is cast together. Leaves are appended in a fixed order (by generation, then by camera ray),
     // so results are independent of threads and timing.
     void trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
-    // The interfaces of the block's n entries (lanes b.lane[j] of l, hits in b): their arriving
-    // weights, both children and the cut flags, into b (interface_optics for many at once).
-    void interfaces(const Lanes& l, std::size_t n, Block& b) const;
 
 private:
+    struct Group {
+        double ior;        // index of the sphere for these channels
+        glm::dvec3 mask;   // 1 for the channels traced with this index
+        double eta_enter;  // ior_outside / ior, divided once rather than twice per interface
+        double eta_leave;  // ior / ior_outside
+    };
     void start(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
     std::size_t cast_block(const Lanes& lanes, std::size_t begin, std::size_t n, Block& b, std::vector<Leaf>& leaves,
                            TraceCounters& counters) const;
@@ -229,9 +158,7 @@ private:
     void load(const Lanes& lanes, std::size_t n, Block& b) const;
     void prepare(const Lanes& lanes, std::size_t n, Block& b) const;
     void scatter(std::size_t n, Block& b) const;
-    // path and analytic are template parameters: compiled with them as run-time flags, the loop's
-    // branches mispredict about six times as often (callgrind's branch simulation).
-    template <bool path, bool analytic>
+    template <bool kPath, bool kAnalytic>
     void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
               TraceCounters& counters) const;
     void process(const Lanes& lanes, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
@@ -239,11 +166,18 @@ private:
 
     RayCaster m_caster;
     ReferenceSettings m_settings;
-    Optics m_optics;
+    MaterialKind m_kind;
+    double m_ior_outside;
+    glm::dvec3 m_absorption;
+    bool m_absorbing;  // some channel absorbs
     bool m_analytic;   // the analytic sphere: an escaping child is a leaf at once, and the others' hits
                        // are found in scatter (chord_projection, sphere_point)
     glm::dvec3 m_center;
     double m_radius;
+    bool m_average;    // unpolarised average at every interface (polarization average, or a normal map)
+    std::optional<NormalMap> m_normal_map;
+    double m_normal_strength;
+    std::vector<Group> m_groups;
 };
 
 }  // namespace glassbench::detail

@@ -1,9 +1,7 @@
 // Fresnel equations and Snell's law for a smooth, non-absorbing dielectric interface: the exact s-
 // and p-polarised power reflectances (Born & Wolf, Principles of Optics, 7th ed., section 1.5.2),
-// total internal reflection, the reflected and refracted directions, and how one interface of the
-// sphere splits the light arriving at it (split_at_interface). Inline and branch-free, so that the
-// transport's loop over many interfaces vectorises and gives the bits a scalar call gives.
-// Depends on GLM.
+// total internal reflection, and the reflected and refracted directions. Inline and branch-free, so
+// that the transport's loops over many interfaces vectorise with the same bits. Depends on GLM.
 #pragma once
 
 #include <algorithm>
@@ -48,69 +46,6 @@ inline glm::dvec3 reflect_direction(const glm::dvec3& d, const glm::dvec3& n) { 
 // from fresnel_dielectric. Only meaningful when there is no total internal reflection.
 inline glm::dvec3 refract_direction(const glm::dvec3& d, const glm::dvec3& n, double eta, double cos_i, double cos_t) {
     return glm::normalize(eta * d + (eta * cos_i - cos_t) * n);
-}
-
-// c ? a : b, component by component, which the compiler turns into a vector blend (a choice between
-// whole vectors it may compile as a branch).
-inline glm::dvec3 choose(bool c, const glm::dvec3& a, const glm::dvec3& b) {
-    return glm::dvec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
-}
-
-// The indices on the two sides of the sphere's surface for one group of channels, and their ratios
-// eta = n_i / n_t for light entering and leaving (divided once per group, not per interface).
-struct InterfaceIndices {
-    double outside = 1.0;    // the medium around the sphere
-    double sphere = 1.0;     // the sphere
-    double eta_enter = 1.0;  // outside / sphere
-    double eta_leave = 1.0;  // sphere / outside
-};
-
-inline InterfaceIndices interface_indices(double outside, double sphere) {
-    return InterfaceIndices{outside, sphere, outside / sphere, sphere / outside};
-}
-
-// What one interface makes of the light arriving at it: child 0 is the reflected branch, child 1 the
-// transmitted one.
-struct InterfaceSplit {
-    bool entering = false;    // the light arrives from outside (against the geometric normal)
-    bool transmits = false;   // child 1 exists: neither a mirror nor total internal reflection
-    glm::dvec3 direction[2];  // each child's unit direction (child 1's is not meaningful unless it transmits)
-    glm::dvec3 ws[2], wp[2];  // each child's s and p weight per channel
-    bool inside[2] = {false, false};  // the child's segment runs inside the sphere
-};
-
-// Light of s and p weights ws, wp (per channel) arriving along the unit direction d at a point of
-// the sphere with unit outward geometric normal ng and shading normal ns. The shading normal is
-// turned to face the incident side; one that still faces away from the ray (an interpolated or
-// normal-mapped normal can) is flipped to the side the ray comes from. Reflection (mirror law) and
-// refraction (Snell's law, sin t = eta sin i) about it carry the incident weights times the power
-// reflectance R and transmittance 1 - R of each polarisation (fresnel_dielectric; with `average`
-// both take (R_s + R_p) / 2, for unpolarised light); a mirror reflects everything (R = 1) and under
-// total internal reflection R = 1 with no transmitted child. The (n_t / n_i)^2 radiance factors of
-// a path's two refractions cancel (camera and environment are both outside) and are left out.
-// Always inlined: the transport's loop over a block of interfaces vectorises only with its body
-// inline; the conditions are selects, so one vector lane computes every value the others may need.
-[[gnu::always_inline]] inline InterfaceSplit split_at_interface(const glm::dvec3& d, const glm::dvec3& ng, const glm::dvec3& ns,
-                                                                const glm::dvec3& ws, const glm::dvec3& wp,
-                                                                const InterfaceIndices& n, bool mirror, bool average) {
-    InterfaceSplit out;
-    out.entering = glm::dot(d, ng) < 0.0;
-    glm::dvec3 nf = choose(out.entering, ns, -ns);
-    double cos_i = -glm::dot(d, nf);
-    const bool away = cos_i < 0.0;
-    nf = choose(away, -nf, nf);
-    cos_i = away ? -cos_i : cos_i;
-    const double eta = out.entering ? n.eta_enter : n.eta_leave;
-    const FresnelTerms f = fresnel_dielectric(cos_i, out.entering ? n.outside : n.sphere, out.entering ? n.sphere : n.outside, eta);
-    const double rs = mirror ? 1.0 : (average ? f.average() : f.rs);
-    const double rp = mirror ? 1.0 : (average ? f.average() : f.rp);
-    out.transmits = !(mirror || f.tir);
-    out.direction[0] = reflect_direction(d, nf);
-    out.direction[1] = refract_direction(d, nf, eta, cos_i, f.cos_t);
-    out.ws[0] = ws * rs, out.ws[1] = ws * (1.0 - rs);
-    out.wp[0] = wp * rp, out.wp[1] = wp * (1.0 - rp);
-    for (int c = 0; c < 2; ++c) out.inside[c] = glm::dot(out.direction[c], ng) < 0.0;
-    return out;
 }
 
 }  // namespace glassbench
