@@ -1,21 +1,12 @@
-# Two programs (docs/cli.md, start-up time): glassbench runs --help, check and compare, linked
-# without OSMesa/LLVM, Embree, the experiments or OIIO, and hands every other command line to
-# glassbench-full, which holds every command.
-add_library(glassbench_front_commands OBJECT
-  command_list.cpp
-  run_cli.cpp
-  cmd_check.cpp
-  cmd_compare.cpp
-  compare_options.cpp
-)
-target_link_libraries(glassbench_front_commands PUBLIC glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)
-
-add_executable(glassbench-full
-  glassbench_full.cpp
+add_executable(glassbench
+  glassbench.cpp
   app_common.cpp
   cmd_env.cpp
   cmd_raster.cpp
   cmd_reference.cpp
+  cmd_compare.cpp
+  cmd_check.cpp
+  compare_options.cpp
   cmd_sweep.cpp
   cmd_report.cpp
   cmd_budget.cpp
@@ -23,16 +14,9 @@ add_executable(glassbench-full
   cmd_stability.cpp
   cmd_live.cpp
 )
-target_link_libraries(glassbench-full PRIVATE glassbench_front_commands glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
-target_link_libraries(glassbench-full PRIVATE glassbench::raster)
-target_link_libraries(glassbench-full PRIVATE glassbench::raytrace)
-target_link_libraries(glassbench-full PRIVATE glassbench::compare)
-target_link_libraries(glassbench-full PRIVATE glassbench::experiments)
-target_link_libraries(glassbench-full PRIVATE glassbench::live)
-
-add_executable(glassbench glassbench.cpp)
-target_link_libraries(glassbench PRIVATE glassbench_front_commands glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)
-# Shared libraries named on the link line but never called (TBB's malloc proxy, say) are not mapped.
-target_link_options(glassbench PRIVATE -Wl,--as-needed)
-# Building glassbench builds the program it hands commands to.
-add_dependencies(glassbench glassbench-full)
+target_link_libraries(glassbench PRIVATE glassbench::scene CLI11::CLI11 fmt::fmt glassbench_warnings)
+target_link_libraries(glassbench PRIVATE glassbench::raster)
+target_link_libraries(glassbench PRIVATE glassbench::raytrace)
+target_link_libraries(glassbench PRIVATE glassbench::compare)
+target_link_libraries(glassbench PRIVATE glassbench::experiments)
+target_link_libraries(glassbench PRIVATE glassbench::live)

@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/experiments/budget.h"
 #include "glassbench/scene/scene_file.h"
@@ -35,7 +34,7 @@ void run_budget_command(const BudgetCliOptions& o) {
 
 void add_budget_command(CLI::App& root) {
     auto o = std::make_shared<BudgetCliOptions>();
-    CLI::App* cmd = root.add_subcommand("budget", command_description("budget"));
+    CLI::App* cmd = root.add_subcommand("budget", "Error budget: the ladder from the seed's fresnel method to the exact sphere");
     cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
     cmd->add_option("-o,--output", o->budget.out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--bounces", o->budget.bounces, "Internal bounces of the sphere-exact rung, [1, 16]")->capture_default_str();

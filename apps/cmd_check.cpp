@@ -7,7 +7,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
@@ -56,7 +55,7 @@ void run_check(const CheckArgs& a) {
 
 void add_check_command(CLI::App& root) {
     auto a = std::make_shared<CheckArgs>();
-    CLI::App* cmd = root.add_subcommand("check", command_description("check"));
+    CLI::App* cmd = root.add_subcommand("check", "Gate TEST against REF on a bounds file (exit 0 pass, 2 warn, 1 fail)");
     cmd->add_option("--bounds", a->bounds, "Bounds file (JSON, see docs/compare.md)")->required();
     cmd->add_option("IMAGES", a->images, "REF TEST")->expected(2);
     cmd->add_option("--dir", a->dir, "Check every DIR/reference/NAME against DIR/test/NAME");

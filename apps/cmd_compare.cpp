@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
 #include "compare_options.h"
@@ -71,12 +70,9 @@ void run_compare(CompareArgs a) {
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
     const auto& values = c.maps.get(a.metric).values;
-    // The heatmap is drawn only for the outputs that show it: drawing loads OIIO (oiio_module.h).
-    const bool drawn = !a.heatmap.empty() || !a.sheet.empty();
-    const Image heat = drawn ? render_heatmap(values, c.maps.width, c.maps.height, c.valid,
-                                              heatmap_range(values, c.valid, a.metric, ho), ho)
-                             : Image();
-    const double ev = a.sheet.empty() || a.exposure != "auto" ? exposure : automatic_exposure(c.reference_colour);
+    const Image heat = render_heatmap(values, c.maps.width, c.maps.height, c.valid,
+                                      heatmap_range(values, c.valid, a.metric, ho), ho);
+    const double ev = a.exposure == "auto" ? automatic_exposure(c.reference_colour) : exposure;
     std::error_code ec;
     if (create_out_dir && !fs::create_directories(a.out_dir, ec))
         throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
@@ -92,7 +88,7 @@ void run_compare(CompareArgs a) {
 
 void add_compare_command(CLI::App& root) {
     auto a = std::make_shared<CompareArgs>();
-    CLI::App* cmd = root.add_subcommand("compare", command_description("compare"));
+    CLI::App* cmd = root.add_subcommand("compare", "Error maps, statistics per region, heatmaps of TEST against REF");
     cmd->add_option("REF", a->reference, "Reference image (EXR, HDR, PNG, JPEG, TIFF)")->required();
     cmd->add_option("TEST", a->test, "Test image: same size and channels as REF")->required();
     cmd->add_option("-o,--out", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");

@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/error.h"
@@ -115,7 +114,7 @@ void run_env(const EnvOptions& o) {
 
 void add_env_command(CLI::App& root) {
     auto o = std::make_shared<EnvOptions>();
-    CLI::App* cmd = root.add_subcommand("env", command_description("env"));
+    CLI::App* cmd = root.add_subcommand("env", "Export a scene's environment as cube faces and/or an equirect image");
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("--faces", o->faces, "Write six faces: PATH.ext becomes PATH_px.ext ... PATH_nz.ext");
     cmd->add_option("--equirect", o->equirect, "Write the cube map resampled to an equirect image");

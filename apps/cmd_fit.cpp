@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/experiments/fit.h"
 #include "glassbench/scene/scene_file.h"
@@ -36,7 +35,7 @@ void run_fit_command(const FitCliOptions& o) {
 
 void add_fit_command(CLI::App& root) {
     auto o = std::make_shared<FitCliOptions>();
-    CLI::App* cmd = root.add_subcommand("fit", command_description("fit"));
+    CLI::App* cmd = root.add_subcommand("fit", "Fit the empirical Fresnel (bias, scale, power) to the reference per IOR");
     cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
     cmd->add_option("-o,--output", o->fit.out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--ior", o->fit.iors, "Indices of refraction to fit (default 1.1 ... 2.4)")->delimiter(',');

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/error.h"
 #include "glassbench/live/live.h"
@@ -40,7 +39,7 @@ void run_live(LiveCommandOptions& o) {
 
 void add_live_command(CLI::App& root) {
     auto o = std::make_shared<LiveCommandOptions>();
-    CLI::App* cmd = root.add_subcommand("live", command_description("live"));
+    CLI::App* cmd = root.add_subcommand("live", "Write the live WebGL2 page: raster programs, references, error map");
     cmd->add_option("scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
     cmd->add_option("-o,--output", o->dir, "Output directory (created if missing); the page is DIR/live.html")->required();
     cmd->add_option("--size", o->live.size, "Page image width and height, pixels [16, 1024]");

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/raster/raster.h"
@@ -59,7 +58,7 @@ void run_raster(const RasterOptions& o) {
 
 void add_raster_command(CLI::App& root) {
     auto o = std::make_shared<RasterOptions>();
-    CLI::App* cmd = root.add_subcommand("raster", command_description("raster"));
+    CLI::App* cmd = root.add_subcommand("raster", "Draw the scene with a raster environment-mapping program (OSMesa)");
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
@@ -80,7 +79,7 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
 
 void add_reference_command(CLI::App& root) {
     auto o = std::make_shared<ReferenceOptions>();
-    CLI::App* cmd = root.add_subcommand("reference", command_description("reference"));
+    CLI::App* cmd = root.add_subcommand("reference", "Render the ground truth (Embree, exact Fresnel, every internal bounce)");
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
     cmd->add_option("--spp", o->overrides.spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");

@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/experiments/html_report.h"
 
@@ -33,7 +32,7 @@ void run_report(const ReportCommandOptions& o) {
 
 void add_report_command(CLI::App& root) {
     auto o = std::make_shared<ReportCommandOptions>();
-    CLI::App* cmd = root.add_subcommand("report", command_description("report"));
+    CLI::App* cmd = root.add_subcommand("report", "Write the self-contained HTML report of a sweep directory");
     cmd->add_option("dir", o->dir, "Sweep output directory (holds results.json)")->required();
     cmd->add_option("-o,--output", o->output, "HTML file to write (default DIR/report.html)");
     cmd->add_option("--max-image-size", o->report.max_image_size,

@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/experiments/stability.h"
@@ -31,7 +30,7 @@ void run_stability_command(const StabilityCliOptions& o) {
 void add_stability_command(CLI::App& root) {
     auto o = std::make_shared<StabilityCliOptions>();
     auto& s = o->stability;
-    CLI::App* cmd = root.add_subcommand("stability", command_description("stability"));
+    CLI::App* cmd = root.add_subcommand("stability", "Where each raster method breaks: IOR, grazing views, tessellation");
     cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
     cmd->add_option("-o,--output", s.out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--method", s.methods, "Raster methods (default: all but background)")->delimiter(',');

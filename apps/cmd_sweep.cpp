@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/error.h"
 #include "glassbench/experiments/sweep.h"
@@ -49,7 +48,7 @@ void run_sweep_command(const SweepCliOptions& o) {
 
 void add_sweep_command(CLI::App& root) {
     auto o = std::make_shared<SweepCliOptions>();
-    CLI::App* cmd = root.add_subcommand("sweep", command_description("sweep"));
+    CLI::App* cmd = root.add_subcommand("sweep", "Render, time and compare every point of a sweep spec");
     cmd->add_option("spec", o->spec, "Sweep spec (JSON), see docs/experiments.md");
     cmd->add_option("-o,--output", o->out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--shard", o->shard, "Run shard i of N (i/N, 0-based): the points with index % N == i");

@@ -1,70 +1,45 @@
 // glassbench: renders a glass or chrome sphere under a distant environment two ways and measures
-// how far the real-time approximation is from the ground truth. This program runs --help, check
-// and compare itself, linked without the renderers, so that they start in milliseconds; a command
-// line naming any other command is handed, unchanged, to glassbench-full beside this program,
-// which maps OSMesa/LLVM, Embree and the experiments (docs/cli.md, start-up time).
-#include <algorithm>
-#include <cerrno>
-#include <climits>
+// how far the real-time approximation is from the ground truth. This file only dispatches.
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <string>
-#include <utility>
-#include <vector>
+#include <new>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/error.h"
-#include "run_cli.h"
-
-namespace {
-
-using glassbench::app::command_list;
-
-// The command a command line names: its first argument that is not an option (the root app takes
-// no positional argument and no option with a value), or nullptr.
-const char* named_command(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--") == 0) return nullptr;
-        if (argv[i][0] == '-') continue;
-        for (const auto& c : command_list())
-            if (std::strcmp(argv[i], c.name) == 0) return c.name;
-        return nullptr;
-    }
-    return nullptr;
-}
-
-// Runs glassbench-full from this program's directory with the same arguments (argv[0] included,
-// so usage lines read the same); returns only if that fails.
-int hand_over(char** argv) {
-    char self[PATH_MAX] = {};
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    std::string full = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string();
-    full = full.substr(0, full.rfind('/') + 1) + "glassbench-full";
-    execv(full.c_str(), argv);
-    fmt::print(stderr, "glassbench: error: cannot run {}: {}\n", full, std::strerror(errno));
-    return static_cast<int>(glassbench::ExitCode::internal);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
-    using namespace glassbench::app;
-    const std::vector<std::pair<std::string, AddCommand>> here{{"check", add_check_command},
-                                                               {"compare", add_compare_command}};
-    const char* command = named_command(argc, argv);
-    if (command && std::none_of(here.begin(), here.end(), [&](const auto& c) { return c.first == command; }))
-        return hand_over(argv);
-    // The other commands are listed for --help; a line that reaches one is handed over all the same.
-    const auto app = make_root_app(here,
-                                   [argv](CLI::App& root, const char* name, const char* description) {
-                                       root.add_subcommand(name, description)->prefix_command()->callback(
-                                           [argv] { std::exit(hand_over(argv)); });
-                                   });
-    return run_cli(*app, argc, argv);
+    using glassbench::ExitCode;
+    CLI::App app{"glassbench: how wrong is environment-mapped glass, where, and what does being right cost?"};
+    app.require_subcommand(1);
+    app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + "\n"; });
+    glassbench::app::add_env_command(app);
+    glassbench::app::add_raster_command(app);
+    glassbench::app::add_compare_command(app);
+    glassbench::app::add_reference_command(app);
+    glassbench::app::add_check_command(app);
+    glassbench::app::add_report_command(app);
+    glassbench::app::add_sweep_command(app);
+    glassbench::app::add_budget_command(app);
+    glassbench::app::add_fit_command(app);
+    glassbench::app::add_stability_command(app);
+    glassbench::app::add_live_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);
+        fmt::print(stderr, "glassbench: usage error: {} (see glassbench --help)\n", e.what());
+        return static_cast<int>(ExitCode::usage);
+    } catch (const glassbench::Error& e) {
+        fmt::print(stderr, "glassbench: error: {}\n", e.what());
+        return static_cast<int>(e.code());
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "glassbench: error: out of memory\n");
+        return static_cast<int>(ExitCode::internal);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "glassbench: internal error: {}\n", e.what());
+        return static_cast<int>(ExitCode::internal);
+    }
+    return static_cast<int>(ExitCode::ok);
 }

@@ -2,16 +2,13 @@
 // whole comparison (every map, regions and statistics) for LDR and HDR inputs. Issue 5 asks for
 // all metrics including FLIP in <= 0.5 s on 2 cores.
 #include <cmath>
-#include <cstdlib>
 #include <ctime>
-#include <string>
 
 #include <benchmark/benchmark.h>
 
 #include "glassbench/compare/comparison.h"
 #include "glassbench/compare/flip.h"
 #include "glassbench/compare/ssim.h"
-#include "glassbench/core/image.h"
 
 namespace {
 
@@ -46,20 +43,9 @@ struct Pair {
     ColourPlanes ref_c, test_c;
 };
 
-// With GLASSBENCH_BENCH_PAIRS=DIR the pairs are files instead (scripts/bench_cli.sh renders them):
-// DIR/ref_1024.png and DIR/test_1024.png, DIR/ref_1024.exr and DIR/test_1024.exr, 1024 x 1024.
-Pair file_pair(const std::string& dir, const char* extension) {
-    return {read_image(dir + "/ref_1024" + extension), read_image(dir + "/test_1024" + extension), {}, {}};
-}
-
-Pair make_pair(bool hdr) {
-    if (const char* dir = std::getenv("GLASSBENCH_BENCH_PAIRS")) return file_pair(dir, hdr ? ".exr" : ".png");
-    return hdr ? Pair{pair_image(0, 8, 22), pair_image(1.5f, 8, 22), {}, {}} : Pair{pair_image(0, 1), pair_image(1.5f, 1), {}, {}};
-}
-
 const Pair& pair(bool hdr) {
-    static const Pair ldr = make_pair(false);
-    static const Pair high = make_pair(true);
+    static const Pair ldr{pair_image(0, 1), pair_image(1.5f, 1), {}, {}};
+    static const Pair high{pair_image(0, 8, 22), pair_image(1.5f, 8, 22), {}, {}};
     Pair& p = const_cast<Pair&>(hdr ? high : ldr);
     if (p.ref_c.size() == 0) {
         p.ref_c = colour_planes(p.ref, "ref");

@@ -5,9 +5,6 @@ get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTO
 list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
 
-# OpenEXR and libpng (both already OIIO's dependencies) read EXR and PNG files without OIIO.
-find_package(OpenEXR REQUIRED)
-find_package(PNG REQUIRED)
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)

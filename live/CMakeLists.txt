@@ -16,5 +16,5 @@ target_include_directories(glassbench_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(glassbench_live
   PUBLIC glassbench::scene
-  PRIVATE glassbench::raster glassbench::raytrace
+  PRIVATE glassbench::raster glassbench::raytrace OpenImageIO::OpenImageIO
           nlohmann_json::nlohmann_json fmt::fmt glassbench_warnings)

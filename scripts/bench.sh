@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # make bench: runs every benchmark binary once and writes their tables, then the ratios issue 7
 # asks for (reference vs bare Embree, each raster program vs the bare GL program at the same size
-# and MSAA, each compare metric vs the 0.5 s budget), and whole-command times (bench_cli.sh), to
-# OUT/bench.md.
+# and MSAA, each compare metric vs the 0.5 s budget), to OUT/bench.md.
 # Usage: scripts/bench.sh BUILD_DIR OUT_DIR. Numbers from one run on this machine; compare ratios
 # within the run, not absolute times across runs (the machine is shared and noisy).
 set -euo pipefail
@@ -17,13 +16,6 @@ trap 'rm -rf "$tmp"' EXIT
   echo "Run on $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg)."
   echo
 } > "$tmp/bench.md"
-echo "bench: timing whole commands (scripts/bench_cli.sh)" >&2
-{
-  echo "## Whole commands (scripts/bench_cli.sh)"
-  echo
-  "$(dirname "$0")/bench_cli.sh" "$build" "$tmp/cli"
-  echo
-} >> "$tmp/bench.md"
 for bench in "$build"/bench/*_bench; do
   [ -x "$bench" ] || continue
   name="$(basename "$bench")"
@@ -35,15 +27,6 @@ for bench in "$build"/bench/*_bench; do
     "$bench" --benchmark_min_time=0.2 --benchmark_out="$tmp/$name.json" --benchmark_out_format=json 2>/dev/null
     echo '```'
     echo
-    if [ "$name" = compare_bench ]; then
-      # The same metrics on glassbench's own 1024x1024 pairs, rendered by bench_cli.sh above.
-      echo "## compare_bench on the rendered pairs (GLASSBENCH_BENCH_PAIRS)"
-      echo
-      echo '```'
-      GLASSBENCH_BENCH_PAIRS="$tmp/cli" "$bench" --benchmark_min_time=0.2 2>/dev/null
-      echo '```'
-      echo
-    fi
   } >> "$tmp/bench.md"
 done
 {

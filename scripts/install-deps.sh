@@ -4,9 +4,9 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev libglm-dev libosmesa6-dev libtbb-dev
+  libembree-dev libopenimageio-dev openimageio-tools libglm-dev libosmesa6-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
-  gnuplot-nox fonts-dejavu-core jq hyperfine
+  gnuplot-nox fonts-dejavu-core jq
   chromium
   clang libclang-rt-14-dev
 )

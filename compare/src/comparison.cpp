@@ -4,13 +4,21 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 
 #include "glassbench/core/error.h"
 
+namespace OIIO = OIIO_NAMESPACE;
+
 namespace glassbench {
 
 namespace {
+
+bool stored_as_float(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    return in && in->spec().format.is_floating_point();
+}
 
 std::vector<std::string> compared_channels(const std::vector<std::string>& channels) {
     static const std::vector<std::string> auxiliary{"coverage", "rays", "tail", "undefined", "tir", "fresnel_clamped"};
@@ -247,17 +255,17 @@ Comparison compare_images(const Image& reference, const Image& test, InputInfo r
 }
 
 Comparison compare_files(const std::string& reference, const std::string& test, const CompareOptions& options) {
-    const ImageFile ref = read_image_file(reference), tst = read_image_file(test);
-    InputInfo ri = describe_input(reference, ref.image), ti = describe_input(test, tst.image);
-    ri.float_file = ref.float_format;
-    ti.float_file = tst.float_format;
+    const Image ref = read_image(reference), tst = read_image(test);
+    InputInfo ri = describe_input(reference, ref), ti = describe_input(test, tst);
+    ri.float_file = stored_as_float(reference);
+    ti.float_file = stored_as_float(test);
     Image mask;
     if (!options.mask.empty()) {
         ReadOptions raw;
         raw.decode = Decode::raw;
         mask = read_image(options.mask, raw);
     }
-    return compare_images(ref.image, tst.image, std::move(ri), std::move(ti), options, options.mask.empty() ? nullptr : &mask);
+    return compare_images(ref, tst, std::move(ri), std::move(ti), options, options.mask.empty() ? nullptr : &mask);
 }
 
 }  // namespace glassbench

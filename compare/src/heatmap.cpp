@@ -4,10 +4,14 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 
 #include "glassbench/core/error.h"
-#include "glassbench/core/oiio_module.h"
 #include "glassbench/compare/statistics.h"
+
+namespace OIIO = OIIO_NAMESPACE;
+namespace IBA = OIIO::ImageBufAlgo;
 
 namespace glassbench {
 
@@ -18,46 +22,50 @@ constexpr int margin = 8;
 constexpr int bar_width = 16;
 constexpr int min_body_height = 120;
 
-Image rgb_canvas(int w, int h) {
-    Image canvas(w, h, {"R", "G", "B"});
-    std::fill(canvas.pixels.begin(), canvas.pixels.end(), background);
-    return canvas;
+OIIO::ImageBuf rgb_canvas(int w, int h) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
+    const float bg[3] = {background, background, background};
+    IBA::fill(buf, bg);
+    return buf;
 }
 
 // Colour-maps a plane of positions in [0, 1] (linear output, as OIIO defines its maps).
-Image colour_mapped(const std::vector<float>& t, int w, int h, const std::string& map) {
-    Image out(w, h, {"R", "G", "B"});
-    oiio_module::functions().colour_map(t.data(), t.size(), map, out.pixels.data());
+OIIO::ImageBuf colour_mapped(const std::vector<float>& t, int w, int h, const std::string& map) {
+    OIIO::ImageBuf src(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT));
+    src.set_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, t.data());
+    OIIO::ImageBuf out = IBA::color_map(src, 0, map);
+    if (out.has_error()) throw Error("colour map " + map + ": " + out.geterror());
     return out;
 }
 
-void draw_text(Image& canvas, int x, int y, const std::string& text, const HeatmapOptions& o) {
-    oiio_module::functions().draw_text(canvas.pixels.data(), canvas.width, canvas.height, x, y, text, o.font_size,
-                                       o.font);
+void draw_text(OIIO::ImageBuf& buf, int x, int y, const std::string& text, const HeatmapOptions& o) {
+    const float white[3] = {1, 1, 1};
+    if (!IBA::render_text(buf, x, y, text, o.font_size, o.font, white))
+        throw Error("cannot draw text with font " + o.font + ": " + buf.geterror());
 }
 
-// Copies src's RGB onto canvas with its top left corner at (x0, y0), clipped to the canvas.
-void paste(Image& canvas, int x0, int y0, const Image& src) {
-    const Image rgb = src.num_channels() == 3 ? src : src.select({"R", "G", "B"});
-    for (int y = std::max(0, -y0); y < rgb.height && y0 + y < canvas.height; ++y)
-        for (int x = std::max(0, -x0); x < rgb.width && x0 + x < canvas.width; ++x)
-            for (int c = 0; c < 3; ++c) canvas.at(x0 + x, y0 + y, c) = rgb.at(x, y, c);
+Image to_image(const OIIO::ImageBuf& buf) {
+    const auto& spec = buf.spec();
+    Image img(spec.width, spec.height, {"R", "G", "B"});
+    buf.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, img.pixels.data());
+    return img;
 }
 
-void fill_row(Image& canvas, int x0, int x1, int y, const float (&colour)[3]) {
-    if (y < 0 || y >= canvas.height) return;
-    for (int x = std::max(0, x0); x < std::min(x1, canvas.width); ++x)
-        for (int c = 0; c < 3; ++c) canvas.at(x, y, c) = colour[c];
+OIIO::ImageBuf to_buf(const Image& img) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(img.width, img.height, 3, OIIO::TypeDesc::FLOAT));
+    const Image rgb = img.num_channels() == 3 ? img : img.select({"R", "G", "B"});
+    buf.set_pixels(OIIO::ROI(0, img.width, 0, img.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+    return buf;
 }
 
 std::string tick_label(double v) { return fmt::format("{:.3g}", v); }
 
 // The colour bar at (x0, y0) of height h, ticks and labels to its right.
-void draw_colour_bar(Image& canvas, int x0, int y0, int h, const HeatRange& range, const HeatmapOptions& o) {
+void draw_colour_bar(OIIO::ImageBuf& canvas, int x0, int y0, int h, const HeatRange& range, const HeatmapOptions& o) {
     std::vector<float> t(static_cast<std::size_t>(bar_width) * h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < bar_width; ++x) t[static_cast<std::size_t>(y) * bar_width + x] = 1.0f - (y + 0.5f) / h;
-    paste(canvas, x0, y0, colour_mapped(t, bar_width, h, o.colormap));
+    IBA::paste(canvas, x0, y0, 0, 0, colour_mapped(t, bar_width, h, o.colormap));
     const int ticks = std::clamp(h / 40, 2, 6);
     const float white[3] = {1, 1, 1};
     for (int k = 0; k < ticks; ++k) {
@@ -66,7 +74,7 @@ void draw_colour_bar(Image& canvas, int x0, int y0, int h, const HeatRange& rang
                              ? std::pow(10.0, std::log10(range.lo) + f * (std::log10(range.hi) - std::log10(range.lo)))
                              : range.lo + f * (range.hi - range.lo);
         const int y = y0 + static_cast<int>(std::lround((1 - f) * (h - 1)));
-        fill_row(canvas, x0 + bar_width, x0 + bar_width + 3, y, white);
+        IBA::fill(canvas, white, OIIO::ROI(x0 + bar_width, x0 + bar_width + 3, y, y + 1));
         draw_text(canvas, x0 + bar_width + 5, y + o.font_size / 2 - 1, tick_label(v), o);
     }
 }
@@ -114,19 +122,19 @@ Image render_heatmap(FloatView values, int width, int height, const std::vector<
         throw InputError(fmt::format("colour map '{}': must be one of {}", o.colormap, fmt::join(maps, ", ")));
     const int title_h = o.font_size + 8, body_h = std::max(height, min_body_height);
     const int label_w = 7 * o.font_size / 2 + 8;  // room for "1.23e-05" at this font size
-    Image canvas = rgb_canvas(width + 2 * margin + bar_width + label_w, title_h + body_h);
+    OIIO::ImageBuf canvas = rgb_canvas(width + 2 * margin + bar_width + label_w, title_h + body_h);
     std::vector<float> t(values.size());
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = heat_position(values[i], range, o.scale);
-    Image mapped = colour_mapped(t, width, height, o.colormap);
+    OIIO::ImageBuf mapped = colour_mapped(t, width, height, o.colormap);
     const float grey[3] = {0.2f, 0.2f, 0.2f};
     for (std::size_t i = 0; i < valid.size(); ++i)
-        if (!valid[i]) std::copy(grey, grey + 3, mapped.pixels.begin() + 3 * static_cast<std::ptrdiff_t>(i));
-    paste(canvas, 0, title_h, mapped);
+        if (!valid[i]) mapped.setpixel(static_cast<int>(i % width), static_cast<int>(i / width), grey, 3);
+    IBA::paste(canvas, 0, title_h, 0, 0, mapped);
     // Keep half a label's height free above and below the bar so the end labels are not clipped.
     const int pad = o.font_size / 2 + 3;
     draw_colour_bar(canvas, width + margin, title_h + pad, body_h - 2 * pad, range, o);
     draw_text(canvas, width + margin, o.font_size + 2, o.title + (o.scale == HeatScale::log ? " (log)" : ""), o);
-    return canvas;
+    return to_image(canvas);
 }
 
 double automatic_exposure(const ColourPlanes& reference) {
@@ -141,7 +149,7 @@ Image render_sheet(const ColourPlanes& reference, const ColourPlanes& test, cons
                    const HeatmapOptions& o) {
     const int w = reference.width, h = reference.height, label_h = o.font_size + 8;
     // The heatmap brings its own title row of label_h, so all three panels start at the same height.
-    Image sheet = rgb_canvas(2 * (w + margin) + heatmap.width, std::max(label_h + h, heatmap.height));
+    OIIO::ImageBuf sheet = rgb_canvas(2 * (w + margin) + heatmap.width, std::max(label_h + h, heatmap.height));
     const float gain = static_cast<float>(std::exp2(exposure));
     const std::pair<const ColourPlanes*, const char*> panels[2] = {{&reference, "reference"}, {&test, "test"}};
     for (int p = 0; p < 2; ++p) {
@@ -152,12 +160,12 @@ Image render_sheet(const ColourPlanes& reference, const ColourPlanes& test, cons
             img.pixels[3 * i + 1] = std::clamp(gain * c.g[i], 0.0f, 1.0f);
             img.pixels[3 * i + 2] = std::clamp(gain * c.b[i], 0.0f, 1.0f);
         }
-        paste(sheet, p * (w + margin), label_h, img);
+        IBA::paste(sheet, p * (w + margin), label_h, 0, 0, to_buf(img));
         const std::string ev = exposure != 0 ? fmt::format(" {:+.1f} EV", exposure) : "";
         draw_text(sheet, p * (w + margin), o.font_size + 2, panels[p].second + ev, o);
     }
-    paste(sheet, 2 * (w + margin), 0, heatmap);
-    return sheet;
+    IBA::paste(sheet, 2 * (w + margin), 0, 0, 0, to_buf(heatmap));
+    return to_image(sheet);
 }
 
 }  // namespace glassbench

@@ -8,16 +8,20 @@
 #include <fstream>
 #include <iterator>
 
+#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
-#include "glassbench/core/oiio_module.h"
-#include "image_files.h"
 
+namespace OIIO = OIIO_NAMESPACE;
 namespace fs = std::filesystem;
 
 namespace glassbench {
+
+namespace {
+const std::string kAttributePrefix = "glassbench:";  // EXR header attributes holding Image::attributes
+}  // namespace
 
 Image::Image(int w, int h, std::vector<std::string> names)
     : width(w), height(h), channels(std::move(names)),
@@ -52,6 +56,16 @@ float linear_to_srgb(float v) {
 }
 
 namespace {
+
+std::vector<std::string> channel_names(const OIIO::ImageSpec& spec) {
+    std::vector<std::string> names;
+    for (int c = 0; c < spec.nchannels; ++c) {
+        std::string n = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c] : "";
+        if (n.empty()) n = "C" + std::to_string(c);
+        names.push_back(n);
+    }
+    return names;
+}
 
 void check_readable(const std::string& path) {
     std::error_code ec;
@@ -126,12 +140,8 @@ std::uint32_t big_endian(const unsigned char* p) {
 // left to OIIO, which names the format problem.
 void check_png_structure(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    static const char signature[] = "\x89PNG\r\n\x1a\n";
-    // Only a PNG is read whole: other files are not copied into memory to learn they are not one.
-    char head[8] = {};
-    if (!in.read(head, 8) || std::string(head, 8) != std::string(signature, 8)) return;
-    in.seekg(0);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    static const char signature[] = "\x89PNG\r\n\x1a\n";
     if (bytes.size() < 8 || bytes.compare(0, 8, signature, 8) != 0) return;
     const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
     const auto fail = [&](const std::string& why) {
@@ -153,31 +163,41 @@ void check_png_structure(const std::string& path) {
 
 }  // namespace
 
-ImageFile read_image_file(const std::string& path, const ReadOptions& options) {
+Image read_image(const std::string& path, const ReadOptions& options) {
     check_readable(path);
     check_exr_header(path);
     check_png_structure(path);
-    oiio_module::DecodedImage file;
-    if (!image_files::read_exr(path, options.max_pixels, file) && !image_files::read_png(path, options.max_pixels, file))
-        oiio_module::functions().read(path, options.max_pixels, file);
-    ImageFile result;
-    Image& image = result.image;
-    image.width = file.width;
-    image.height = file.height;
-    image.channels = std::move(file.channels);
-    image.pixels = std::move(file.pixels);
-    image.attributes = std::move(file.attributes);
-    result.float_format = file.float_format;
-    if (!file.float_format && options.decode == Decode::srgb_to_linear) {
-        const int alpha = file.alpha_channel;
-        const int nc = image.num_channels();
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        std::string why = OIIO::geterror();
+        if (why.empty()) why = "not a readable image";
+        std::replace(why.begin(), why.end(), '\n', ' ');
+        throw InputError(path + ": " + why);
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(path + ": image has no pixels");
+    if (static_cast<long long>(spec.width) * spec.height > options.max_pixels)
+        throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " pixels exceeds the limit of " + std::to_string(options.max_pixels) + " pixels");
+    Image image(spec.width, spec.height, channel_names(spec));
+    for (const OIIO::ParamValue& p : spec.extra_attribs)
+        if (p.type() == OIIO::TypeDesc::STRING && OIIO::Strutil::starts_with(p.name().string(), kAttributePrefix))
+            image.attributes.emplace_back(p.name().string().substr(kAttributePrefix.size()), p.get_string());
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+        std::string why = in->geterror();
+        std::replace(why.begin(), why.end(), '\n', ' ');
+        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
+    }
+    const bool integer_format = !spec.format.is_floating_point();
+    if (integer_format && options.decode == Decode::srgb_to_linear) {
+        const int alpha = spec.alpha_channel;
+        const int nc = spec.nchannels;
         for (std::size_t i = 0; i < image.pixels.size(); ++i)
             if (static_cast<int>(i % nc) != alpha) image.pixels[i] = srgb_to_linear(image.pixels[i]);
     }
-    return result;
+    return image;
 }
-
-Image read_image(const std::string& path, const ReadOptions& options) { return read_image_file(path, options).image; }
 
 std::size_t count_nonfinite(const Image& image) {
     return static_cast<std::size_t>(std::count_if(image.pixels.begin(), image.pixels.end(),
@@ -186,14 +206,13 @@ std::size_t count_nonfinite(const Image& image) {
 
 namespace {
 
-oiio_module::Encoding encoding(int width, int height, int nchannels, bool uint8, const void* data) {
-    oiio_module::Encoding e;
-    e.width = width;
-    e.height = height;
-    e.nchannels = nchannels;
-    e.uint8 = uint8;
-    e.data = data;
-    return e;
+void write_with_oiio(const std::string& path, const std::string& tmp, const OIIO::ImageSpec& spec,
+                     OIIO::TypeDesc format, const void* data) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw OutputError(path + ": no image writer for this file extension");
+    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
+    if (!out->write_image(format, data)) throw OutputError(path + ": " + out->geterror());
+    if (!out->close()) throw OutputError(path + ": " + out->geterror());
 }
 
 void check_image(const std::string& path, const Image& image) {
@@ -206,12 +225,14 @@ void check_image(const std::string& path, const Image& image) {
 
 void write_exr(const std::string& path, const Image& image) {
     check_image(path, image);
-    oiio_module::Encoding e = encoding(image.width, image.height, image.num_channels(), false, image.pixels.data());
-    e.channels = image.channels;
-    e.alpha_channel = image.channel_index("A");
-    e.compression = "zip";
-    e.attributes = image.attributes;
-    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
+    OIIO::ImageSpec spec(image.width, image.height, image.num_channels(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channels;
+    spec.alpha_channel = image.channel_index("A");
+    spec.attribute("compression", "zip");
+    for (const auto& [key, value] : image.attributes) spec.attribute(kAttributePrefix + key, value);
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
+    });
 }
 
 void write_png(const std::string& path, const Image& image, const PngOptions& options) {
@@ -233,10 +254,12 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
                 bytes[(static_cast<std::size_t>(y) * image.width + x) * nc + c] =
                     static_cast<unsigned char>(std::lround(v * 255.0f));
             }
-    oiio_module::Encoding e = encoding(image.width, image.height, nc, true, bytes.data());
-    if (alpha >= 0) e.alpha_channel = 3;
-    e.colour_space = options.srgb ? "sRGB" : "Linear";
-    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
+    OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
+    if (alpha >= 0) spec.alpha_channel = 3;
+    spec.attribute("oiio:ColorSpace", options.srgb ? "sRGB" : "Linear");
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::UINT8, bytes.data());
+    });
 }
 
 namespace {
@@ -264,8 +287,10 @@ void write_image(const std::string& path, const Image& image, const PngOptions& 
     // .hdr, the only other extension output_extension accepts.
     if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
     const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
-    const oiio_module::Encoding e = encoding(rgb.width, rgb.height, 3, false, rgb.pixels.data());
-    write_atomically(path, [&](const std::string& tmp) { oiio_module::functions().write(path, tmp, e); });
+    OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
+    write_atomically(path, [&](const std::string& tmp) {
+        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+    });
 }
 
 }  // namespace glassbench

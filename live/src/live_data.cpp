@@ -4,13 +4,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include "glassbench/core/error.h"
 #include "glassbench/scene/glass.h"
 #include "glassbench/core/rgbe.h"
 #include "glassbench/core/image.h"
-#include "glassbench/core/oiio_module.h"
 #include "glassbench/scene/normal_map.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/raytrace/reference.h"
@@ -137,13 +137,18 @@ nlohmann::json references_json(const Scene& scene, const LiveOptions& options, c
 }
 
 std::string colormap_lut(const std::string& name) {
-    float ramp[256], rgb[3 * 256];
-    for (int i = 0; i < 256; ++i) ramp[i] = i / 255.0f;
-    oiio_module::functions().colour_map(ramp, 256, name, rgb);
+    OIIO::ImageBuf ramp(OIIO::ImageSpec(256, 1, 1, OIIO::TypeDesc::FLOAT));
+    for (int i = 0; i < 256; ++i) {
+        const float t = i / 255.0f;
+        ramp.setpixel(i, 0, &t, 1);
+    }
+    const OIIO::ImageBuf mapped = OIIO::ImageBufAlgo::color_map(ramp, 0, name);
+    if (mapped.has_error()) throw Error("live: colour map " + name + ": " + mapped.geterror());
     std::vector<std::uint8_t> bytes(256 * 3);
-    for (int i = 0; i < 256 * 3; ++i)
-        // OIIO's maps are linear: encode to sRGB for the page, as the PNG heatmaps are.
-        bytes[i] = static_cast<std::uint8_t>(std::lround(255.0f * linear_to_srgb(std::clamp(rgb[i], 0.0f, 1.0f))));
+    for (int i = 0; i < 256; ++i)
+        for (int c = 0; c < 3; ++c)
+            // OIIO's maps are linear: encode to sRGB for the page, as the PNG heatmaps are.
+            bytes[3 * i + c] = static_cast<std::uint8_t>(std::lround(255.0f * linear_to_srgb(std::clamp(mapped.getchannel(i, 0, 0, c), 0.0f, 1.0f))));
     return base64(bytes);
 }
 

@@ -5,7 +5,6 @@ glassbench_add_test(scene_tests
   equirect_map_test.cpp
   glass_test.cpp
   image_test.cpp
-  image_readers_test.cpp
   normal_map_test.cpp
   scene_file_test.cpp
 )

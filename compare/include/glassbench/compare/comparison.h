@@ -1,7 +1,7 @@
 // Comparison of a test image against a reference: reads both (any format OIIO reads), checks that
 // they are comparable, computes every per-pixel map (metrics.h, flip.h, ssim.h), the regions
 // (regions.h) and the statistics of every map in every region (statistics.h).
-// Depends on the foundation's image IO.
+// Depends on the foundation's image IO; OIIO is used (hidden) to learn a file's pixel format.
 #pragma once
 
 #include <string>

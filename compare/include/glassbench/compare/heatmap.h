@@ -1,7 +1,7 @@
 // Heatmaps: a per-pixel map colour-mapped through OIIO's colour maps, with a colour bar and
 // numeric labels drawn by OIIO's text rendering; and a labelled side-by-side sheet
 // (reference | test | heatmap) with one shared exposure. Results are linear RGB Images, so
-// write_png encodes them to sRGB correctly. Depends on OIIO (through core/oiio_module.h) and a TrueType font
+// write_png encodes them to sRGB correctly. Depends on OIIO (hidden) and a TrueType font
 // (DejaVu Sans from Debian's fonts-dejavu-core).
 #pragma once
 

@@ -1,8 +1,6 @@
-// Image: a float image with named channels, and reading/writing it.
+// Image: a float image with named channels, and reading/writing it through OpenImageIO.
 // Files are read as linear float (8/16-bit PNG/JPEG decoded from sRGB unless asked for raw values);
-// every write is atomic (temp file in the same directory, then rename). EXR and plain PNG files are
-// read with OpenEXR and libpng; everything else goes through OIIO, loaded on first use
-// (oiio_module.h).
+// every write is atomic (temp file in the same directory, then rename). Depends on OIIO (hidden).
 #pragma once
 
 #include <cstddef>
@@ -48,16 +46,8 @@ struct ReadOptions {
     long long max_pixels = 1LL << 28;        // larger images are rejected as bad input (memory guard)
 };
 
-struct ImageFile {
-    Image image;
-    bool float_format = false;  // stored as half/float (kept linear), not as integers
-};
-
 // Reads any image OIIO can read. Throws InputError naming the path for a missing, unreadable,
 // truncated, corrupt or oversized file.
-ImageFile read_image_file(const std::string& path, const ReadOptions& options = {});
-
-// read_image_file's image.
 Image read_image(const std::string& path, const ReadOptions& options = {});
 
 // Counts NaN and infinite values in the image.
