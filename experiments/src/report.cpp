@@ -172,11 +172,15 @@ std::string charts_section(const std::string& dir) {
         if (entry.path().extension() == ".svg") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     std::string html;
-    for (std::size_t k = 0; k < files.size(); ++k) {
-        const std::string svg = inline_svg(read_bytes(files[k].string()), fmt::format("c{}-", k));
-        if (svg.empty()) throw InputError(files[k].string() + ": not an SVG file (no <svg element)");
-        html += "<figure class=\"chart\">\n" + svg + "\n<figcaption>" + html_escape(files[k].stem().string()) +
-                "</figcaption></figure>\n";
+    // Each chart is an <img> of a data URI, never inlined markup: an image cannot run a script or
+    // reach the page, whatever the file holds.
+    for (const auto& file : files) {
+        const std::string svg = read_bytes(file.string());
+        if (svg.find("<svg") == std::string::npos) throw InputError(file.string() + ": not an SVG file (no <svg element)");
+        const std::string name = html_escape(file.stem().string());
+        html += "<figure class=\"chart\">\n<img alt=\"" + name + "\" src=\"data:image/svg+xml;base64," +
+                base64_encode(reinterpret_cast<const std::uint8_t*>(svg.data()), svg.size()) + "\">\n<figcaption>" +
+                name + "</figcaption></figure>\n";
     }
     return html.empty() ? "<p>No charts (charts/ holds no .svg file).</p>\n" : html;
 }

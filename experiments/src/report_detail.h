@@ -20,11 +20,6 @@ std::string cell_text(const nlohmann::json& value);
 // per key; scalars a key/value table; an array of objects a table with a row per element.
 std::string json_tables(const nlohmann::json& value, int heading_level = 4);
 
-// An SVG file's text ready to inline in HTML: the XML prolog and doctype dropped, and every id
-// (and reference to one) prefixed with `id_prefix` so several gnuplot charts share one page.
-// Returns an empty string if the text has no <svg element.
-std::string inline_svg(const std::string& svg_text, const std::string& id_prefix);
-
 // The page's stylesheet and script (report_page.cpp).
 std::string_view report_style();
 std::string_view report_script();

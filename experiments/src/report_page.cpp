@@ -16,7 +16,7 @@ table { border-collapse: collapse; margin: 0.5em 0 1em; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }
 thead th, tbody th { background: #eee; text-align: left; }
 #overview tbody tr { cursor: pointer; } #overview tr.selected td { background: #dde8f8; }
-.chart svg { width: 100%; max-width: 860px; height: auto; background: #fff; }
+.chart img { width: 100%; max-width: 860px; height: auto; background: #fff; }
 pre { background: #fff; border: 1px solid #ddd; padding: 0.5em; overflow: auto; max-height: 20em; }
 )css";
 }

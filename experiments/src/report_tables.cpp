@@ -117,18 +117,4 @@ std::string json_tables(const json& value, int heading_level) {
     return (scalars.empty() ? "" : "<table class=\"kv\">\n" + scalars + "</table>\n") + nested;
 }
 
-std::string inline_svg(const std::string& svg_text, const std::string& id_prefix) {
-    const auto start = svg_text.find("<svg");
-    if (start == std::string::npos) return {};
-    std::string out = svg_text.substr(start);
-    const std::pair<std::string, std::string> rewrites[] = {
-        {" id=\"", " id=\"" + id_prefix}, {" id='", " id='" + id_prefix}, {"href=\"#", "href=\"#" + id_prefix},
-        {"href='#", "href='#" + id_prefix}, {"url(#", "url(#" + id_prefix}};
-    for (const auto& [from, to] : rewrites) {
-        for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size()))
-            out.replace(at, from.size(), to);
-    }
-    return out;
-}
-
 }  // namespace glassbench::report_detail

@@ -87,8 +87,9 @@ TEST_F(ReportTest, PageHoldsEveryMethodImageChartAndTable) {
     EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
     EXPECT_EQ(count(html, "data:image/png;base64,"), static_cast<std::size_t>(fixture.rows));
     EXPECT_EQ(count(html, "class=\"row-detail\""), static_cast<std::size_t>(fixture.rows));
-    EXPECT_EQ(count(html, "<svg"), 2u);
-    for (const char* text : {">01_speed_accuracy<", ">02_error_budget<", "Speed vs accuracy", "Error budget", "Fresnel fit",
+    EXPECT_EQ(count(html, "data:image/svg+xml;base64,"), 2u);
+    // The charts' own text is inside their data URIs; their captions are on the page.
+    for (const char* text : {">01_speed_accuracy<", ">02_error_budget<", "Error budget", "Fresnel fit",
                              "second refraction", "share_percent", ">power<", ">object<", "ssim", "p95", "raster_first_frame_ms",
                              "material.ior = 1.52"})
         EXPECT_NE(html.find(text), std::string::npos) << text;
@@ -98,9 +99,6 @@ TEST_F(ReportTest, PageFetchesNothingFromOutside) {
     const std::string html = build_report(fixture.dir);
     for (const char* fetch : {"src=\"http", "src='http", "href=\"http", "<link", "url(http", "@import", "src=\"//"})
         EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
-    // The charts' ids are made unique per chart so the inline SVGs do not clash.
-    EXPECT_EQ(count(html, "id=\"c0-gnuplot_canvas\""), 1u);
-    EXPECT_EQ(count(html, "id=\"c1-gnuplot_canvas\""), 1u);
 }
 
 TEST_F(ReportTest, EmbeddedImagesRespectTheSizeCap) {
@@ -168,9 +166,18 @@ TEST_F(ReportTest, OptionalPartsMayBeAbsent) {
     fs::remove(fixture.dir + "/fit.json");
     const std::string html = build_report(fixture.dir);
     EXPECT_NE(html.find("No charts"), std::string::npos);
-    EXPECT_EQ(html.find("<svg"), std::string::npos);
+    EXPECT_EQ(html.find("data:image/svg+xml"), std::string::npos);
     EXPECT_EQ(html.find("Fresnel fit"), std::string::npos);
     EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
+}
+
+// A chart is shown as an image, so markup in it never becomes part of the page.
+TEST_F(ReportTest, ScriptInAChartDoesNotReachThePage) {
+    test::write_file(fixture.dir + "/charts/00_hostile.svg",
+                     "<svg xmlns=\"http://www.w3.org/2000/svg\"><script>window.injected = 1;</script></svg>");
+    const std::string html = build_report(fixture.dir);
+    EXPECT_EQ(html.find("window.injected"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"00_hostile\""), std::string::npos);
 }
 
 TEST_F(ReportTest, MalformedBudgetOrChartIsBadInput) {
