@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include <fmt/format.h>
+
+#include "glassbench/core/error.h"
 #include <unistd.h>
 
 namespace glassbench::app {
@@ -19,6 +21,12 @@ std::function<void(int, int)> progress_bar(const std::string& label) {
         fmt::print(stderr, "\r{} [{:<30}] {:3d}%{}", label, std::string(filled, '#'), percent, done >= total ? "\n" : "");
         std::fflush(stderr);
     };
+}
+
+void require_finite(const Image& image, const std::string& what) {
+    const std::size_t bad = count_nonfinite(image);
+    if (bad > 0)
+        throw Error(fmt::format("{}: the rendered image holds {} non-finite value(s) (NaN or infinity); nothing was written", what, bad));
 }
 
 Environment load_environment_noted(const Scene& scene) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "glassbench/core/image.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/scene.h"
 
@@ -16,6 +17,10 @@ void note(const std::string& text);
 // A progress bar "label [####    ] 42%" on stderr, redrawn in place, if stderr is a terminal;
 // otherwise an empty function (no progress output in logs and pipes).
 std::function<void(int done, int total)> progress_bar(const std::string& label);
+
+// Throws Error (exit 70: a renderer bug) if the image holds a NaN or an infinity; called on
+// every rendered image before it is written, so a broken render never exits 0.
+void require_finite(const Image& image, const std::string& what);
 
 // Loads the environment of a scene and notes on stderr anything it clamped.
 Environment load_environment_noted(const Scene& scene);

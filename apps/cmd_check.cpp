@@ -36,6 +36,9 @@ public:
 void run_check(const CheckArgs& a) {
     if (a.dir.empty() == a.images.empty()) throw InputError("check: give either REF TEST or --dir DIR");
     if (!a.json.empty()) check_output_path(a.json);
+    std::vector<std::string> inputs = a.images;
+    inputs.insert(inputs.end(), {a.bounds, a.common.mask});
+    check_outputs_are_not_inputs({a.json}, inputs);
     const Bounds bounds = load_bounds(a.bounds);
     const auto pairs = a.dir.empty() ? std::vector{std::pair{a.images[0], a.images[1]}} : pairs_in_directory(a.dir);
     // Every pair is compared before anything is printed: bad input anywhere means no report at all.

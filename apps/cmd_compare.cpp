@@ -55,6 +55,7 @@ void run_compare(CompareArgs a) {
         if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0))
             check_output_path(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
+    check_outputs_are_not_inputs({a.json, a.csv, a.maps, a.heatmap, a.sheet}, {a.reference, a.test, a.common.mask});
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
@@ -65,11 +66,13 @@ void run_compare(CompareArgs a) {
     std::error_code ec;
     if (create_out_dir && !fs::create_directories(a.out_dir, ec))
         throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
-    if (!a.json.empty()) write_text_file(a.json, comparison_json(c).dump(2) + "\n");
-    if (!a.maps.empty()) write_exr(a.maps, maps_image(c.maps));
-    if (!a.heatmap.empty()) write_image(a.heatmap, heat);
-    if (!a.sheet.empty()) write_image(a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho));
-    if (!a.csv.empty()) append_csv(a.csv, c);
+    OutputBatch batch;
+    if (!a.json.empty()) batch.add_text(a.json, comparison_json(c).dump(2) + "\n");
+    if (!a.maps.empty()) stage_exr(batch, a.maps, maps_image(c.maps));
+    if (!a.heatmap.empty()) stage_image(batch, a.heatmap, heat);
+    if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho));
+    if (!a.csv.empty()) append_csv(batch, a.csv, c);
+    batch.commit();
     fmt::print("{}", comparison_table(c, a.metric));
 }
 

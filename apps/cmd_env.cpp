@@ -2,6 +2,7 @@
 // exactly the texels both renderers sample.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,8 +10,10 @@
 #include "app_common.h"
 #include "commands.h"
 #include "glassbench/scene/environment.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
+#include "glassbench/core/memory_budget.h"
 #include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
@@ -37,21 +40,32 @@ void run_env(const EnvOptions& o) {
     if (o.width < 2 || o.width > 32768) throw InputError(fmt::format("--width: must be in [2, 32768], got {}", o.width));
     if (!o.faces.empty())
         for (const char* s : face_suffixes()) check_image_output_path(face_path(o.faces, s));
-    if (!o.equirect.empty()) check_image_output_path(o.equirect);
+    if (!o.equirect.empty()) {
+        check_image_output_path(o.equirect);
+        check_memory_budget(static_cast<std::uint64_t>(o.width) * (o.width / 2), 3 * sizeof(float),
+                            fmt::format("--equirect: an export of {}x{} pixels", o.width, o.width / 2));
+    }
     const Scene scene = load_scene(o.scene);
     const Environment env = load_environment_noted(scene);
+    // Every output is staged before any lands, so a failure leaves none of them.
+    OutputBatch batch;
+    std::vector<std::string> written;
     if (!o.faces.empty()) {
         const auto faces = cube_to_face_images(env.cube());
         for (int f = 0; f < 6; ++f) {
-            const std::string path = face_path(o.faces, face_suffixes()[f]);
-            write_image(path, faces[f]);
-            fmt::print("{}\n", path);
+            written.push_back(face_path(o.faces, face_suffixes()[f]));
+            require_finite(faces[f], "env: face " + written.back());
+            stage_image(batch, written.back(), faces[f]);
         }
     }
     if (!o.equirect.empty()) {
-        write_image(o.equirect, cube_to_equirect(env.cube(), o.width));
-        fmt::print("{}\n", o.equirect);
+        const Image equirect = cube_to_equirect(env.cube(), o.width);
+        require_finite(equirect, "env: equirect " + o.equirect);
+        stage_image(batch, o.equirect, equirect);
+        written.push_back(o.equirect);
     }
+    batch.commit();
+    for (const auto& path : written) fmt::print("{}\n", path);
 }
 
 }  // namespace

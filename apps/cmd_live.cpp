@@ -9,6 +9,7 @@
 
 #include "app_common.h"
 #include "commands.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/live/live.h"
 #include "glassbench/scene/scene_file.h"
@@ -25,12 +26,11 @@ struct LiveCommandOptions {
 
 void run_live(LiveCommandOptions& o) {
     validate_live_options(o.live);
-    std::error_code ec;
-    std::filesystem::create_directories(o.dir, ec);
-    if (ec) throw OutputError(fmt::format("-o {}: cannot create the directory: {}", o.dir, ec.message()));
     const Scene scene = load_scene(o.scene);
+    CreatedDirectory dir(o.dir);  // removed again if the page cannot be made (a bad --env)
     o.live.progress = progress_bar("references");
     const LivePageSummary s = write_live_page(scene, o.live, o.dir);
+    dir.keep();
     fmt::print("{}\n", (std::filesystem::path(o.dir) / "live.html").string());
     note(fmt::format("{} environments, {} reference images, {:.1f} MB", s.environments, s.references, s.bytes / 1e6));
 }

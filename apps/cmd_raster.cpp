@@ -37,11 +37,13 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 
 void run_raster(const RasterOptions& o) {
     check_output_path(o.output);
+    check_outputs_are_not_inputs({o.output}, {o.scene});
     Scene scene = load_scene(o.scene);
     apply_overrides(o, scene.raster);
     RasterRenderer renderer(scene);  // checks the method and the GL limits before any real work
     renderer.set_environment(load_environment_noted(scene));
     const Image image = renderer.render();
+    require_finite(image, "raster " + scene.raster.method);
     write_image(o.output, image);
     const RasterStats s = raster_stats(image);
     note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",

@@ -31,6 +31,16 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The range scene files allow for reference.seed (2^53: every seed is exact in a JSON number);
+// parsed as text because CLI11 wraps "-1" and saturates 2^64 into an unsigned option.
+unsigned long long parse_seed(const std::string& text) {
+    constexpr unsigned long long max_seed = 1ull << 53;
+    const bool digits = !text.empty() && text.size() <= 16 && text.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stoull(text) > max_seed)
+        throw InputError(fmt::format("--seed: must be an integer in [0, {}], got '{}'", max_seed, text));
+    return std::stoull(text);
+}
+
 void apply_overrides(const CLI::App& cmd, const ReferenceOptions& o, ReferenceSettings& s) {
     if (cmd.count("--spp")) s.spp = o.overrides.spp;
     if (cmd.count("--max-depth")) s.max_depth = o.overrides.max_depth;
@@ -44,6 +54,7 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
     const auto ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : std::string();
     if (ext != ".exr") throw InputError("-o " + o.output + ": the reference writes multi-layer OpenEXR, use a .exr path");
     check_output_path(o.output);
+    check_outputs_are_not_inputs({o.output}, {o.scene});
     const auto t_load = std::chrono::steady_clock::now();
     Scene scene = load_scene(o.scene);
     apply_overrides(cmd, o, scene.reference);
@@ -55,6 +66,7 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
     options.threads = o.threads;
     options.progress = progress_bar("reference");
     const ReferenceImage result = renderer.render(options);
+    require_finite(result.image, "reference");
     const auto t_write = std::chrono::steady_clock::now();
     write_exr(o.output, result.image);
     const double write_s = seconds_since(t_write);
@@ -82,7 +94,10 @@ void add_reference_command(CLI::App& root) {
     cmd->add_option("--min-weight", o->overrides.min_weight, "Cut branches below this throughput, (0, 1)");
     cmd->add_option("--geometry", o->geometry, "analytic sphere or the raster's mesh")->check(CLI::IsMember({"analytic", "mesh"}));
     cmd->add_option("--mode", o->mode, "split (deterministic ray tree) or path (stochastic)")->check(CLI::IsMember({"split", "path"}));
-    cmd->add_option("--seed", o->overrides.seed, "RNG key for jitter and path sampling");
+    cmd->add_option_function<std::string>(
+           "--seed", [o](const std::string& text) { o->overrides.seed = parse_seed(text); },
+           "RNG key for jitter and path sampling, [0, 2^53]")
+        ->type_name("UINT");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
     cmd->callback([o, cmd] { run_reference(*cmd, *o); });

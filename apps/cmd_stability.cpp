@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "compare_options.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/experiments/stability.h"
 
@@ -39,7 +40,9 @@ void add_stability_command(CLI::App& root) {
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
     cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
     cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
-    cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")->capture_default_str();
+    cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")
+        ->capture_default_str()
+        ->check(finite_number());
     cmd->callback([o] { run_stability_command(*o); });
 }
 

@@ -16,11 +16,14 @@ void add_compare_options(CLI::App* cmd, CompareCli& o) {
     cmd->add_option("--mask", o.mask, "Mask image for the regions (channel coverage, A or the first); same size");
     cmd->add_option("--thresholds", o.thresholds, "Report the fraction of pixels over each value")
         ->delimiter(',')
+        ->check(finite_number())
         ->check(CLI::Range(0.0, 1e30));
     cmd->add_option("--ppd", o.ppd, "FLIP viewing condition, pixels per degree (default 67.02)")
+        ->check(finite_number())
         ->check(CLI::Range(1.0, 1000.0));
     cmd->add_option("--relative-epsilon", o.relative_epsilon,
                     "Epsilon of the relative difference |t - r| / (|r| + eps), linear units (default 0.01)")
+        ->check(finite_number())
         ->check(CLI::Range(1e-30, 1e30));
     cmd->add_option("--silhouette-radius", o.silhouette_radius, "Half-width of the silhouette band, pixels")
         ->check(CLI::Range(0, 64));
@@ -47,6 +50,20 @@ double parse_number(const std::string& option, const std::string& text) {
         used = 0;
     }
     if (used != text.size() || !std::isfinite(v)) throw InputError(option + ": expected a number, got '" + text + "'");
+    return v;
+}
+
+const CLI::Validator& finite_number() {
+    static const CLI::Validator v(
+        [](std::string& text) {
+            try {
+                parse_number("", text);
+            } catch (const InputError&) {
+                return std::string("expected a finite number, got '") + text + "'";
+            }
+            return std::string();
+        },
+        "FINITE");
     return v;
 }
 

@@ -11,6 +11,7 @@
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace glassbench::app {
@@ -45,5 +46,9 @@ HeatmapOptions heatmap_options(const HeatmapCli& o, const std::string& metric, b
 
 // A whole-string finite number; throws InputError naming the option otherwise.
 double parse_number(const std::string& option, const std::string& text);
+
+// CLI11 validator: the value is a finite number (CLI::Range lets NaN through: every comparison
+// with NaN is false). Every floating-point option uses it before its range.
+const CLI::Validator& finite_number();
 
 }  // namespace glassbench::app

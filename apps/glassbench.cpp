@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);
-        fmt::print(stderr, "glassbench: usage error: {} (see glassbench --help)\n", e.what());
+        fmt::print(stderr, "glassbench: usage error: {} (see glassbench --help)\n", glassbench::printable_message(e.what()));
         return static_cast<int>(ExitCode::usage);
     } catch (const glassbench::Error& e) {
         fmt::print(stderr, "glassbench: error: {}\n", e.what());
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "glassbench: error: out of memory\n");
         return static_cast<int>(ExitCode::internal);
     } catch (const std::exception& e) {
-        fmt::print(stderr, "glassbench: internal error: {}\n", e.what());
+        fmt::print(stderr, "glassbench: internal error: {}\n", glassbench::printable_message(e.what()));
         return static_cast<int>(ExitCode::internal);
     }
     return static_cast<int>(ExitCode::ok);

@@ -152,13 +152,6 @@ std::string csv_field(const std::string& s) {
 // Full float precision for machine-read files.
 std::string csv_number(double v) { return std::isinf(v) ? "inf" : fmt::format("{:.9g}", v); }
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 }  // namespace
 
 std::string csv_header() { return fmt::format("reference,test,flip,region,pixels,{}", fmt::join(csv_quantities(), ",")); }
@@ -168,8 +161,7 @@ namespace {
 // The existing text of the CSV file (empty if there is none), after checking its header.
 std::string existing_csv(const std::string& path) {
     check_output_path(path);
-    std::error_code ec;
-    const std::string text = std::filesystem::exists(path, ec) ? read_text(path) : std::string();
+    const std::string text = existing_output_text(path);
     if (!text.empty() && text.substr(0, text.find('\n')) != csv_header())
         throw InputError(path + ": existing CSV has different columns; not appending");
     return text;
@@ -179,7 +171,7 @@ std::string existing_csv(const std::string& path) {
 
 void check_csv_appendable(const std::string& path) { existing_csv(path); }
 
-void append_csv(const std::string& path, const Comparison& c) {
+void append_csv(OutputBatch& batch, const std::string& path, const Comparison& c) {
     std::string text = existing_csv(path);
     if (text.empty()) text = csv_header() + "\n";
     if (text.back() != '\n') text += '\n';
@@ -189,7 +181,7 @@ void append_csv(const std::string& path, const Comparison& c) {
         for (const auto& q : csv_quantities()) text += "," + (rs.pixels ? csv_number(c.quantity(rs.region, q)) : std::string());
         text += "\n";
     }
-    write_text_file(path, text);
+    batch.add_text(path, text);
 }
 
 }  // namespace glassbench

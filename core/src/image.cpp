@@ -1,18 +1,23 @@
 #include "glassbench/core/image.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <cstring>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/input_file.h"
+#include "glassbench/core/memory_budget.h"
+#include "png_check.h"
 
 namespace OIIO = OIIO_NAMESPACE;
 namespace fs = std::filesystem;
@@ -63,13 +68,6 @@ std::vector<std::string> channel_names(const OIIO::ImageSpec& spec) {
     return names;
 }
 
-void check_readable(const std::string& path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": file does not exist");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not an image");
-    if (fs::file_size(path, ec) == 0) throw InputError(path + ": file is empty");
-}
-
 // OpenEXR 3.1 allocates and clears an attribute's declared size before reading it, so a few bytes
 // declaring a 2 GB string cost gigabytes and seconds (found by fuzz_image_reader). An attribute
 // (name, type, int32 little-endian size, value: OpenEXR file layout, "Header Attributes") can never
@@ -101,8 +99,6 @@ void check_exr_header(const std::string& path) {
                                                             static_cast<std::uint32_t>(size_bytes[3]) << 24);
         const long long rest = file_size - static_cast<long long>(in.tellg());
         if (size < 0 || size > rest) {
-            // The name is file bytes: keep the message one printable line.
-            std::replace_if(name.begin(), name.end(), [](char c) { return c < 0x20 || c > 0x7e; }, '?');
             throw InputError(path + ": EXR header attribute '" + name + "' declares " + std::to_string(size) +
                              " bytes, more than the " + std::to_string(rest) + " left in the file");
         }
@@ -110,64 +106,16 @@ void check_exr_header(const std::string& path) {
     }
 }
 
-// CRC-32 of PNG chunks (ISO 3309 polynomial, PNG specification section 5.5).
-std::uint32_t png_crc(const unsigned char* data, std::size_t size) {
-    static const std::array<std::uint32_t, 256> table = [] {
-        std::array<std::uint32_t, 256> t{};
-        for (std::uint32_t n = 0; n < 256; ++n) {
-            std::uint32_t c = n;
-            for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-            t[n] = c;
-        }
-        return t;
-    }();
-    std::uint32_t c = 0xFFFFFFFFu;
-    for (std::size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xFF] ^ (c >> 8);
-    return c ^ 0xFFFFFFFFu;
-}
-
-std::uint32_t big_endian(const unsigned char* p) {
-    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
-}
-
-// libpng reports a truncated or corrupt file by printing "libpng error: ..." on stderr itself
-// before OIIO sees the failure, so such files are refused here first: every chunk must lie inside
-// the file with a matching CRC, and the last must be IEND. Files without the PNG signature are
-// left to OIIO, which names the format problem.
-void check_png_structure(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    static const char signature[] = "\x89PNG\r\n\x1a\n";
-    if (bytes.size() < 8 || bytes.compare(0, 8, signature, 8) != 0) return;
-    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-    const auto fail = [&](const std::string& why) {
-        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
-    };
-    std::size_t at = 8;
-    std::string type;
-    while (type != "IEND") {
-        if (bytes.size() - at < 12) fail(fmt::format("the file ends inside a chunk header at byte {}", at));
-        const std::size_t length = big_endian(b + at);
-        type = bytes.substr(at + 4, 4);
-        if (length > bytes.size() - at - 12)
-            fail(fmt::format("PNG chunk at byte {} needs {} bytes, the file ends {} bytes later", at, length + 12, bytes.size() - at));
-        if (png_crc(b + at + 4, length + 4) != big_endian(b + at + 8 + length))
-            fail(fmt::format("PNG chunk at byte {} has a wrong CRC", at));
-        at += length + 12;
-    }
-}
-
 }  // namespace
 
 Image read_image(const std::string& path, const ReadOptions& options) {
-    check_readable(path);
+    check_input_file(path, "an image");
     check_exr_header(path);
-    check_png_structure(path);
+    detail::check_png_file(path);
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         std::string why = OIIO::geterror();
         if (why.empty()) why = "not a readable image";
-        std::replace(why.begin(), why.end(), '\n', ' ');
         throw InputError(path + ": " + why);
     }
     const OIIO::ImageSpec& spec = in->spec();
@@ -176,10 +124,15 @@ Image read_image(const std::string& path, const ReadOptions& options) {
     if (static_cast<long long>(spec.width) * spec.height > options.max_pixels)
         throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                          " pixels exceeds the limit of " + std::to_string(options.max_pixels) + " pixels");
+    check_memory_budget(static_cast<std::uint64_t>(spec.width) * spec.height * spec.nchannels, sizeof(float),
+                        path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
+                            std::to_string(spec.nchannels) + " channels");
     Image image(spec.width, spec.height, channel_names(spec));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-        std::string why = in->geterror();
-        std::replace(why.begin(), why.end(), '\n', ' ');
+    // The TIFF and JPEG readers report a truncated file as success, with zeros or grey for the
+    // missing rows, and leave only an error message: a message is a failure.
+    const bool read = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
+    const std::string why = in->geterror();
+    if (!read || !why.empty()) {
         throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + why);
     }
     const bool integer_format = !spec.format.is_floating_point();
@@ -199,13 +152,64 @@ std::size_t count_nonfinite(const Image& image) {
 
 namespace {
 
-void write_with_oiio(const std::string& path, const std::string& tmp, const OIIO::ImageSpec& spec,
-                     OIIO::TypeDesc format, const void* data) {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw OutputError(path + ": no image writer for this file extension");
-    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
-    if (!out->write_image(format, data)) throw OutputError(path + ": " + out->geterror());
-    if (!out->close()) throw OutputError(path + ": " + out->geterror());
+// The encoder writes through this proxy into the output's temporary file, so a failed write
+// reports the system's reason ("No space left on device") under the output's own name.
+class DescriptorOutput : public OIIO::Filesystem::IOProxy {
+public:
+    DescriptorOutput(const std::string& name, const std::string& tmp)
+        : IOProxy(name, Write), m_fd(::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)) {
+        if (m_fd < 0) throw OutputError(name + ": cannot write: " + std::strerror(errno));
+    }
+    ~DescriptorOutput() override { close(); }
+    const char* proxytype() const override { return "glassbench-descriptor"; }
+    void close() override {
+        if (m_fd >= 0 && ::close(m_fd) != 0 && m_errno == 0) m_errno = errno;
+        m_fd = -1;
+        m_mode = Closed;
+    }
+    std::size_t write(const void* buf, std::size_t size) override {
+        const std::size_t n = pwrite(buf, size, m_pos);
+        m_pos += static_cast<std::int64_t>(n);
+        m_end = std::max(m_end, m_pos);
+        return n;
+    }
+    std::size_t pwrite(const void* buf, std::size_t size, std::int64_t offset) override {
+        std::size_t done = 0;
+        while (done < size && m_fd >= 0) {
+            const ssize_t n = ::pwrite(m_fd, static_cast<const char*>(buf) + done, size - done, offset + done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                if (m_errno == 0) m_errno = n < 0 ? errno : ENOSPC;
+                break;
+            }
+            done += static_cast<std::size_t>(n);
+        }
+        return done;
+    }
+    std::size_t size() const override { return static_cast<std::size_t>(m_end); }
+    // The first failure's reason, or empty.
+    std::string failure() const { return m_errno ? std::strerror(m_errno) : ""; }
+
+private:
+    int m_fd;
+    int m_errno = 0;
+    std::int64_t m_end = 0;
+};
+
+// Encodes into `tmp` in the format of `format_name`'s extension; names `name` in errors.
+void encode(const std::string& name, const std::string& format_name, const std::string& tmp,
+            const OIIO::ImageSpec& spec, OIIO::TypeDesc format, const void* data) {
+    DescriptorOutput proxy(name, tmp);
+    auto out = OIIO::ImageOutput::create(format_name, &proxy);
+    if (!out) throw OutputError(name + ": no image writer for this file extension");
+    const auto fail = [&](std::string why) {
+        if (!proxy.failure().empty()) why = proxy.failure();
+        throw OutputError(name + ": cannot write: " + why);
+    };
+    if (!out->open(format_name, spec) || !out->write_image(format, data)) fail(out->geterror());
+    if (!out->close()) fail(out->geterror());
+    proxy.close();
+    if (!proxy.failure().empty()) fail("");
 }
 
 void check_image(const std::string& path, const Image& image) {
@@ -214,20 +218,7 @@ void check_image(const std::string& path, const Image& image) {
         throw Error(path + ": image to write is empty or inconsistent");
 }
 
-}  // namespace
-
-void write_exr(const std::string& path, const Image& image) {
-    check_image(path, image);
-    OIIO::ImageSpec spec(image.width, image.height, image.num_channels(), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = image.channels;
-    spec.alpha_channel = image.channel_index("A");
-    spec.attribute("compression", "zip");
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
-    });
-}
-
-void write_png(const std::string& path, const Image& image, const PngOptions& options) {
+void stage_png(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& options) {
     check_image(path, image);
     if (image.num_channels() < 3) throw Error(path + ": PNG output needs at least three channels");
     const int alpha = image.channel_index("A");
@@ -249,14 +240,10 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
     OIIO::ImageSpec spec(image.width, image.height, nc, OIIO::TypeDesc::UINT8);
     if (alpha >= 0) spec.alpha_channel = 3;
     spec.attribute("oiio:ColorSpace", options.srgb ? "sRGB" : "Linear");
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::UINT8, bytes.data());
-    });
+    encode(path, "out.png", batch.add(path), spec, OIIO::TypeDesc::UINT8, bytes.data());
 }
 
-namespace {
-
-// The lower-case extension of an image output path; throws OutputError if write_image cannot write it.
+// The lower-case extension of an image output path; throws OutputError if stage_image cannot write it.
 std::string output_extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -267,22 +254,47 @@ std::string output_extension(const std::string& path) {
 
 }  // namespace
 
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image) {
+    check_image(path, image);
+    OIIO::ImageSpec spec(image.width, image.height, image.num_channels(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channels;
+    spec.alpha_channel = image.channel_index("A");
+    spec.attribute("compression", "zip");
+    encode(path, "out.exr", batch.add(path), spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
+}
+
+void write_exr(const std::string& path, const Image& image) {
+    OutputBatch batch;
+    stage_exr(batch, path, image);
+    batch.commit();
+}
+
+void write_png(const std::string& path, const Image& image, const PngOptions& options) {
+    OutputBatch batch;
+    stage_png(batch, path, image, options);
+    batch.commit();
+}
+
 void check_image_output_path(const std::string& path) {
     output_extension(path);
     check_output_path(path);
 }
 
-void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png) {
     const std::string ext = output_extension(path);
-    if (ext == ".exr") return write_exr(path, image);
-    if (ext == ".png") return write_png(path, image, png);
+    if (ext == ".exr") return stage_exr(batch, path, image);
+    if (ext == ".png") return stage_png(batch, path, image, png);
     // .hdr, the only other extension output_extension accepts.
     if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
     const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
     OIIO::ImageSpec spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
-    write_atomically(path, [&](const std::string& tmp) {
-        write_with_oiio(path, tmp, spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
-    });
+    encode(path, "out.hdr", batch.add(path), spec, OIIO::TypeDesc::FLOAT, rgb.pixels.data());
+}
+
+void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+    OutputBatch batch;
+    stage_image(batch, path, image, png);
+    batch.commit();
 }
 
 }  // namespace glassbench

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <set>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "glassbench/core/error.h"
-
-namespace fs = std::filesystem;
+#include "glassbench/core/input_file.h"
 
 namespace glassbench {
 
@@ -47,24 +45,47 @@ std::string line_column(const std::string& text, std::size_t byte) {
 
 }  // namespace
 
+namespace {
+
+// Keys of the objects being parsed, innermost last: a key that is already in its object is
+// refused (nlohmann keeps the last copy silently, so a duplicated "ior" would hide the first).
+class DuplicateKeyCheck {
+public:
+    explicit DuplicateKeyCheck(std::string path) : m_path(std::move(path)) {}
+    bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        if (event == Event::object_start) m_objects.emplace_back();
+        if (event == Event::object_end && !m_objects.empty()) m_objects.pop_back();
+        if (event == Event::key && !m_objects.empty()) {
+            auto& object = m_objects.back();
+            object.current = parsed.get<std::string>();
+            if (!object.keys.insert(object.current).second) {
+                std::string where;
+                for (const auto& o : m_objects) where += (where.empty() ? "" : ".") + o.current;
+                throw InputError(m_path + ": " + where + ": duplicate key (each key may appear once in an object)");
+            }
+        }
+        return true;
+    }
+
+private:
+    struct Object {
+        std::set<std::string> keys;
+        std::string current;
+    };
+    std::string m_path;
+    std::vector<Object> m_objects;
+};
+
+}  // namespace
+
 nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": file does not exist");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a JSON file");
-    const auto size = fs::file_size(path, ec);
-    if (ec) throw InputError(path + ": cannot read: " + ec.message());
-    if (size > limits.max_bytes)
-        throw InputError(fmt::format("{}: file of {} bytes exceeds the limit of {} bytes", path, size, limits.max_bytes));
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open for reading");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    const std::string text = read_input_file(path, "a JSON file", limits.max_bytes);
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
     if (nesting_depth(text) > limits.max_depth)
         throw InputError(fmt::format("{}: JSON nested deeper than {} levels", path, limits.max_depth));
     try {
-        return nlohmann::json::parse(text);
+        return nlohmann::json::parse(text, DuplicateKeyCheck(path));
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(fmt::format("{}: malformed JSON at {}", path, line_column(text, e.byte > 0 ? e.byte - 1 : 0)));
     } catch (const nlohmann::json::out_of_range& e) {
@@ -97,12 +118,8 @@ std::string JsonReader::path_of(const std::string& key) const {
     return m_path.empty() ? key : m_path + "." + key;
 }
 
-// Keys and values are file text and may hold control characters (a "\n" escape in a key): they
-// become '?', as image.cpp does with file bytes, so that the error stays one line.
 void JsonReader::fail(const std::string& key, const std::string& problem) const {
-    std::string message = m_source + ": " + path_of(key) + ": " + problem;
-    std::replace_if(message.begin(), message.end(), [](char c) { return (c >= 0 && c < 0x20) || c == 0x7f; }, '?');
-    throw InputError(message);
+    throw InputError(m_source + ": " + path_of(key) + ": " + problem);
 }
 
 bool JsonReader::has(const std::string& key) const { return m_object->contains(key); }

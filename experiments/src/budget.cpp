@@ -122,7 +122,7 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     settings.raster_frames = options.raster_frames;
     // The rungs are a sweep of their own in out_dir/budget, so a sweep in out_dir keeps its points.
     const std::string work = options.out_dir + "/budget";
-    fs::create_directories(work);
+    CreatedDirectory work_dir(work);  // a first run that fails leaves no budget/points behind
     const ojson rows = evaluate_points(ladder, work, settings);
     std::vector<double> errors;
     for (const auto& row : rows) errors.push_back(rung_error(row));
@@ -146,9 +146,11 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
                  {"orders", write_order_images(work, rows[0]["images"]["reference"], options.out_dir)}};
     const ojson results{{"spec", {{"source", scene.source}, {"budget", true}}}, {"rows", rows}};
     write_text_file(work + "/results.json", results.dump(2) + "\n");
-    fs::create_directories(options.out_dir + "/charts");
+    CreatedDirectory charts_dir(options.out_dir + "/charts");
     write_bar_chart(error_budget_chart(bars), options.out_dir + "/charts/05_error_budget");
     write_text_file(options.out_dir + "/budget.json", budget.dump(2) + "\n");
+    work_dir.keep();
+    charts_dir.keep();
     return budget;
 }
 

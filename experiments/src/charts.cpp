@@ -173,7 +173,8 @@ std::string last_line(const std::string& text) {
 }
 
 void run_gnuplot(const ChartBackend& backend, const std::string& script, const std::string& vars) {
-    const std::string log = temporary_path_for(script + ".log");
+    const TemporaryFile log_file(script);
+    const std::string& log = log_file.path();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -187,8 +188,6 @@ void run_gnuplot(const ChartBackend& backend, const std::string& script, const s
     const int rc = posix_spawnp(&pid, backend.gnuplot.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) {
-        std::error_code ec;
-        fs::remove(log, ec);
         throw BackendError(fmt::format("gnuplot: cannot run '{}': {} (install gnuplot-nox)", backend.gnuplot, std::strerror(rc)));
     }
     int status = 0;
@@ -196,8 +195,6 @@ void run_gnuplot(const ChartBackend& backend, const std::string& script, const s
     }
     std::ifstream in(log);
     const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::error_code ec;
-    fs::remove(log, ec);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw BackendError(fmt::format("gnuplot failed on {} (status {}): {}", script,
                                        WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), last_line(err)));
@@ -207,24 +204,19 @@ void run_gnuplot(const ChartBackend& backend, const std::string& script, const s
 ChartFiles write_files(const std::string& stem, const std::string& data, const std::string& script,
                        const ChartBackend& backend) {
     const ChartFiles files{stem + ".svg", stem + ".png", stem + ".dat", stem + ".gp"};
-    write_atomically(files.data, [&](const std::string& tmp_data) {
-        write_text_file(tmp_data, data);
-        write_atomically(files.script, [&](const std::string& tmp_script) {
-            write_text_file(tmp_script, script);
-            write_atomically(files.svg, [&](const std::string& tmp_svg) {
-                write_atomically(files.png, [&](const std::string& tmp_png) {
-                    run_gnuplot(backend, tmp_script,
-                                fmt::format("data_file={}; svg_file={}; png_file={}", gp_quote(tmp_data),
-                                            gp_quote(tmp_svg), gp_quote(tmp_png)));
-                    for (const auto& out : {tmp_svg, tmp_png}) {
-                        std::error_code ec;
-                        if (fs::file_size(out, ec) == 0 || ec)
-                            throw BackendError("gnuplot wrote no output for " + files.script);
-                    }
-                });
-            });
-        });
-    });
+    OutputBatch batch;
+    const std::string tmp_data = batch.add_text(files.data, data);
+    const std::string tmp_script = batch.add_text(files.script, script);
+    const std::string tmp_svg = batch.add(files.svg);
+    const std::string tmp_png = batch.add(files.png);
+    run_gnuplot(backend, tmp_script,
+                fmt::format("data_file={}; svg_file={}; png_file={}", gp_quote(tmp_data), gp_quote(tmp_svg),
+                            gp_quote(tmp_png)));
+    for (const auto& out : {tmp_svg, tmp_png}) {
+        std::error_code ec;
+        if (fs::file_size(out, ec) == 0 || ec) throw BackendError("gnuplot wrote no output for " + files.script);
+    }
+    batch.commit();
     return files;
 }
 

@@ -60,11 +60,9 @@ std::string embed_png(PageData& page, const std::string& path, const ReportOptio
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
     const Image image = read_image(path);
     if (std::max(image.width, image.height) > options.max_image_size) {
-        const std::string tmp = temporary_path_for((fs::temp_directory_path() / "glassbench-heatmap.png").string());
-        write_png(tmp, box_downsample(image, options.max_image_size));
-        bytes = read_bytes(tmp);
-        std::error_code ec;
-        fs::remove(tmp, ec);
+        const TemporaryFile tmp;
+        write_png(tmp.path(), box_downsample(image, options.max_image_size));
+        bytes = read_bytes(tmp.path());
     }
     const std::string id = "h" + std::to_string(page.heatmaps.size());
     page.heatmaps[id] = "data:image/png;base64," +

@@ -29,6 +29,7 @@ std::map<std::string, std::string> snapshot(const std::string& dir) {
     std::map<std::string, std::string> s;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
         if (e.is_directory()) { s[e.path().string()] = "<directory>"; continue; }
+        if (!e.is_regular_file()) { s[e.path().string()] = "<special file>"; continue; }  // a FIFO: reading would block
         std::ifstream in(e.path(), std::ios::binary);
         s[e.path().string()] = std::string(std::istreambuf_iterator<char>(in), {});
     }

@@ -7,6 +7,8 @@
 #include <limits>
 #include <set>
 
+#include <sys/stat.h>
+
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
@@ -151,6 +153,8 @@ void materialise_one(const std::string& path, const nlohmann::json& spec, const 
     fs::create_directories(fs::path(path).parent_path());
     if (r.boolean("directory", false)) {
         fs::create_directories(path);
+    } else if (r.boolean("fifo", false)) {
+        if (mkfifo(path.c_str(), 0644) != 0) r.fail("fifo", "cannot create the FIFO");
     } else if (r.has("copy")) {
         fs::copy_file(expand(r.string("copy", ""), dir), path, fs::copy_options::overwrite_existing);
     } else if (r.has("json")) {

@@ -1,4 +1,4 @@
-// Fuzz target: read_image on arbitrary bytes (an EXR, PNG or HDR file by its magic bytes). OIIO is
+// Fuzz target: read_image on arbitrary bytes (an EXR, PNG, HDR, TIFF or JPEG file by its magic bytes). OIIO is
 // not instrumented, so coverage guides only glassbench's side; crashes inside OIIO still show.
 #include "fuzz_support.h"
 #include "glassbench/core/image.h"

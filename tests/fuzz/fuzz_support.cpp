@@ -25,6 +25,8 @@ std::string image_extension(const std::uint8_t* data, std::size_t size) {
     const auto starts = [&](const char* magic, std::size_t n) { return size >= n && std::memcmp(data, magic, n) == 0; };
     if (starts("\x89PNG", 4)) return ".png";
     if (starts("#?", 2)) return ".hdr";
+    if (starts("II*\0", 4) || starts("MM\0*", 4)) return ".tif";
+    if (starts("\xff\xd8\xff", 3)) return ".jpg";
     return ".exr";  // OpenEXR's magic is 76 2f 31 01; everything else is given to the EXR reader too
 }
 

@@ -18,7 +18,7 @@ namespace glassbench::fuzz {
 std::string write_input(const std::uint8_t* data, std::size_t size, const std::string& extension);
 
 // The extension an image loader should see: chosen by the file's magic bytes (OpenEXR, PNG,
-// Radiance HDR), ".exr" otherwise, so that seeds and their mutations reach the intended reader.
+// Radiance HDR, TIFF, JPEG: every format glassbench reads), ".exr" otherwise, so that seeds and their mutations reach the intended reader.
 std::string image_extension(const std::uint8_t* data, std::size_t size);
 
 // Reports a finding on stderr and aborts, which libFuzzer records as a crash.

@@ -10,6 +10,8 @@
 
 namespace glassbench {
 
+class OutputBatch;
+
 // Every input, option and statistic of the comparison; infinite values (PSNR of identical images)
 // are written as null.
 nlohmann::ordered_json comparison_json(const Comparison& comparison);
@@ -22,10 +24,11 @@ std::string comparison_table(const Comparison& comparison, const std::string& me
 // in docs/compare.md.
 std::string csv_header();
 
-// Appends one row per region to the CSV file at path, writing the header first if the file does
-// not exist or is empty. The file is rewritten atomically; an existing file whose first line is
-// not csv_header() is refused (InputError) rather than extended with mismatched columns.
-void append_csv(const std::string& path, const Comparison& comparison);
+// Stages in `batch` the CSV file at path with one row per region appended, the header first if the
+// file does not exist or is empty (a special file such as /dev/stdout gets the header and rows);
+// an existing file whose first line is not csv_header() is refused (InputError) rather than
+// extended with mismatched columns.
+void append_csv(OutputBatch& batch, const std::string& path, const Comparison& comparison);
 
 // The checks append_csv makes before writing (directory writable, existing header matches), so a
 // caller can refuse before producing any output.

@@ -1,23 +1,96 @@
-// Atomic output files: write to a temporary file in the target's directory, then rename, so a
-// failed run never leaves a half-written output behind. Depends on the standard library only.
+// Output files, one writer for every command: a command stages its outputs in hidden temporary
+// files and commits them together, so a failed run leaves none of them (and every previous version
+// intact). A path that is a symbolic link is written at the link's target (the link stays); a special
+// file (terminal, pipe, FIFO, /dev/null, /dev/stdout) is written through, never replaced. Temporary
+// files are removed on SIGTERM, SIGINT, SIGHUP and SIGPIPE, and a killed run's leftovers are removed
+// by the next write into the same directory. Rules in docs/cli.md ("Outputs"). Depends on the
+// standard library only.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace glassbench {
 
-// Throws OutputError if the directory of `path` does not exist, is not a directory or is not
-// writable, or if `path` itself is a directory. Call before doing expensive work.
+// Throws OutputError if `path` cannot be an output: empty, a directory, a block device, a FIFO no
+// one reads, or (for a file to be created) a directory that does not exist or is not writable.
+// Call for every output before doing expensive work.
 void check_output_path(const std::string& path);
 
-// A temporary path beside `path` with the same extension (so format-by-extension still works).
-std::string temporary_path_for(const std::string& path);
+// Throws OutputError if an output is the same file as one of the inputs (after links), so that no
+// run overwrites what it reads (compare --json REF).
+void check_outputs_are_not_inputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
-// Calls write(tmp) and renames tmp onto path; removes tmp and rethrows if write throws.
+// A hidden temporary file (a short name, whatever the length of `beside`'s name) in the directory of
+// `beside`, or in the system's temporary directory if `beside` is empty. It is created empty, removed
+// by the destructor unless released, and removed by the signal handlers above.
+class TemporaryFile {
+public:
+    explicit TemporaryFile(const std::string& beside = "");
+    ~TemporaryFile();
+    TemporaryFile(const TemporaryFile&) = delete;
+    TemporaryFile& operator=(const TemporaryFile&) = delete;
+    const std::string& path() const { return m_path; }
+    // The file is no longer removed by this object or the signal handlers (it has been renamed).
+    void release();
+
+private:
+    std::string m_path;
+    int m_slot = -1;
+};
+
+// The outputs of one command. Each add() checks the path and hands out the temporary its bytes
+// go to; commit() moves every temporary into place; outputs not committed are removed.
+class OutputBatch {
+public:
+    OutputBatch();
+    ~OutputBatch();
+    OutputBatch(const OutputBatch&) = delete;
+    OutputBatch& operator=(const OutputBatch&) = delete;
+
+    // The temporary file to write `path`'s bytes to.
+    std::string add(const std::string& path);
+    // Stages `text` as the bytes of `path`; returns the temporary holding them.
+    std::string add_text(const std::string& path, const std::string& text);
+    // Renames the temporaries of files onto their targets and copies the others' bytes into their
+    // special files. Throws OutputError naming the output that failed.
+    void commit();
+
+private:
+    struct Staged;
+    std::vector<std::unique_ptr<Staged>> m_staged;
+};
+
+// A directory a run creates for its outputs: made (with missing parents) by the constructor and,
+// unless keep() is called once the run succeeded, removed with everything in it by the destructor,
+// so a failed run leaves no empty or half-filled directory. A directory that already existed is
+// left alone.
+class CreatedDirectory {
+public:
+    explicit CreatedDirectory(const std::string& path);
+    ~CreatedDirectory();
+    CreatedDirectory(const CreatedDirectory&) = delete;
+    CreatedDirectory& operator=(const CreatedDirectory&) = delete;
+    void keep() { m_created.clear(); }
+
+private:
+    std::string m_created;  // the topmost directory this object created, or empty
+};
+
+// Calls write(tmp) for a one-output batch and commits it.
 void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
 // Writes a text file atomically.
 void write_text_file(const std::string& path, const std::string& text);
+
+// The bytes of an output that is appended to: a regular file's (after links), or empty for a file
+// not there yet and for a special file (which is written through, never read).
+std::string existing_output_text(const std::string& path);
+
+// Writes `size` bytes to `fd`; throws OutputError "<name>: cannot write: <reason>" (the system's
+// reason, such as "No space left on device").
+void write_bytes(int fd, const void* data, std::size_t size, const std::string& name);
 
 }  // namespace glassbench

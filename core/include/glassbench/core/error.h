@@ -20,11 +20,30 @@ enum class ExitCode : int {
     internal = 70,   // a bug: an invariant was broken
 };
 
+// Messages carry file names and file bytes: a control character would split the one-line error
+// and a NUL would cut it short, so each is written as an escape (\n, \0, \x1b). Every Error's
+// message goes through this, so no reader has to clean what it quotes.
+inline std::string printable_message(const std::string& message) {
+    static const char hex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(message.size());
+    for (const char ch : message) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) out += ch;
+        else if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c == '\r') out += "\\r";
+        else if (c == 0) out += "\\0";
+        else out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+    return out;
+}
+
 // Base of every glassbench exception; carries the exit code an app should return.
 class Error : public std::runtime_error {
 public:
     explicit Error(const std::string& message, ExitCode code = ExitCode::internal)
-        : std::runtime_error(message), m_code(code) {}
+        : std::runtime_error(printable_message(message)), m_code(code) {}
     ExitCode code() const noexcept { return m_code; }
 
 private:

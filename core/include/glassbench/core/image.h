@@ -1,6 +1,6 @@
 // Image: a float image with named channels, and reading/writing it through OpenImageIO.
 // Files are read as linear float (8/16-bit PNG/JPEG decoded from sRGB unless asked for raw values);
-// every write is atomic (temp file in the same directory, then rename). Depends on OIIO (hidden).
+// every write goes through an OutputBatch (atomic_file.h). Depends on OIIO (hidden).
 #pragma once
 
 #include <cstddef>
@@ -8,6 +8,8 @@
 #include <vector>
 
 namespace glassbench {
+
+class OutputBatch;
 
 // Interleaved float pixels; row 0 is the top row of the written file.
 struct Image {
@@ -63,6 +65,12 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
 
 // Chooses write_exr or write_png by extension (.exr, .png); the .hdr writer takes RGB only.
 void write_image(const std::string& path, const Image& image, const PngOptions& png = {});
+
+// As write_exr, but encoded into a temporary of `batch`: the file appears at batch.commit().
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image);
+
+// As write_image, but encoded into a temporary of `batch`: the file appears at batch.commit().
+void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png = {});
 
 // Throws OutputError unless write_image could write `path`: a supported extension and
 // check_output_path(). Call for every output before any work, so no run writes some outputs and fails.
