@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
+#include <unistd.h>
+
 #include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
 #include "glassbench/experiments/sweep_spec.h"
 
 using namespace glassbench;
@@ -76,6 +80,24 @@ TEST(SweepSpec, ReferenceCacheKeyIgnoresWhatOnlyTheRasterUses) {
     EXPECT_EQ(reference_cache_key(a), reference_cache_key(b));
     b.reference.spp = 64;
     EXPECT_NE(reference_cache_key(a), reference_cache_key(b));
+}
+
+// The same env.exr path with other bytes behind it is another truth (and the same bytes, the same).
+TEST(SweepSpec, ReferenceCacheKeyFollowsTheEnvironmentFileContents) {
+    const std::string dir = (std::filesystem::temp_directory_path() / ("cachekey-" + std::to_string(getpid()))).string();
+    std::filesystem::create_directories(dir);
+    Image env(8, 4, {"R", "G", "B"});
+    write_exr(dir + "/env.exr", env);
+    Scene scene;
+    scene.base_dir = dir;
+    scene.environment.kind = EnvironmentKind::equirect;
+    scene.environment.equirect = "env.exr";
+    const std::string before = reference_cache_key(scene);
+    EXPECT_EQ(reference_cache_key(scene), before);
+    env.pixels[0] = 1.0f;
+    write_exr(dir + "/env.exr", env);
+    EXPECT_NE(reference_cache_key(scene), before);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(SweepSpec, SetJsonPathCreatesIntermediateObjects) {

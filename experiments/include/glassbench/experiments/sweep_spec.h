@@ -60,7 +60,8 @@ std::uint64_t fnv1a64(const std::string& text);
 std::string hex64(std::uint64_t value);
 
 // The key of what the reference image depends on: the scene without its raster settings and
-// without the empirical Fresnel parameters (which only the raster uses).
+// without the empirical Fresnel parameters (which only the raster uses), with the bytes of the
+// files it reads (environment images, normal map), so a file replaced under the same name is a new key.
 std::string reference_cache_key(const Scene& scene);
 
 }  // namespace glassbench
