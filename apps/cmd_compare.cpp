@@ -1,6 +1,7 @@
 // `glassbench compare REF TEST`: per-pixel error maps, statistics per region as a table on stdout,
 // and on request JSON, CSV rows, an EXR of every map, a heatmap and a side-by-side sheet.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "app_common.h"
 #include "commands.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
@@ -67,11 +69,17 @@ void run_compare(CompareArgs a) {
     if (create_out_dir && !fs::create_directories(a.out_dir, ec))
         throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
     OutputBatch batch;
-    if (!a.json.empty()) batch.add_text(a.json, comparison_json(c).dump(2) + "\n");
-    if (!a.maps.empty()) stage_exr(batch, a.maps, maps_image(c.maps));
-    if (!a.heatmap.empty()) stage_image(batch, a.heatmap, heat);
-    if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho));
-    if (!a.csv.empty()) append_csv(batch, a.csv, c);
+    const std::function<void(int, int)> progress = progress_bar("writing");
+    const std::vector<std::function<void()>> stages{
+        [&] { if (!a.json.empty()) batch.add_text(a.json, comparison_json(c).dump(2) + "\n"); },
+        [&] { if (!a.maps.empty()) stage_exr(batch, a.maps, maps_image(c.maps)); },
+        [&] { if (!a.heatmap.empty()) stage_image(batch, a.heatmap, heat); },
+        [&] { if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho)); },
+        [&] { if (!a.csv.empty()) append_csv(batch, a.csv, c); }};
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+        stages[k]();
+        if (progress) progress(static_cast<int>(k + 1), static_cast<int>(stages.size()));
+    }
     batch.commit();
     fmt::print("{}", comparison_table(c, a.metric));
 }

@@ -50,12 +50,15 @@ void run_env(const EnvOptions& o) {
     // Every output is staged before any lands, so a failure leaves none of them.
     OutputBatch batch;
     std::vector<std::string> written;
+    const auto progress = progress_bar("writing");
+    const int outputs = (o.faces.empty() ? 0 : 6) + (o.equirect.empty() ? 0 : 1);
     if (!o.faces.empty()) {
         const auto faces = cube_to_face_images(env.cube());
         for (int f = 0; f < 6; ++f) {
             written.push_back(face_path(o.faces, face_suffixes()[f]));
             require_finite(faces[f], "env: face " + written.back());
             stage_image(batch, written.back(), faces[f]);
+            if (progress) progress(static_cast<int>(written.size()), outputs);
         }
     }
     if (!o.equirect.empty()) {
@@ -63,6 +66,7 @@ void run_env(const EnvOptions& o) {
         require_finite(equirect, "env: equirect " + o.equirect);
         stage_image(batch, o.equirect, equirect);
         written.push_back(o.equirect);
+        if (progress) progress(outputs, outputs);
     }
     batch.commit();
     for (const auto& path : written) fmt::print("{}\n", path);

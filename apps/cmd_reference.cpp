@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/memory_budget.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene_file.h"
 
@@ -59,6 +60,10 @@ void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
     Scene scene = load_scene(o.scene);
     apply_overrides(cmd, o, scene.reference);
     validate_reference_settings(scene.reference);
+    check_memory_budget(static_cast<std::uint64_t>(scene.camera.width) * scene.camera.height,
+                        reference_channels().size() * sizeof(float),
+                        fmt::format("reference: an image of {}x{} pixels with {} channels", scene.camera.width,
+                                    scene.camera.height, reference_channels().size()));
     const Environment env = load_environment_noted(scene);
     const double load_s = seconds_since(t_load);
     const ReferenceRenderer renderer(scene, env);
