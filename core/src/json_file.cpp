@@ -47,34 +47,46 @@ std::string line_column(const std::string& text, std::size_t byte) {
 
 namespace {
 
-// Keys of the objects being parsed, innermost last: a key that is already in its object is
-// refused (nlohmann keeps the last copy silently, so a duplicated "ior" would hide the first).
+// The objects and arrays being parsed, innermost last: a key already in its object is refused
+// (nlohmann keeps the last copy silently, so a duplicated "ior" would hide the first), named by
+// its JSON path ("bounds[0].fail_above").
 class DuplicateKeyCheck {
 public:
     explicit DuplicateKeyCheck(std::string path) : m_path(std::move(path)) {}
     bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
         using Event = nlohmann::json::parse_event_t;
-        if (event == Event::object_start) m_objects.emplace_back();
-        if (event == Event::object_end && !m_objects.empty()) m_objects.pop_back();
-        if (event == Event::key && !m_objects.empty()) {
-            auto& object = m_objects.back();
-            object.current = parsed.get<std::string>();
-            if (!object.keys.insert(object.current).second) {
-                std::string where;
-                for (const auto& o : m_objects) where += (where.empty() ? "" : ".") + o.current;
-                throw InputError(m_path + ": " + where + ": duplicate key (each key may appear once in an object)");
-            }
+        if (event == Event::object_start || event == Event::array_start) {
+            m_frames.emplace_back();
+            m_frames.back().array = event == Event::array_start;
         }
+        if (event == Event::object_end || event == Event::array_end) m_frames.pop_back();
+        if (event == Event::key) {
+            Frame& object = m_frames.back();
+            object.current = parsed.get<std::string>();
+            if (!object.keys.insert(object.current).second)
+                throw InputError(m_path + ": " + where() + ": duplicate key (each key may appear once in an object)");
+        }
+        // A finished element moves its array on to the next index.
+        if ((event == Event::value || event == Event::object_end || event == Event::array_end) && !m_frames.empty() &&
+            m_frames.back().array)
+            ++m_frames.back().index;
         return true;
     }
 
 private:
-    struct Object {
-        std::set<std::string> keys;
-        std::string current;
+    struct Frame {
+        bool array = false;
+        std::size_t index = 0;       // arrays: the element being parsed
+        std::set<std::string> keys;  // objects: the keys seen
+        std::string current;         // objects: the key being parsed
     };
+    std::string where() const {
+        std::string w;
+        for (const auto& f : m_frames) w += f.array ? "[" + std::to_string(f.index) + "]" : (w.empty() ? "" : ".") + f.current;
+        return w;
+    }
     std::string m_path;
-    std::vector<Object> m_objects;
+    std::vector<Frame> m_frames;
 };
 
 }  // namespace
