@@ -34,6 +34,9 @@ Environment load_environment_noted(const Scene& scene) {
     const auto& r = env.report();
     if (r.clamped_negative > 0)
         note(fmt::format("environment: {} negative texel value(s) (down to {}) clamped to 0", r.clamped_negative, r.min_value));
+    if (r.equirect_width > 0 && r.equirect_width != 2 * r.equirect_height)
+        note(fmt::format("environment: {} is {}x{}, not 2:1; it is stretched over the whole sphere as a lat-long map",
+                         scene.environment.equirect, r.equirect_width, r.equirect_height));
     return env;
 }
 

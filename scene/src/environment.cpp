@@ -103,9 +103,13 @@ Environment Environment::load(const Scene& scene) {
     EnvironmentReport report;
     CubeMap cube;
     switch (e.kind) {
-    case EnvironmentKind::equirect:
-        cube = equirect_to_cube(read_rgb(resolve_path(scene, e.equirect), report), e.face_size);
+    case EnvironmentKind::equirect: {
+        const Image equirect = read_rgb(resolve_path(scene, e.equirect), report);
+        report.equirect_width = equirect.width;
+        report.equirect_height = equirect.height;
+        cube = equirect_to_cube(equirect, e.face_size);
         break;
+    }
     case EnvironmentKind::faces: cube = faces_to_cube(scene, report); break;
     case EnvironmentKind::procedural: cube = procedural_to_cube(e.procedural, e.face_size); break;
     case EnvironmentKind::constant: {

@@ -36,6 +36,17 @@ TEST(EnvCli, WritesSixFacesAndAnEquirectAndNamesThemOnStdout) {
     fs::remove_all(dir);
 }
 
+// A lat-long map is 2:1; any other aspect is stretched, which the user is told (not an error).
+TEST(EnvCli, NonTwoToOneEquirectIsNoted) {
+    const std::string dir = make_temp_dir("envcli");
+    write_exr(dir + "/square.exr", Image(16, 16, {"R", "G", "B"}));
+    const std::string scene = small_scene(dir, R"({"equirect": "square.exr", "face_size": 8})");
+    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr", "--width", "16"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("glassbench: note: environment: square.exr is 16x16, not 2:1"), std::string::npos) << r.err;
+    fs::remove_all(dir);
+}
+
 TEST(EnvCli, BadSceneIsOneLineWithExitCode4AndNoOutput) {
     const std::string dir = make_temp_dir("envcli");
     const std::string scene = small_scene(dir, R"({"procedural": "moon"})");

@@ -21,6 +21,8 @@ struct EnvironmentReport {
     std::size_t clamped_negative = 0;  // texels in [-0.05, 0) set to 0 (lossy-compression noise)
     float min_value = 0.0f;            // smallest input value before clamping
     float max_value = 0.0f;            // largest input value
+    int equirect_width = 0;            // size of an equirect input (0 for other sources): the app
+    int equirect_height = 0;           // warns unless it is 2:1, the lat-long aspect
 };
 
 class Environment {
