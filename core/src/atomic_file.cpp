@@ -343,12 +343,6 @@ void check_outputs_are_not_inputs(const std::vector<std::string>& outputs, const
         }
 }
 
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-    OutputBatch batch;
-    write(batch.add(path));
-    batch.commit();
-}
-
 void write_text_file(const std::string& path, const std::string& text) {
     OutputBatch batch;
     batch.add_text(path, text);

@@ -7,7 +7,6 @@
 // standard library only.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,9 +77,6 @@ public:
 private:
     std::string m_created;  // the topmost directory this object created, or empty
 };
-
-// Calls write(tmp) for a one-output batch and commits it.
-void write_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
 // Writes a text file atomically.
 void write_text_file(const std::string& path, const std::string& text);
