@@ -3,22 +3,17 @@
 #include <cstdio>
 
 #include <fmt/format.h>
-#include <unistd.h>
+
+#include "glassbench/core/error.h"
 
 namespace glassbench::app {
 
 void note(const std::string& text) { fmt::print(stderr, "glassbench: note: {}\n", text); }
 
-std::function<void(int, int)> progress_bar(const std::string& label) {
-    if (!isatty(STDERR_FILENO)) return {};
-    return [label, shown = -1](int done, int total) mutable {
-        const int percent = total > 0 ? done * 100 / total : 100;
-        if (percent == shown) return;
-        shown = percent;
-        const int filled = percent * 30 / 100;
-        fmt::print(stderr, "\r{} [{:<30}] {:3d}%{}", label, std::string(filled, '#'), percent, done >= total ? "\n" : "");
-        std::fflush(stderr);
-    };
+void require_finite(const Image& image, const std::string& what) {
+    const std::size_t bad = count_nonfinite(image);
+    if (bad > 0)
+        throw Error(fmt::format("{}: the rendered image holds {} non-finite value(s) (NaN or infinity); nothing was written", what, bad));
 }
 
 Environment load_environment_noted(const Scene& scene) {
@@ -26,6 +21,9 @@ Environment load_environment_noted(const Scene& scene) {
     const auto& r = env.report();
     if (r.clamped_negative > 0)
         note(fmt::format("environment: {} negative texel value(s) (down to {}) clamped to 0", r.clamped_negative, r.min_value));
+    if (r.equirect_width > 0 && r.equirect_width != 2 * r.equirect_height)
+        note(fmt::format("environment: {} is {}x{}, not 2:1; it is stretched over the whole sphere as a lat-long map",
+                         scene.environment.equirect, r.equirect_width, r.equirect_height));
     return env;
 }
 

@@ -1,12 +1,15 @@
 # glassbench_core: the infrastructure every module stands on (errors, JSON files, atomic outputs,
-# image IO, large buffers, SIMD clones, RGBE/base64). Knows nothing about scenes.
+# input files, image IO, large buffers, SIMD clones, RGBE/base64). Knows nothing about scenes.
 add_library(glassbench_core STATIC
   src/atomic_file.cpp
   src/exr_file.cpp
   src/image.cpp
+  src/input_file.cpp
   src/json_file.cpp
   src/large_buffer.cpp
+  src/memory_budget.cpp
   src/oiio_module.cpp
+  src/png_check.cpp
   src/png_file.cpp
   src/rgbe.cpp
 )
@@ -14,7 +17,7 @@ add_library(glassbench::core ALIAS glassbench_core)
 target_include_directories(glassbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_core
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS} fmt::fmt glassbench_warnings)
+  PRIVATE OpenEXR::OpenEXR PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS} fmt::fmt glassbench_warnings)
 
 # Every OIIO call sits in this module, loaded by oiio_module.cpp on first use: linking OIIO itself
 # maps about 260 shared libraries at start-up (docs/cli.md, start-up time), which a command that

@@ -123,6 +123,7 @@ bool read_exr(const std::string& path, long long max_pixels, oiio_module::Decode
             const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
             if (text && name.rfind(prefix, 0) == 0) out.attributes.emplace_back(name.substr(prefix.size()), text->value());
         }
+        check_decoded_size(path, width, height, static_cast<int>(channels.size()));
         if (width * height >= (1 << 18)) file = open_exr(path, pool_threads());
         const std::size_t nc = channels.size();
         out.width = static_cast<int>(width);

@@ -8,6 +8,10 @@
 
 namespace glassbench::image_files {
 
+// Throws InputError unless a decoded width x height x nchannels float image fits the byte budget
+// (memory_budget.h); every reader calls it before allocating pixels.
+void check_decoded_size(const std::string& path, long long width, long long height, int nchannels);
+
 // OpenEXR: scanline or tiled, half or float channels whose order OIIO would not change beyond
 // putting R, G, B, Y, A first in each layer (exr_file.cpp says which names those are).
 bool read_exr(const std::string& path, long long max_pixels, oiio_module::DecodedImage& out);

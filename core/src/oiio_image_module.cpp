@@ -1,13 +1,22 @@
 // libglassbench_oiio.so: the OIIO calls behind glassbench::oiio_module::functions(). Built as a
 // module of its own so that OIIO and its dependencies load only when a command needs them.
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include "glassbench/core/error.h"
 #include "glassbench/core/oiio_module.h"
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace OIIO = OIIO_NAMESPACE;
 
@@ -31,7 +40,7 @@ std::string one_line(std::string why) {
     return why;
 }
 
-void read(const std::string& path, long long max_pixels, DecodedImage& out) {
+void read(const std::string& path, long long max_pixels, CheckSize check_size, DecodedImage& out) {
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         std::string why = OIIO::geterror();
@@ -44,12 +53,17 @@ void read(const std::string& path, long long max_pixels, DecodedImage& out) {
     if (static_cast<long long>(spec.width) * spec.height > max_pixels)
         throw InputError(path + ": image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                          " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");
+    check_size(path, spec.width, spec.height, spec.nchannels);
     out.width = spec.width;
     out.height = spec.height;
     out.channels = channel_names(spec);
     out.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels, 0.0f);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data()))
-        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + one_line(in->geterror()));
+    // The TIFF and JPEG readers report a truncated file as success, with zeros or grey for the
+    // missing rows, and leave only an error message: a message is a failure.
+    const bool read = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, out.pixels.data());
+    const std::string why = in->geterror();
+    if (!read || !why.empty())
+        throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + one_line(why));
     out.float_format = spec.format.is_floating_point();
     out.alpha_channel = spec.alpha_channel;
     const std::string prefix = kAttributePrefix;
@@ -57,6 +71,59 @@ void read(const std::string& path, long long max_pixels, DecodedImage& out) {
     for (const OIIO::ParamValue& p : spec.extra_attribs)
         if (p.type() == OIIO::TypeDesc::STRING && p.name().string().rfind(prefix, 0) == 0)
             out.attributes.emplace_back(p.name().string().substr(prefix.size()), p.get_string());
+}
+
+// The encoder writes through this proxy into the output's temporary file, so a failed write
+// reports the system's reason ("No space left on device") under the output's own name.
+class DescriptorOutput : public OIIO::Filesystem::IOProxy {
+public:
+    DescriptorOutput(const std::string& name, const std::string& tmp)
+        : IOProxy(name, Write), m_fd(::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)) {
+        if (m_fd < 0) throw OutputError(name + ": cannot write: " + std::strerror(errno));
+    }
+    ~DescriptorOutput() override { close(); }
+    const char* proxytype() const override { return "glassbench-descriptor"; }
+    void close() override {
+        if (m_fd >= 0 && ::close(m_fd) != 0 && m_errno == 0) m_errno = errno;
+        m_fd = -1;
+        m_mode = Closed;
+    }
+    std::size_t write(const void* buf, std::size_t size) override {
+        const std::size_t n = pwrite(buf, size, m_pos);
+        m_pos += static_cast<std::int64_t>(n);
+        m_end = std::max(m_end, m_pos);
+        return n;
+    }
+    std::size_t pwrite(const void* buf, std::size_t size, std::int64_t offset) override {
+        std::size_t done = 0;
+        while (done < size && m_fd >= 0) {
+            const ssize_t n = ::pwrite(m_fd, static_cast<const char*>(buf) + done, size - done,
+                                       offset + static_cast<std::int64_t>(done));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) {
+                if (m_errno == 0) m_errno = n < 0 ? errno : ENOSPC;
+                break;
+            }
+            done += static_cast<std::size_t>(n);
+        }
+        return done;
+    }
+    std::size_t size() const override { return static_cast<std::size_t>(m_end); }
+    // The first failure's reason, or empty.
+    std::string failure() const { return m_errno ? std::strerror(m_errno) : ""; }
+
+private:
+    int m_fd;
+    int m_errno = 0;
+    std::int64_t m_end = 0;
+};
+
+// The name OIIO chooses a writer by: the output's lower-case extension on a plain stem, since the
+// output's own name may hold any bytes.
+std::string format_name(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return "out" + ext;
 }
 
 void write(const std::string& path, const std::string& tmp, const Encoding& image) {
@@ -67,11 +134,18 @@ void write(const std::string& path, const std::string& tmp, const Encoding& imag
     if (!image.compression.empty()) spec.attribute("compression", image.compression);
     if (!image.colour_space.empty()) spec.attribute("oiio:ColorSpace", image.colour_space);
     for (const auto& [key, value] : image.attributes) spec.attribute(std::string(kAttributePrefix) + key, value);
-    auto out = OIIO::ImageOutput::create(path);
+    const std::string name = format_name(path);
+    DescriptorOutput proxy(path, tmp);
+    auto out = OIIO::ImageOutput::create(name, &proxy);
     if (!out) throw OutputError(path + ": no image writer for this file extension");
-    if (!out->open(tmp, spec)) throw OutputError(path + ": " + out->geterror());
-    if (!out->write_image(format, image.data)) throw OutputError(path + ": " + out->geterror());
-    if (!out->close()) throw OutputError(path + ": " + out->geterror());
+    const auto fail = [&](std::string why) {
+        if (!proxy.failure().empty()) why = proxy.failure();
+        throw OutputError(path + ": cannot write: " + one_line(why));
+    };
+    if (!out->open(name, spec) || !out->write_image(format, image.data)) fail(out->geterror());
+    if (!out->close()) fail(out->geterror());
+    proxy.close();
+    if (!proxy.failure().empty()) fail("");
 }
 
 void colour_map(const float* t, std::size_t n, const std::string& name, float* rgb) {

@@ -1,10 +1,12 @@
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
 #include <png.h>
 
 #include "glassbench/core/error.h"
+#include "glassbench/core/memory_budget.h"
 #include "image_files.h"
 
 namespace glassbench::image_files {
@@ -46,7 +48,7 @@ void to_float(const std::vector<unsigned char>& bytes, std::vector<float>& out, 
 
 // Reads the header and, if the file is one read_png takes, the rows; false if it is not.
 // No object with a destructor lives in this frame, which a jump from libpng would leave unwound.
-bool read_rows(PngFile& f, PngErrors& errors, long long max_pixels, std::vector<unsigned char>& bytes,
+bool read_rows(PngFile& f, PngErrors& errors, long long max_pixels, std::uint64_t budget, std::vector<unsigned char>& bytes,
                std::vector<png_bytep>& rows, png_uint_32& width, png_uint_32& height, int& channels, int& depth) {
     if (setjmp(errors.jump)) return false;  // errors.message says why
     png_init_io(f.png, f.file);
@@ -64,6 +66,11 @@ bool read_rows(PngFile& f, PngErrors& errors, long long max_pixels, std::vector<
     channels = colour == PNG_COLOR_TYPE_RGB ? 3 : 1;
     if (static_cast<long long>(width) * height > max_pixels) {
         channels = -1;
+        return true;
+    }
+    // read_png names the budget it exceeds: no exception is thrown in this frame, which libpng jumps to.
+    if (static_cast<std::uint64_t>(width) * height > budget / (static_cast<std::uint64_t>(channels) * sizeof(float))) {
+        channels = -2;
         return true;
     }
     if (depth == 16) png_set_swap(f.png);  // PNG stores big-endian; this machine reads little-endian
@@ -96,9 +103,14 @@ bool read_png(const std::string& path, long long max_pixels, oiio_module::Decode
     std::vector<png_bytep> rows;
     png_uint_32 width = 0, height = 0;
     int channels = 0, depth = 0;
-    if (!read_rows(f, errors, max_pixels, bytes, rows, width, height, channels, depth))
+    const std::uint64_t budget = memory_budget();
+    if (!read_rows(f, errors, max_pixels, budget, bytes, rows, width, height, channels, depth))
         throw InputError(path + ": cannot read pixels (truncated or corrupt file): " + errors.message);
     if (channels == 0) return false;
+    if (channels == -2) {
+        const int colour = png_get_color_type(f.png, f.info);
+        check_decoded_size(path, width, height, colour == PNG_COLOR_TYPE_RGB ? 3 : 1);
+    }
     if (channels < 0)
         throw InputError(path + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
                          " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");

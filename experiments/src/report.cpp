@@ -60,11 +60,9 @@ std::string embed_png(PageData& page, const std::string& path, const ReportOptio
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
     const Image image = read_image(path);
     if (std::max(image.width, image.height) > options.max_image_size) {
-        const std::string tmp = temporary_path_for((fs::temp_directory_path() / "glassbench-heatmap.png").string());
-        write_png(tmp, box_downsample(image, options.max_image_size));
-        bytes = read_bytes(tmp);
-        std::error_code ec;
-        fs::remove(tmp, ec);
+        const TemporaryFile tmp;
+        write_png(tmp.path(), box_downsample(image, options.max_image_size));
+        bytes = read_bytes(tmp.path());
     }
     const std::string id = "h" + std::to_string(page.heatmaps.size());
     page.heatmaps[id] = "data:image/png;base64," +
@@ -172,11 +170,15 @@ std::string charts_section(const std::string& dir) {
         if (entry.path().extension() == ".svg") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     std::string html;
-    for (std::size_t k = 0; k < files.size(); ++k) {
-        const std::string svg = inline_svg(read_bytes(files[k].string()), fmt::format("c{}-", k));
-        if (svg.empty()) throw InputError(files[k].string() + ": not an SVG file (no <svg element)");
-        html += "<figure class=\"chart\">\n" + svg + "\n<figcaption>" + html_escape(files[k].stem().string()) +
-                "</figcaption></figure>\n";
+    // Each chart is an <img> of a data URI, never inlined markup: an image cannot run a script or
+    // reach the page, whatever the file holds.
+    for (const auto& file : files) {
+        const std::string svg = read_bytes(file.string());
+        if (svg.find("<svg") == std::string::npos) throw InputError(file.string() + ": not an SVG file (no <svg element)");
+        const std::string name = html_escape(file.stem().string());
+        html += "<figure class=\"chart\">\n<img alt=\"" + name + "\" src=\"data:image/svg+xml;base64," +
+                base64_encode(reinterpret_cast<const std::uint8_t*>(svg.data()), svg.size()) + "\">\n<figcaption>" +
+                name + "</figcaption></figure>\n";
     }
     return html.empty() ? "<p>No charts (charts/ holds no .svg file).</p>\n" : html;
 }

@@ -30,7 +30,9 @@ void expect_same_as_oiio(const std::string& path) {
     raw.decode = Decode::raw;
     const ImageFile ours = read_image_file(path, raw);
     oiio_module::DecodedImage theirs;
-    oiio_module::functions().read(path, raw.max_pixels, theirs);
+    // The test images are small: no size is refused.
+    const oiio_module::CheckSize any_size = [](const std::string&, long long, long long, int) {};
+    oiio_module::functions().read(path, raw.max_pixels, any_size, theirs);
     EXPECT_EQ(ours.image.width, theirs.width) << path;
     EXPECT_EQ(ours.image.height, theirs.height) << path;
     EXPECT_EQ(ours.image.channels, theirs.channels) << path;

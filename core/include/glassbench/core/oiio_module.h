@@ -36,10 +36,16 @@ struct Encoding {
     std::vector<std::pair<std::string, std::string>> attributes;  // written as kAttributePrefix + key strings
 };
 
+// Called with a file's size before its pixels are allocated; throws to refuse it (the byte
+// budget, memory_budget.h, which the module cannot reach itself: it links OIIO only).
+using CheckSize = void (*)(const std::string& path, long long width, long long height, int nchannels);
+
 struct Functions {
-    // Reads `path` (InputError naming it when unreadable, empty or over max_pixels pixels).
-    void (*read)(const std::string& path, long long max_pixels, DecodedImage& out);
-    // Writes `tmp` in the format of `path`'s extension (OutputError naming `path`).
+    // Reads `path` (InputError naming it when unreadable, empty, over max_pixels pixels or
+    // truncated: a reader's error message after a read that reports success counts as a failure).
+    void (*read)(const std::string& path, long long max_pixels, CheckSize check_size, DecodedImage& out);
+    // Encodes into the existing file `tmp` in the format of `path`'s extension, through a
+    // descriptor, so a failed write names the system's reason (OutputError naming `path`).
     void (*write)(const std::string& path, const std::string& tmp, const Encoding& image);
     // OIIO's colour map `name` of n positions in [0, 1]: 3n linear RGB floats (Error when unknown).
     void (*colour_map)(const float* t, std::size_t n, const std::string& name, float* rgb);
