@@ -156,6 +156,7 @@ void stage_exr(OutputBatch& batch, const std::string& path, const Image& image) 
     e.channels = image.channels;
     e.alpha_channel = image.channel_index("A");
     e.compression = "zip";
+    e.format = "exr";
     e.attributes = image.attributes;
     oiio_module::functions().write(path, batch.add(path), e);
 }
@@ -184,6 +185,7 @@ void stage_png(OutputBatch& batch, const std::string& path, const Image& image, 
     oiio_module::Encoding e = encoding(image.width, image.height, nc, true, bytes.data());
     if (alpha >= 0) e.alpha_channel = 3;
     e.colour_space = options.srgb ? "sRGB" : "Linear";
+    e.format = "png";  // write_png writes PNG into any name, a temporary's included
     oiio_module::functions().write(path, batch.add(path), e);
 }
 

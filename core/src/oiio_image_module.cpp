@@ -134,7 +134,7 @@ void write(const std::string& path, const std::string& tmp, const Encoding& imag
     if (!image.compression.empty()) spec.attribute("compression", image.compression);
     if (!image.colour_space.empty()) spec.attribute("oiio:ColorSpace", image.colour_space);
     for (const auto& [key, value] : image.attributes) spec.attribute(std::string(kAttributePrefix) + key, value);
-    const std::string name = format_name(path);
+    const std::string name = image.format.empty() ? format_name(path) : "out." + image.format;
     DescriptorOutput proxy(path, tmp);
     auto out = OIIO::ImageOutput::create(name, &proxy);
     if (!out) throw OutputError(path + ": no image writer for this file extension");

@@ -33,6 +33,7 @@ struct Encoding {
     int alpha_channel = -1;
     std::string compression;  // "" for the format's default
     std::string colour_space; // "" for none
+    std::string format;       // "png", "exr": the file format whatever the path's extension; "" by extension
     std::vector<std::pair<std::string, std::string>> attributes;  // written as kAttributePrefix + key strings
 };
 
