@@ -8,6 +8,7 @@
 #include "glassbench/core/error.h"
 #include "glassbench/core/rgbe.h"
 #include "glassbench/live/live.h"
+#include "glassbench/scene/validate.h"
 #include "glassbench/scene/normal_map.h"
 #include "live_data.h"
 #include "page_files.h"
@@ -67,8 +68,7 @@ void validate_live_options(const LiveOptions& o) {
         throw InputError(fmt::format("--face-size: must be in [8, 1024], got {}", o.face_size));
     for (double ior : o.ior_grid)
         if (!(ior > 1.0 && ior <= 4.0)) throw InputError(fmt::format("--ior-grid: {} is not in (1, 4]", ior));
-    const int root = static_cast<int>(std::lround(std::sqrt(o.spp)));
-    if (o.spp < 1 || root * root != o.spp) throw InputError(fmt::format("--spp: must be a perfect square, got {}", o.spp));
+    if (spp_side(o.spp) == 0) throw InputError(fmt::format("--spp: must be a perfect square, got {}", o.spp));
     for (const auto& path : o.environments)
         if (!std::filesystem::is_regular_file(path)) throw InputError("--env " + path + ": no such file");
 }

@@ -83,15 +83,9 @@ CubeMap build_cube(int size, int ss, const Fn& radiance) {
 }
 
 // world_to_env rotates by -deg so that an environment feature at e appears at R_y(deg) e.
-glm::dmat3 rotation_about_y_exact(double deg) {
+glm::dmat3 rotation_about_y(double deg) {
     const double a = glm::radians(-deg), c = std::cos(a), s = std::sin(a);
     return glm::dmat3(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
-}
-
-glm::mat3 rotation_about_y(double deg) {
-    const double a = glm::radians(-deg);
-    const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
-    return glm::mat3(glm::vec3(c, 0.0f, -s), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(s, 0.0f, c));
 }
 
 float max_texel(const CubeMap& cube) {
@@ -120,8 +114,8 @@ struct Environment::CubeCache {
 
 Environment::Environment(CubeMap cube, double rotation_deg)
     : m_source(std::make_shared<Source>()), m_cube(std::make_shared<CubeCache>()), m_face_size(cube.size()),
-      m_rotation_deg(rotation_deg), m_world_to_env(rotation_about_y(rotation_deg)),
-      m_world_to_env_exact(rotation_about_y_exact(rotation_deg)) {
+      m_rotation_deg(rotation_deg), m_world_to_env_exact(rotation_about_y(rotation_deg)) {
+    m_world_to_env = glm::mat3(m_world_to_env_exact);
     m_cube->brightest = max_texel(cube);
     m_cube->cube = std::move(cube);
     std::call_once(m_cube->once, [] {});
@@ -235,8 +229,8 @@ Environment Environment::load(const Scene& scene) {
     env.m_source = std::move(src);
     env.m_face_size = e.kind == EnvironmentKind::faces ? width : (e.face_size > 0 ? e.face_size : automatic_face_size(e.kind, width));
     env.m_rotation_deg = e.rotation_deg;
-    env.m_world_to_env = rotation_about_y(e.rotation_deg);
-    env.m_world_to_env_exact = rotation_about_y_exact(e.rotation_deg);
+    env.m_world_to_env_exact = rotation_about_y(e.rotation_deg);
+    env.m_world_to_env = glm::mat3(env.m_world_to_env_exact);
     return env;
 }
 
