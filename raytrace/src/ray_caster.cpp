@@ -25,10 +25,12 @@ constexpr int kPacket = 16;  // rays per rtcIntersect16 call
 
 // Embree hands the context pointer back to the geometry callbacks, so extending it carries the
 // double-precision rays to them: a ray's Embree id indexes `rays` and `t`. `embree` must stay the
-// first member.
+// first member. `count` bounds the ids: how Embree splits a 16-ray packet depends on the CPU's ISA,
+// and on some it calls a callback for a padding lane too, so a callback checks the id itself.
 struct CastContext {
     RTCIntersectContext embree;
     const CastRay* rays = nullptr;
+    unsigned count = 0;  // rays in the packet; lanes with id >= count are padding
     double t[kPacket];  // double-precision distance of each ray's accepted hit
 };
 
@@ -77,6 +79,7 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i]) continue;
         const unsigned id = RTCRayN_id(rays, args->N, i);
+        if (id >= ctx->count) continue;
         double t = 0.0;
         if (!sphere_distance(sphere, ctx->rays[id], t)) continue;
         if (t < RTCRayN_tnear(rays, args->N, i) || t > RTCRayN_tfar(rays, args->N, i)) continue;
@@ -92,10 +95,12 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
 // Mesh mode: a ray leaving a triangle never hits that triangle again (it is planar).
 void reject_leaving_triangle(const RTCFilterFunctionNArguments* args) {
     const auto* ctx = reinterpret_cast<const CastContext*>(args->context);
-    for (unsigned i = 0; i < args->N; ++i)
-        if (args->valid[i] && static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) ==
-                                  ctx->rays[RTCRayN_id(args->ray, args->N, i)].leaving)
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i]) continue;
+        const unsigned id = RTCRayN_id(args->ray, args->N, i);
+        if (id >= ctx->count || static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ctx->rays[id].leaving)
             args->valid[i] = 0;
+    }
 }
 
 // Embree's hit record of one ray, whatever the packet it came in.
@@ -281,6 +286,7 @@ void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optio
         CastContext ctx;
         rtcInitIntersectContext(&ctx.embree);
         ctx.rays = packet;
+        ctx.count = static_cast<unsigned>(count);
         alignas(64) RTCRayHit16 rh;
         alignas(64) int valid[kPacket];
         for (int k = 0; k < kPacket; ++k) {
@@ -288,8 +294,9 @@ void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optio
             valid[k] = k < count ? -1 : 0;
             rh.ray.org_x[k] = float(r.origin.x), rh.ray.org_y[k] = float(r.origin.y), rh.ray.org_z[k] = float(r.origin.z);
             rh.ray.dir_x[k] = float(r.direction.x), rh.ray.dir_y[k] = float(r.direction.y), rh.ray.dir_z[k] = float(r.direction.z);
-            rh.ray.tnear[k] = 0.0f;
-            rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+            // A padding lane is also inactive by Embree's own rule (tnear > tfar).
+            rh.ray.tnear[k] = k < count ? 0.0f : std::numeric_limits<float>::infinity();
+            rh.ray.tfar[k] = k < count ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
             rh.ray.time[k] = 0.0f;
             rh.ray.mask[k] = ~0u;
             rh.ray.id[k] = static_cast<unsigned>(k);
