@@ -34,11 +34,14 @@ bounds: build
 
 # The whole suite under AddressSanitizer + UBSan in its own build tree (docs/testing.md).
 # -O1 -g1: line tables are all a sanitizer report needs; compiles about twice as fast as -O2 -g.
+# intercept_tls_get_addr=0: GCC 12's runtime misreads some dynamic TLS blocks (those of a dlopen'ed
+# library, such as the OIIO module) as old-glibc headers and LeakSanitizer's tracer then crashes at
+# exit ("Tracer caught signal 11"); without the interceptor it scans static TLS and threads as before.
 ASAN_DIR ?= build-asan
 test-asan: deps
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DGLASSBENCH_SANITIZE=ON -DGLASSBENCH_BUILD_BENCH=OFF > $(ASAN_DIR).configure.log 2>&1 || (cat $(ASAN_DIR).configure.log; exit 1)
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
-	@cd $(ASAN_DIR) && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1 \
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 

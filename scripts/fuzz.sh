@@ -7,7 +7,8 @@ set -euo pipefail
 build_dir=${1:?usage: fuzz.sh BUILD_DIR [SECONDS]}
 seconds=${2:-20}
 src=$(cd "$(dirname "$0")/.." && pwd)
-export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}
+# intercept_tls_get_addr=0 as in make test-asan (Makefile): the OIIO module is dlopen'ed.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:intercept_tls_get_addr=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # The third-party leaks `make test-asan` suppresses (tests/sanitizers/lsan.supp) are not findings here either.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/tests/sanitizers/lsan.supp:print_suppressions=0}
