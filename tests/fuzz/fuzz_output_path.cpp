@@ -48,6 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string name(reinterpret_cast<const char*>(data), size);
     if (name.find("..") != std::string::npos || name.find('\0') != std::string::npos) return 0;  // stays inside the scratch directory
     glassbench::fuzz::expect_clean_error([&] { glassbench::write_text_file(dir + "/" + name, "x\n"); });
+    // What was asked for is an output, not a temporary, whatever its name (".glassbench-x" is a
+    // name a user may give): it is removed before the check, links and the FIFO never are.
+    std::error_code ec;
+    const fs::path asked(dir + "/" + name);  // as the writer got it (operator/ would drop dir for "/x")
+    if (fs::is_regular_file(fs::symlink_status(asked, ec))) fs::remove(asked, ec);
     check_invariants(dir);
     return 0;
 }
