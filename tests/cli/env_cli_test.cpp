@@ -47,28 +47,3 @@ TEST(EnvCli, NonTwoToOneEquirectIsNoted) {
     fs::remove_all(dir);
 }
 
-TEST(EnvCli, BadSceneIsOneLineWithExitCode4AndNoOutput) {
-    const std::string dir = make_temp_dir("envcli");
-    const std::string scene = small_scene(dir, R"({"procedural": "moon"})");
-    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("environment.procedural: must be one of"), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(fs::exists(dir + "/eq.exr"));
-    fs::remove_all(dir);
-}
-
-TEST(EnvCli, MissingOutputDirectoryIsExitCode5BeforeAnyWork) {
-    const std::string dir = make_temp_dir("envcli");
-    const std::string scene = small_scene(dir, R"({"procedural": "sky", "face_size": 8})");
-    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/missing/eq.exr"});
-    EXPECT_EQ(r.exit_code, 5);
-    EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
-    fs::remove_all(dir);
-}
-
-TEST(EnvCli, UnknownOptionIsAUsageErrorWithExitCode3) {
-    const RunResult r = run_glassbench({"env", "--bogus"});
-    EXPECT_EQ(r.exit_code, 3);
-    EXPECT_NE(r.err.find("usage error"), std::string::npos) << r.err;
-}

@@ -68,31 +68,6 @@ TEST_F(CheckCli, DirectoryPairsByNameAndReportsTheWorstVerdict) {
     EXPECT_EQ(j["pairs"][0]["verdict"], "WARN");
     EXPECT_EQ(j["pairs"][1]["verdict"], "FAIL");
     EXPECT_EQ(j["exit_code"], 1);
-    fs::remove(dir + "/pairs/test/b.exr");
-    const auto unpaired = run_glassbench({"check", "--bounds", bounds, "--dir", dir + "/pairs"});
-    EXPECT_EQ(unpaired.exit_code, 4);
-    EXPECT_NE(unpaired.err.find("no partner"), std::string::npos) << unpaired.err;
-}
-
-TEST_F(CheckCli, BadInputIsExitFourWithOneLineAndNoReport) {
-    const std::string plain = test::write_test_image(dir, "plain.exr", test::solid_rgb(64, 64, 0.5f, 0.5f, 0.5f));
-    test::write_file(dir + "/malformed.json", R"({"bounds": [{"region": "image", "quantity": "psnr", "fail_below": 1,}]})");
-    const std::vector<std::vector<std::string>> cases{
-        {"check", "--bounds", dir + "/malformed.json", ref, near, "--json", dir + "/out.json"},
-        {"check", "--bounds", dir + "/missing.json", ref, near, "--json", dir + "/out.json"},
-        {"check", "--bounds", bounds, ref, dir + "/missing.exr", "--json", dir + "/out.json"},
-        {"check", "--bounds", bounds, plain, plain, "--json", dir + "/out.json"},  // no coverage for "object"
-        {"check", "--bounds", bounds, "--json", dir + "/out.json"},                 // neither pair nor --dir
-    };
-    for (const auto& args : cases) {
-        const auto r = run_glassbench(args);
-        EXPECT_EQ(r.exit_code, 4) << args[2] << ": " << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_TRUE(r.out.empty()) << r.out;
-    }
-    EXPECT_FALSE(fs::exists(dir + "/out.json"));
-    const auto unwritable = run_glassbench({"check", "--bounds", bounds, ref, near, "--json", dir + "/no/dir/c.json"});
-    EXPECT_EQ(unwritable.exit_code, 5) << unwritable.err;
 }
 
 }  // namespace

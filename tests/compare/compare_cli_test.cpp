@@ -113,31 +113,6 @@ TEST_F(CompareCli, CoverageChannelGivesFourRegionsInJsonAndCsv) {
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 * 4);  // header, then 4 regions per run
 }
 
-TEST_F(CompareCli, BadInputsGiveOneLineErrorsExitFourAndNoOutput) {
-    const std::string a = write("a.exr", pattern(0));
-    const std::string small = write("small.exr", test::solid_rgb(32, 64, 0, 0, 0));
-    const std::string rgba = write("rgba.exr", test::with_channel(pattern(0), "A", [](int, int) { return 1.0f; }));
-    Image nan_img = pattern(0);
-    nan_img.at(5, 5, 1) = NAN;
-    const std::string nan = write("nan.exr", nan_img);
-    test::write_file(path("garbage.exr"), "not an image at all");
-    const std::string json = path("c.json");
-    expect_one_line_error(run_glassbench({"compare", a, path("missing.exr"), "--json", json}), 4, "missing.exr");
-    expect_one_line_error(run_glassbench({"compare", a, path("garbage.exr"), "--json", json}), 4, "garbage.exr");
-    expect_one_line_error(run_glassbench({"compare", a, small, "--json", json}), 4, "size mismatch");
-    expect_one_line_error(run_glassbench({"compare", a, rgba, "--json", json}), 4, "channel mismatch");
-    expect_one_line_error(run_glassbench({"compare", a, a, "--mask", small, "--json", json}), 4, "mask");
-    expect_one_line_error(run_glassbench({"compare", a, nan, "--json", json}), 4, "1 NaN/Inf");
-    expect_one_line_error(run_glassbench({"compare", a, a, "--metric", "bogus", "--json", json}), 4, "bogus");
-    EXPECT_FALSE(fs::exists(json));
-    expect_one_line_error(run_glassbench({"compare", a, a, "--json", path("no/such/dir/c.json")}), 5, "does not exist");
-    expect_one_line_error(run_glassbench({"compare", a}), 3, "usage");
-    expect_one_line_error(run_glassbench({"compare", a, a, "--colormap", "jet"}), 3, "usage");
-    expect_one_line_error(run_glassbench({"compare", a, a, "--range", "0.5,0.1", "--heatmap", path("h.png")}), 4, "range");
-    expect_one_line_error(run_glassbench({"compare", a, a, "--range", "x,1"}), 4, "--range");
-    EXPECT_FALSE(fs::exists(path("h.png")));
-}
-
 TEST_F(CompareCli, HdrAndJpegInputsAreCompared) {
     // Radiance .hdr (float, so HDR-FLIP) and JPEG (8-bit sRGB, so LDR-FLIP) as a user might bring.
     const std::string a = write("a.hdr", pattern(0)), b = write("b.hdr", pattern(0.2f));

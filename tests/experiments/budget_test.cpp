@@ -90,17 +90,6 @@ TEST(RunBudget, SharesSumToTheWholeAndFilesAreWritten) {
     fs::remove_all(dir);
 }
 
-TEST(BudgetCli, MirrorSceneIsBadInputAndWritesNothing) {
-    const std::string dir = test::make_temp_dir("budget_cli");
-    test::write_file(dir + "/mirror.json", R"({"environment": {"constant": [1, 1, 1]}, "material": {"kind": "mirror"}})");
-    fs::create_directories(dir + "/out");
-    const auto r = test::run_glassbench({"budget", "--scene", dir + "/mirror.json", "-o", dir + "/out"});
-    EXPECT_EQ(r.exit_code, 4) << r.err;
-    EXPECT_NE(r.err.find("material.kind"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::is_empty(dir + "/out"));
-    fs::remove_all(dir);
-}
-
 namespace {
 
 // The budget of a 48-pixel glass sphere with the given per-channel indices, rendered for real

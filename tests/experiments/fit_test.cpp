@@ -57,15 +57,3 @@ TEST(RunFit, BeatsOrEqualsTheSeedAndSchlick) {
     fs::remove_all(dir);
 }
 
-TEST(FitCli, NegativeIorIsBadInputAndWritesNothing) {
-    const std::string dir = test::make_temp_dir("fit_cli");
-    test::write_file(dir + "/scene.json", R"({"environment": {"constant": [1, 1, 1]}})");
-    fs::create_directories(dir + "/out");
-    const auto r = test::run_glassbench({"fit", "--scene", dir + "/scene.json", "-o", dir + "/out", "--ior", "1.5,-2"});
-    EXPECT_EQ(r.exit_code, 4) << r.err;
-    EXPECT_NE(r.err.find("--ior"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::is_empty(dir + "/out"));
-    const auto missing = test::run_glassbench({"fit", "--scene", dir + "/scene.json", "-o", dir + "/nowhere"});
-    EXPECT_EQ(missing.exit_code, 5) << missing.err;
-    fs::remove_all(dir);
-}

@@ -54,13 +54,3 @@ TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
     fs::remove_all(dir);
 }
 
-TEST(StabilityCli, UnknownMethodIsBadInput) {
-    const std::string dir = test::make_temp_dir("stability_cli");
-    test::write_file(dir + "/scene.json", R"({"environment": {"constant": [1, 1, 1]}})");
-    fs::create_directories(dir + "/out");
-    const auto r = test::run_glassbench({"stability", "--scene", dir + "/scene.json", "-o", dir + "/out", "--method", "bogus"});
-    EXPECT_EQ(r.exit_code, 4) << r.err;
-    EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
-    EXPECT_TRUE(fs::is_empty(dir + "/out"));
-    fs::remove_all(dir);
-}

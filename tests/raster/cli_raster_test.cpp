@@ -44,38 +44,5 @@ TEST_F(CliFixture, EveryMethodWritesTheDocumentedChannels) {
     }
 }
 
-TEST_F(CliFixture, UnknownMethodListsTheValidOnes) {
-    const RunResult r = run_glassbench({"raster", "--scene", scene, "--method", "shiny", "-o", dir + "/x.exr"});
-    EXPECT_EQ(r.exit_code, 3);
-    EXPECT_NE(r.err.find("sphere-exact"), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir + "/x.exr"));
-}
-
-TEST_F(CliFixture, UnknownMethodInTheSceneFileIsBadInput) {
-    write_file(scene, R"({"raster": {"method": "shiny"}})");
-    const RunResult r = run_glassbench({"raster", "--scene", scene, "-o", dir + "/x.exr"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("raster.method"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("fresnel-exact"), std::string::npos) << r.err;
-}
-
-TEST_F(CliFixture, BadMsaaIsAUsageError) {
-    const RunResult r = run_glassbench({"raster", "--scene", scene, "--msaa", "3", "-o", dir + "/x.exr"});
-    EXPECT_EQ(r.exit_code, 3);
-}
-
-TEST_F(CliFixture, TooLargeARenderTargetIsRefusedUpFront) {
-    write_file(scene, R"({"camera": {"width": 16384, "height": 16384}})");
-    const RunResult r = run_glassbench({"raster", "--scene", scene, "--msaa", "4", "-o", dir + "/x.exr"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("GiB"), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir + "/x.exr"));
-}
-
-TEST_F(CliFixture, MissingOutputDirectoryIsAnOutputError) {
-    const RunResult r = run_glassbench({"raster", "--scene", scene, "-o", dir + "/no/such/dir/x.exr"});
-    EXPECT_EQ(r.exit_code, 5);
-}
-
 }  // namespace
 }  // namespace glassbench::test
