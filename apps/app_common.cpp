@@ -27,4 +27,6 @@ Environment load_environment_noted(const Scene& scene) {
     return env;
 }
 
+SceneAssets load_assets_noted(const Scene& scene) { return SceneAssets{load_environment_noted(scene), load_normal_map(scene)}; }
+
 }  // namespace glassbench::app

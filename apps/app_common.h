@@ -6,6 +6,7 @@
 #include <string>
 
 #include "glassbench/core/image.h"
+#include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/scene.h"
 #include "progress.h"
@@ -21,5 +22,7 @@ void require_finite(const Image& image, const std::string& what);
 
 // Loads the environment of a scene and notes on stderr anything it clamped.
 Environment load_environment_noted(const Scene& scene);
+// The scene's assets (SceneAssets::load) with the environment's notes.
+SceneAssets load_assets_noted(const Scene& scene);
 
 }  // namespace glassbench::app

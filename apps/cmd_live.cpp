@@ -1,4 +1,4 @@
-// `glassbench live SCENE -o DIR`: writes DIR/live.html, the self-contained WebGL2 page with the
+// `glassbench live --scene SCENE -o DIR`: writes DIR/live.html, the self-contained WebGL2 page with the
 // raster programs, the reference grid and a live error heatmap (docs/live.md).
 #include <filesystem>
 #include <memory>
@@ -41,7 +41,7 @@ void run_live(LiveCommandOptions& o) {
 void add_live_command(CLI::App& root) {
     auto o = std::make_shared<LiveCommandOptions>();
     CLI::App* cmd = root.add_subcommand("live", command_description("live"));
-    cmd->add_option("scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
+    cmd->add_option("--scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
     cmd->add_option("-o,--output", o->dir, "Output directory (created if missing); the page is DIR/live.html")->required();
     cmd->add_option("--size", o->live.size, "Page image width and height, pixels [16, 1024]");
     cmd->add_option("--face-size", o->live.face_size, "Cube-map face size of the embedded environments, texels");

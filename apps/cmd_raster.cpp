@@ -14,6 +14,7 @@
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench::app {
 
@@ -44,11 +45,11 @@ void run_raster(const RasterOptions& o) {
     check_outputs_are_not_inputs({o.output}, {o.scene});
     Scene scene = load_scene(o.scene);
     apply_overrides(o, scene.raster);
-    RasterRenderer renderer(scene);  // checks the method and the GL limits before any real work
-    const Environment env = load_environment_noted(scene);
-    renderer.set_environment(env);
+    validate_scene(scene);  // the method and the fields before any file is read
+    const SceneAssets assets = load_assets_noted(scene);
+    RasterRenderer renderer(scene, assets);
     Image image = renderer.render();
-    image.attributes = raster_provenance(scene, env.face_size());
+    image.attributes = raster_provenance(scene, assets.environment.face_size());
     require_finite(image, "raster " + scene.raster.method);
     write_image(o.output, image);
     const RasterStats s = raster_stats(image);

@@ -2,6 +2,7 @@
 // total RGB, coverage, rays, cut tail and the per-order layers (docs/reference.md).
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
+#include "glassbench/core/clock.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/memory_budget.h"
 #include "glassbench/raytrace/reference.h"
@@ -25,15 +27,14 @@ namespace {
 struct ReferenceOptions {
     std::string scene;
     std::string output;
-    ReferenceSettings overrides;  // fields given on the command line replace the scene's
-    std::string geometry, mode, sampling, environment;
+    // Options given on the command line replace the scene's reference fields.
+    std::optional<int> spp, max_depth;
+    std::optional<double> min_weight;
+    std::optional<unsigned long long> seed;
+    std::optional<std::string> geometry, mode, sampling, environment;
     int threads = 0;
     bool stats = false;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // The range scene files allow for reference.seed (2^53: every seed is exact in a JSON number);
 // parsed as text because CLI11 wraps "-1" and saturates 2^64 into an unsigned option.
@@ -45,38 +46,38 @@ unsigned long long parse_seed(const std::string& text) {
     return std::stoull(text);
 }
 
-void apply_overrides(const CLI::App& cmd, const ReferenceOptions& o, ReferenceSettings& s) {
-    if (cmd.count("--spp")) s.spp = o.overrides.spp;
-    if (cmd.count("--max-depth")) s.max_depth = o.overrides.max_depth;
-    if (cmd.count("--min-weight")) s.min_weight = o.overrides.min_weight;
-    if (cmd.count("--seed")) s.seed = o.overrides.seed;
-    if (cmd.count("--geometry")) s.geometry = o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
-    if (cmd.count("--mode")) s.mode = o.mode == "path" ? TransportMode::path : TransportMode::split;
-    if (cmd.count("--sampling")) s.sampling = o.sampling == "grid" ? PixelSampling::grid : PixelSampling::stratified;
-    if (cmd.count("--environment")) s.environment = o.environment == "cube" ? EnvironmentLookup::cube : EnvironmentLookup::source;
+void apply_overrides(const ReferenceOptions& o, ReferenceSettings& s) {
+    if (o.spp) s.spp = *o.spp;
+    if (o.max_depth) s.max_depth = *o.max_depth;
+    if (o.min_weight) s.min_weight = *o.min_weight;
+    if (o.seed) s.seed = *o.seed;
+    if (o.geometry) s.geometry = *o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
+    if (o.mode) s.mode = *o.mode == "path" ? TransportMode::path : TransportMode::split;
+    if (o.sampling) s.sampling = *o.sampling == "grid" ? PixelSampling::grid : PixelSampling::stratified;
+    if (o.environment) s.environment = *o.environment == "cube" ? EnvironmentLookup::cube : EnvironmentLookup::source;
 }
 
-void run_reference(const CLI::App& cmd, const ReferenceOptions& o) {
+void run_reference(const ReferenceOptions& o) {
     const auto ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : std::string();
     if (ext != ".exr") throw InputError("-o " + o.output + ": the reference writes multi-layer OpenEXR, use a .exr path");
     check_output_path(o.output);
     check_outputs_are_not_inputs({o.output}, {o.scene});
     const auto t_load = std::chrono::steady_clock::now();
     Scene scene = load_scene(o.scene);
-    apply_overrides(cmd, o, scene.reference);
+    apply_overrides(o, scene.reference);
     validate_scene(scene);
     check_memory_budget(static_cast<std::uint64_t>(scene.camera.width) * scene.camera.height,
                         reference_channels().size() * sizeof(float),
                         fmt::format("reference: an image of {}x{} pixels with {} channels", scene.camera.width,
                                     scene.camera.height, reference_channels().size()));
-    const Environment env = load_environment_noted(scene);
+    const SceneAssets assets = load_assets_noted(scene);
     const double load_s = seconds_since(t_load);
-    const ReferenceRenderer renderer(scene, env);
+    const ReferenceRenderer renderer(scene, assets);
     RenderOptions options;
     options.threads = o.threads;
     options.progress = progress_bar("reference");
     ReferenceImage result = renderer.render(options);
-    result.image.attributes = reference_provenance(scene, env.face_size());
+    result.image.attributes = reference_provenance(scene, assets.environment.face_size());
     require_finite(result.image, "reference");
     const auto t_write = std::chrono::steady_clock::now();
     write_exr(o.output, result.image);
@@ -100,13 +101,13 @@ void add_reference_command(CLI::App& root) {
     CLI::App* cmd = root.add_subcommand("reference", command_description("reference"));
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
-    cmd->add_option("--spp", o->overrides.spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
-    cmd->add_option("--max-depth", o->overrides.max_depth, "Safety net on interfaces along a path (min-weight cuts first)");
-    cmd->add_option("--min-weight", o->overrides.min_weight, "Cut branches below this throughput, (0, 1)");
+    cmd->add_option("--spp", o->spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
+    cmd->add_option("--max-depth", o->max_depth, "Safety net on interfaces along a path (min-weight cuts first)");
+    cmd->add_option("--min-weight", o->min_weight, "Cut branches below this throughput, (0, 1)");
     cmd->add_option("--geometry", o->geometry, "analytic sphere or the raster's mesh")->check(CLI::IsMember({"analytic", "mesh"}));
     cmd->add_option("--mode", o->mode, "split (deterministic ray tree) or path (stochastic)")->check(CLI::IsMember({"split", "path"}));
     cmd->add_option_function<std::string>(
-           "--seed", [o](const std::string& text) { o->overrides.seed = parse_seed(text); },
+           "--seed", [o](const std::string& text) { o->seed = parse_seed(text); },
            "RNG key for jitter and path sampling, [0, 2^53]")
         ->type_name("UINT");
     cmd->add_option("--sampling", o->sampling, "stratified (jittered n x n) or grid (n x n sub-pixel centres, as raster --ssaa n)")
@@ -115,7 +116,7 @@ void add_reference_command(CLI::App& root) {
         ->check(CLI::IsMember({"source", "cube"}));
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
-    cmd->callback([o, cmd] { run_reference(*cmd, *o); });
+    cmd->callback([o] { run_reference(*o); });
 }
 
 }  // namespace glassbench::app

@@ -99,7 +99,7 @@ std::string bare_sphere_fragment(const Scene& scene) {
 class BareFrame {
 public:
     BareFrame(const Scene& scene, const Environment& env) : m_size(scene.camera.width), m_samples(scene.raster.msaa) {
-        const TriangleMesh mesh = uv_sphere_mesh(scene.sphere);
+        const GpuMesh mesh = gpu_mesh(uv_sphere_mesh(scene.sphere));
         m_indices = static_cast<GLsizei>(mesh.indices.size());
         upload_background_quad(m_bg_vao, m_bg_vbo);
         // Indexed, position and normal interleaved, the normal interpolated by the rasteriser.
@@ -196,8 +196,7 @@ double quantile(std::vector<double>& v, double q) {
 
 void BM_RasterFrame(benchmark::State& state, const std::string& method) {
     const Scene scene = scene_for(method, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-    RasterRenderer renderer(scene);
-    renderer.set_environment(environment());
+    RasterRenderer renderer(scene, environment());
     BareFrame bare(scene, environment());
     Image image;
     const auto raster_frame = [&] { renderer.render_into(image); benchmark::DoNotOptimize(image.pixels.data()); };

@@ -1,6 +1,11 @@
 # glassbench_core: the infrastructure every module stands on (errors, JSON files, atomic outputs,
 # input files, image IO, large buffers, SIMD clones, RGBE/base64). Knows nothing about scenes.
+# The scripts the report and the live page share, embedded as text (cmake/embed_text_files.cmake).
+glassbench_embed_text_files(_page_scripts page_scripts FILES ${CMAKE_CURRENT_SOURCE_DIR}/page/page_data.js
+  HEADER glassbench/core/page_scripts.h NAMESPACE glassbench FUNCTION page_script
+  WHAT "no embedded page script named" COMMENT "Embedding the pages' shared scripts")
 add_library(glassbench_core STATIC
+  ${_page_scripts}
   src/atomic_file.cpp
   src/exr_file.cpp
   src/image.cpp

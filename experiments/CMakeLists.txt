@@ -1,4 +1,11 @@
+# The report page's style and script under page/, embedded as text (cmake/embed_text_files.cmake).
+set(_report_files report.css report.js)
+list(TRANSFORM _report_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/page/ OUTPUT_VARIABLE _report_paths)
+glassbench_embed_text_files(_embedded report_files FILES ${_report_paths}
+  HEADER report_files.h NAMESPACE glassbench::report_detail FUNCTION report_file
+  WHAT "report: no embedded page file named" COMMENT "Embedding the report page")
 add_library(glassbench_experiments STATIC
+  ${_embedded}
   src/minimize.cpp
   src/sweep.cpp
   src/sweep_spec.cpp
@@ -8,11 +15,11 @@ add_library(glassbench_experiments STATIC
   src/stability.cpp
   src/charts.cpp
   src/report.cpp
-  src/report_page.cpp
   src/report_tables.cpp
 )
 add_library(glassbench::experiments ALIAS glassbench_experiments)
-target_include_directories(glassbench_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(glassbench_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(glassbench_experiments
   PUBLIC glassbench::scene
   PRIVATE glassbench::raster glassbench::raytrace glassbench::compare fmt::fmt glassbench_warnings)

@@ -1,7 +1,6 @@
 find_package(embree 3 REQUIRED)  # target: embree (no namespace); header <embree3/rtcore.h>
 
 add_library(glassbench_raytrace STATIC
-  src/sphere_mesh.cpp
   src/ray_caster.cpp
   src/transport.cpp
   src/reference.cpp

@@ -1,4 +1,5 @@
 add_library(glassbench_scene STATIC
+  src/assets.cpp
   src/camera.cpp
   src/cube_map.cpp
   src/environment.cpp
@@ -6,6 +7,7 @@ add_library(glassbench_scene STATIC
   src/glass.cpp
   src/normal_map.cpp
   src/scene_file.cpp
+  src/triangle_mesh.cpp
   src/validate.cpp
   src/provenance.cpp
 )

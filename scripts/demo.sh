@@ -25,7 +25,7 @@ step "sweep: every raster method x 4 IORs against the reference (assets/sweeps/d
 "$bin" sweep assets/sweeps/demo.json -o "$out/sweep" > /dev/null
 
 step "live page (references for both shipped environments)"
-"$bin" live "$scene" -o "$out/live" --env assets/env/courtyard.exr --env assets/env/forest.exr > /dev/null
+"$bin" live --scene "$scene" -o "$out/live" --env assets/env/courtyard.exr --env assets/env/forest.exr > /dev/null
 
 step "report"
 "$bin" report "$out/sweep" -o "$out/report.html" --max-image-size 256 --live "$out/live/live.html" > /dev/null

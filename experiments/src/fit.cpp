@@ -23,10 +23,8 @@ using ojson = nlohmann::ordered_json;
 // The objective: one frame of the renderer with the given parameters against the target.
 class FresnelObjective {
 public:
-    FresnelObjective(const Scene& scene, const Environment& environment, const Image& target)
-        : m_raster(scene), m_target(target) {
-        m_raster.set_environment(environment);
-    }
+    FresnelObjective(const Scene& scene, const RenderAssets& assets, const Image& target)
+        : m_raster(scene, assets), m_target(target) {}
 
     double operator()(const FresnelApprox& approx) {
         m_raster.set_fresnel_approx(approx);
@@ -77,11 +75,11 @@ FresnelApprox schlick_fresnel(double ior, double ior_outside) {
     return {r * r, 1.0 - r * r, 5.0};
 }
 
-FresnelFit fit_fresnel_approx(const Scene& scene, const Environment& environment, const Image& target,
+FresnelFit fit_fresnel_approx(const Scene& scene, const RenderAssets& assets, const Image& target,
                               const FresnelApprox& start, int max_evaluations) {
     Scene s = scene;
     s.raster.method = "fresnel";
-    FresnelObjective objective(s, environment, target);
+    FresnelObjective objective(s, assets, target);
     const auto f = [&](const std::vector<double>& x) {
         return x[2] < 0 ? FresnelObjective::kPenalty : objective({x[0], x[1], x[2]});
     };
@@ -98,7 +96,7 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
     check_options(scene, options);
     const std::string work = options.out_dir + "/fit";  // the references, apart from a sweep's in out_dir
     fs::create_directories(work + "/ref");
-    sweep_detail::EnvironmentCache envs;
+    sweep_detail::AssetCache assets_cache;
     ojson table = ojson::array();
     for (double ior : options.iors) {
         Scene s = scene;
@@ -108,14 +106,14 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
         Scene truth = s;
         truth.reference.spp = options.truth_spp;
         truth.reference.geometry = GeometryMode::analytic;
-        const Environment& env = envs.get(s);
+        const RenderAssets assets = assets_cache.get(s);
         std::string truth_rel;
-        const Image target = sweep_detail::truth_image(truth, env, work, truth_rel).image;
+        const Image target = sweep_detail::truth_image(truth, assets, work, truth_rel).image;
         const FresnelApprox seed{}, schlick = schlick_fresnel(ior, s.material.ior_outside);
-        FresnelObjective objective(s, env, target);
+        FresnelObjective objective(s, assets, target);
         const double seed_error = objective(seed), schlick_error = objective(schlick);
         // Starting from the better of the two, the simplex never returns worse than both.
-        const FresnelFit fit = fit_fresnel_approx(s, env, target, seed_error < schlick_error ? seed : schlick,
+        const FresnelFit fit = fit_fresnel_approx(s, assets, target, seed_error < schlick_error ? seed : schlick,
                                                   options.max_evaluations);
         table.push_back({{"ior", ior},
                          {"seed", {{"params", approx_json(seed)}, {"error", seed_error}}},

@@ -15,7 +15,9 @@
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/core/json_file.h"
+#include "glassbench/core/page_scripts.h"
 #include "report_detail.h"
+#include "report_files.h"
 
 namespace glassbench {
 
@@ -255,7 +257,7 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
     const std::string extra = optional_tables(dir, "budget.json", "Error budget") +
                               optional_tables(dir, "fit.json", "Fresnel fit");
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
-                       html_escape(options.title) + "</title>\n<style>" + std::string(report_style()) +
+                       html_escape(options.title) + "</title>\n<style>" + std::string(report_file("report.css")) +
                        "</style></head>\n<body>\n<h1>" + html_escape(options.title) + "</h1>\n";
     html += fmt::format("<p>{} points from {}.</p>\n", rows.size(), html_escape(dir)) + live_section(options);
     html += "<h2>Images</h2>\n";
@@ -266,7 +268,8 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
                 html_escape(results["spec"].dump(2)) + "</pre></details>\n";
     const json data = {{"images", page.images}, {"heatmaps", page.heatmaps}, {"rows", page.rows}};
     html += "<script type=\"application/json\" id=\"gb-data\">" + script_json(data) + "</script>\n<script>" +
-            std::string(report_script()) + "</script>\n</body></html>\n";
+            std::string(page_script("page_data.js")) + "</script>\n<script>" + std::string(report_file("report.js")) +
+            "</script>\n</body></html>\n";
     return html;
 }
 

@@ -1,5 +1,5 @@
-// Pieces of the HTML report (report.cpp): escaping, tables built from arbitrary JSON, inline SVG,
-// and the page's embedded style and script. Depends on nlohmann-json.
+// Pieces of the HTML report (report.cpp): escaping and tables built from arbitrary JSON.
+// Depends on nlohmann-json.
 #pragma once
 
 #include <string>
@@ -19,9 +19,5 @@ std::string cell_text(const nlohmann::json& value);
 // a column per inner key, deeper objects flattened with dots); deeper objects become a heading
 // per key; scalars a key/value table; an array of objects a table with a row per element.
 std::string json_tables(const nlohmann::json& value, int heading_level = 4);
-
-// The page's stylesheet and script (report_page.cpp).
-std::string_view report_style();
-std::string_view report_script();
 
 }  // namespace glassbench::report_detail

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "glassbench/core/atomic_file.h"
+#include "glassbench/core/clock.h"
 #include "glassbench/compare/comparison.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/error.h"
@@ -29,10 +30,6 @@ namespace glassbench {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -43,17 +40,24 @@ double median(std::vector<double> v) {
 
 namespace sweep_detail {
 
-const Environment& EnvironmentCache::get(const Scene& scene) {
-    nlohmann::json key = scene_to_json(scene)["environment"];
-    key["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
-    auto& slot = m_envs[key.dump()];
-    if (!slot) slot = std::make_unique<Environment>(Environment::load(scene));
-    return *slot;
+RenderAssets AssetCache::get(const Scene& scene) {
+    const nlohmann::json file = scene_to_json(scene);
+    const std::string base_dir = fs::absolute(scene.base_dir).lexically_normal().string();
+    nlohmann::json key = file["environment"];
+    key["base_dir"] = base_dir;
+    auto& env = m_envs[key.dump()];
+    if (!env) env = std::make_unique<Environment>(Environment::load(scene));
+    if (!scene.material.normal_map.enabled()) return {*env};
+    // The map's texels depend on its source only (the strength scales them in the shading).
+    const NormalMapSettings& n = scene.material.normal_map;
+    auto& map = m_normal_maps[nlohmann::json{{"name", n.builtin}, {"image", n.image}, {"base_dir", base_dir}}.dump()];
+    if (!map) map = std::make_unique<NormalMap>(*load_normal_map(scene));
+    return {*env, map.get()};
 }
 
 // The ground truth of a point, rendered once per cache key and kept in out_dir/ref/<key>.exr with
 // its render time beside it, so later points, later runs and other shards reuse it.
-Rendered truth_image(const Scene& truth, const Environment& env, const std::string& out_dir, std::string& rel_path) {
+Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path) {
     const std::string key = reference_cache_key(truth);
     rel_path = "ref/" + key + ".exr";
     const std::string image_path = out_dir + "/" + rel_path, meta_path = out_dir + "/ref/" + key + ".json";
@@ -63,7 +67,7 @@ Rendered truth_image(const Scene& truth, const Environment& env, const std::stri
         r.ms = read_json_file(meta_path).at("render_ms").get<double>();
         return r;
     }
-    const ReferenceImage ref = ReferenceRenderer(truth, env).render();
+    const ReferenceImage ref = ReferenceRenderer(truth, assets).render();
     r.image = ref.image;
     r.ms = ref.stats.render_seconds * 1e3;
     write_exr(image_path, r.image);
@@ -71,16 +75,15 @@ Rendered truth_image(const Scene& truth, const Environment& env, const std::stri
     return r;
 }
 
-Rendered approximation(const Scene& scene, const Environment& env, int frames) {
+Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames) {
     Rendered r;
     if (scene.raster.method == reference_method()) {
-        const ReferenceImage ref = ReferenceRenderer(scene, env).render();
+        const ReferenceImage ref = ReferenceRenderer(scene, assets).render();
         r.image = ref.image;
         r.ms = r.first_ms = ref.stats.render_seconds * 1e3;
         return r;
     }
-    RasterRenderer raster(scene);
-    raster.set_environment(env);
+    RasterRenderer raster(scene, assets);
     auto t0 = std::chrono::steady_clock::now();
     r.image = raster.render();
     r.first_ms = seconds_since(t0) * 1e3;
@@ -179,11 +182,11 @@ ojson scene_summary(const Scene& scene) {
                  {"geometry", mesh ? "mesh" : "analytic"}, {"triangles", mesh ? ojson(triangles) : ojson(nullptr)}};
 }
 
-ojson run_point(const EvaluationSettings& settings, const SweepPoint& p, const std::string& out_dir, EnvironmentCache& envs) {
-    const Environment& env = envs.get(p.scene);
+ojson run_point(const EvaluationSettings& settings, const SweepPoint& p, const std::string& out_dir, AssetCache& assets_cache) {
+    const RenderAssets assets = assets_cache.get(p.scene);
     std::string truth_rel;
-    const Rendered truth = truth_image(p.truth, env, out_dir, truth_rel);
-    const Rendered approx = approximation(p.scene, env, settings.raster_frames);
+    const Rendered truth = truth_image(p.truth, assets_cache.get(p.truth), out_dir, truth_rel);
+    const Rendered approx = approximation(p.scene, assets, settings.raster_frames);
     const std::string dir_rel = fmt::format("points/{:05}", p.index);
     fs::create_directories(out_dir + "/" + dir_rel);
     write_exr(out_dir + "/" + dir_rel + "/approx.exr", approx.image);
@@ -234,10 +237,10 @@ void write_results(const ojson& results, const std::string& out_dir, const std::
 ojson evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir, const EvaluationSettings& settings,
                       const std::function<void(std::size_t, std::size_t, const std::string&)>& progress) {
     fs::create_directories(out_dir + "/ref");
-    EnvironmentCache envs;
+    AssetCache assets;
     ojson rows = ojson::array();
     for (std::size_t k = 0; k < points.size(); ++k) {
-        rows.push_back(run_point(settings, points[k], out_dir, envs));
+        rows.push_back(run_point(settings, points[k], out_dir, assets));
         if (progress) progress(k + 1, points.size(), points[k].params.dump());
     }
     return rows;

@@ -1,5 +1,5 @@
 // Internals of the sweep runner shared by the built-in experiments (budget, fit, stability):
-// environments cached per settings, the cached truth reference, timed approximations, and the
+// the scenes' assets cached per settings, the cached truth reference, timed approximations, and the
 // comparison against the truth. Depends on the raytrace, raster and compare libraries.
 #pragma once
 
@@ -11,19 +11,22 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/compare/comparison.h"
+#include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/image.h"
 #include "glassbench/scene/scene.h"
 
 namespace glassbench::sweep_detail {
 
-// Environments are shared by every point with the same environment settings.
-class EnvironmentCache {
+// Assets are loaded once and shared by every point that names the same ones: an environment by
+// every point with the same environment settings, a normal map by every point with the same map.
+class AssetCache {
 public:
-    const Environment& get(const Scene& scene);
+    RenderAssets get(const Scene& scene);
 
 private:
     std::map<std::string, std::unique_ptr<Environment>> m_envs;
+    std::map<std::string, std::unique_ptr<NormalMap>> m_normal_maps;
 };
 
 struct Rendered {
@@ -35,11 +38,11 @@ struct Rendered {
 // The ground truth of a scene, rendered once per reference_cache_key and kept in
 // out_dir/ref/<key>.exr (every reference channel, per-order layers included) with its render
 // time beside it; rel_path receives "ref/<key>.exr".
-Rendered truth_image(const Scene& truth, const Environment& env, const std::string& out_dir, std::string& rel_path);
+Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path);
 
 // The scene's approximation: its raster method (first frame timed apart, then the median of
 // `frames`), or the reference at the scene's own settings for the "reference" pseudo-method.
-Rendered approximation(const Scene& scene, const Environment& env, int frames);
+Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames);
 
 // Colour and coverage of `approx` against `truth`, NaN/Inf pixels excluded, with the given
 // "fraction over" thresholds; the paths only label the inputs.

@@ -14,104 +14,27 @@
   });
 
   // ---- decoding of the embedded data --------------------------------------------------------
-  function bytes_of(b64) {
-    const bin = atob(b64);
-    const out = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
-    return out;
-  }
-  // RGBE -> RGBA floats, as decode_rgbe() in experiments/src/report_encoding.cpp:
-  // (mantissa + 0.5) * 2^(e - 136), e = 0 is black. Math.fround keeps float32 arithmetic.
-  function rgbe_to_rgba(b64) {
-    const b = bytes_of(b64);
-    const out = new Float32Array(b.length);
-    for (let p = 0; p < b.length; p += 4) {
-      const unit = b[p + 3] === 0 ? 0 : Math.pow(2, b[p + 3] - 136);
-      for (let c = 0; c < 3; ++c) out[p + c] = Math.fround((b[p + c] + 0.5) * unit);
-      out[p + 3] = 1;
-    }
-    return out;
-  }
+  // base64 and RGBE decoding shared with the report (core/page/page_data.js, loaded before this script).
+  const bytes_of = glassbench_page_data.bytes_of;
+  const rgbe_to_rgba = (b64) => glassbench_page_data.rgbe_to_rgba(bytes_of(b64));
 
-  // ---- camera and sphere, as scene/src/camera.cpp and raster/src/sphere_geometry.cpp (doubles,
-  // rounded to float32 when uploaded) ---------------------------------------------------------
-  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-  const mul = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
-  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-  const normalize = (a) => mul(a, 1 / Math.sqrt(dot(a, a)));
-  const radians = (deg) => deg * 0.017453292519943295;
-
-  // Rodrigues' rotation of eye - target about the unit up axis (orbited_eye()).
-  function orbited_eye(orbit_deg) {
-    const c = S.camera, a = radians(orbit_deg), k = normalize(c.up), v = sub(c.eye, c.target);
-    const r = add(add(mul(v, Math.cos(a)), mul(cross(k, v), Math.sin(a))), mul(k, dot(k, v) * (1 - Math.cos(a))));
-    return add(c.target, r);
-  }
-  // Column-major 4x4 matrices: m[col * 4 + row], as GLM.
-  function look_at(eye, target, up_hint) {
-    const f = normalize(sub(target, eye));
-    const up = cross(normalize(cross(f, up_hint)), f);  // the camera's orthogonal up (Camera::up())
-    const s = normalize(cross(f, up)), u = cross(s, f);
-    return [s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0,
-            -dot(s, eye), -dot(u, eye), dot(f, eye), 1];
-  }
-  function perspective(fov_rad, aspect, near, far) {
-    const t = Math.tan(fov_rad / 2), m = new Array(16).fill(0);
-    m[0] = 1 / (aspect * t); m[5] = 1 / t; m[10] = -(far + near) / (far - near); m[11] = -1;
-    m[14] = -(2 * far * near) / (far - near);
-    return m;
-  }
-  function mat_mul(a, b) {
-    const m = new Array(16).fill(0);
-    for (let c = 0; c < 4; ++c) for (let r = 0; r < 4; ++r) for (let k = 0; k < 4; ++k) m[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
-    return m;
-  }
-  function mat_inverse(m) {  // cofactor expansion, as glm::inverse
-    const inv = new Array(16);
-    const idx = (c, r) => c * 4 + r;
-    for (let c = 0; c < 4; ++c)
-      for (let r = 0; r < 4; ++r) {
-        const rows = [0, 1, 2, 3].filter((x) => x !== c), cols = [0, 1, 2, 3].filter((x) => x !== r);
-        const e = (i, j) => m[idx(cols[i], rows[j])];
-        const minor = e(0, 0) * (e(1, 1) * e(2, 2) - e(2, 1) * e(1, 2)) - e(1, 0) * (e(0, 1) * e(2, 2) - e(2, 1) * e(0, 2)) +
-                      e(2, 0) * (e(0, 1) * e(1, 2) - e(1, 1) * e(0, 2));
-        inv[idx(c, r)] = ((c + r) % 2 ? -1 : 1) * minor;
-      }
-    let det = 0;
-    for (let k = 0; k < 4; ++k) det += m[idx(k, 0)] * inv[idx(0, k)];
-    return inv.map((v) => v / det);
-  }
+  // ---- camera: the raster's own uniforms (raster_camera_uniforms() in raster/), computed by the
+  // C++ for every orbit step of 0.5 degrees from the scene's camera; a drag moves 0.5 degrees per
+  // pixel, so every view the page can take is in the table ----------------------------------------
+  const camera_table = new Float32Array(bytes_of(S.camera.table).buffer);
+  const kOrbitStep = S.camera.table_step_deg, kOrbitSteps = camera_table.length / 51;
   function camera_matrices(orbit_deg) {
-    const eye = orbited_eye(orbit_deg), c = S.camera, sp = S.sphere;
-    const d = Math.sqrt(dot(sub(sp.center, eye), sub(sp.center, eye)));
-    const near = 0.5 * (d - sp.radius), far = 2 * (d + sp.radius);  // depth_range()
-    const view = look_at(eye, c.target, c.up);
-    const proj = perspective(radians(c.fov_y), 1, near, far);
-    const rot = [view[0], view[4], view[8], 0, view[1], view[5], view[9], 0, view[2], view[6], view[10], 0, 0, 0, 0, 1];
-    const tex = mat_mul(rot, mat_inverse(proj));
-    // Window coordinates (gl_FragCoord) to clip coordinates, as window_to_clip() in raster_renderer.cpp.
-    const window_to_clip = [2 / N, 0, 0, 0, 0, 2 / N, 0, 0, 0, 0, 1, 0, -1, -1, 0, 1];
-    return {eye: eye, view_projection: mat_mul(proj, view), tex: tex, fragcoord_to_ray: mat_mul(tex, window_to_clip)};
+    const k = ((Math.round((orbit_deg - S.camera.orbit_deg) / kOrbitStep) % kOrbitSteps) + kOrbitSteps) % kOrbitSteps;
+    const at = (offset, n) => camera_table.subarray(51 * k + offset, 51 * k + offset + n);
+    return {tex: at(0, 16), view_projection: at(16, 16), fragcoord_to_ray: at(32, 16), eye: at(48, 3)};
   }
-  function uv_sphere() {
-    const sp = S.sphere, verts = [], idx = [];
-    for (let j = 0; j <= sp.rings; ++j)
-      for (let i = 0; i <= sp.segments; ++i) {
-        const u = i / sp.segments, v = j / sp.rings, phi = 2 * Math.PI * (u - 0.5), theta = Math.PI * v;
-        const n = [Math.sin(theta) * Math.cos(phi), Math.cos(theta), Math.sin(theta) * Math.sin(phi)];
-        verts.push(...add(sp.center, mul(n, sp.radius)), ...n);
-      }
-    const id = (i, j) => j * (sp.segments + 1) + i;
-    for (let j = 0; j < sp.rings; ++j)
-      for (let i = 0; i < sp.segments; ++i) {
-        if (j > 0) idx.push(id(i, j), id(i + 1, j), id(i, j + 1));
-        if (j < sp.rings - 1) idx.push(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-      }
+  // The UV sphere as the C++ builds it (uv_sphere_mesh() in scene/, rounded to float): 6 floats per
+  // vertex (position, normal) and 3 indices per triangle.
+  function sphere_mesh() {
+    const m = S.sphere.mesh, v32 = new Float32Array(bytes_of(m.vertices).buffer), idx = new Uint32Array(bytes_of(m.triangles).buffer);
     // Unindexed, in corner_mesh()'s vertex layout (raster/): each vertex holds its position, then its
     // triangle's three corner positions and normals (21 floats), read by sphere.vert.
-    const v32 = new Float32Array(verts), out = new Float32Array(21 * idx.length);
+    const out = new Float32Array(21 * idx.length);
     for (let t = 0, o = 0; t < idx.length; t += 3)
       for (let k = 0; k < 3; ++k) {
         out.set(v32.subarray(6 * idx[t + k], 6 * idx[t + k] + 3), o); o += 3;
@@ -246,7 +169,7 @@
   gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 1, 1, 1, -1, 1, 1, -1, 1, 1, 1, 1, 1, 1, 1]), gl.STATIC_DRAW);
   gl.vertexAttribPointer(0, 4, gl.FLOAT, false, 16, 0);
   gl.enableVertexAttribArray(0);
-  const mesh = uv_sphere(), sphere_vao = gl.createVertexArray();
+  const mesh = sphere_mesh(), sphere_vao = gl.createVertexArray();
   gl.bindVertexArray(sphere_vao);
   gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
   gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);

@@ -1,15 +1,20 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/page_scripts.h"
 #include "glassbench/core/rgbe.h"
 #include "glassbench/live/live.h"
+#include "glassbench/raster/raster.h"
 #include "glassbench/scene/validate.h"
 #include "glassbench/scene/normal_map.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "live_data.h"
 #include "page_files.h"
 
@@ -34,6 +39,49 @@ CubeMap rgbe_round_trip(const CubeMap& cube) {
 
 nlohmann::json vec_json(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
+template <typename T>
+std::string base64_of(const std::vector<T>& values) {
+    return base64_encode(reinterpret_cast<const std::uint8_t*>(values.data()), values.size() * sizeof(T));
+}
+
+// Orbit angles the page's camera table holds: every kOrbitStepDeg over the whole circle, from the
+// scene's orbit on. A drag on the page moves kOrbitStepDeg per pixel (live.js).
+constexpr double kOrbitStepDeg = 0.5;
+constexpr int kOrbitSteps = 720;
+
+// The raster's camera uniforms (raster_camera_uniforms) at every step of the table, 51 float32 per
+// step: u_tex, u_view_projection, u_fragcoord_to_ray (16 each, column-major), u_eye (3).
+std::string camera_table(const Scene& scene) {
+    std::vector<float> table;
+    table.reserve(51 * kOrbitSteps);
+    for (int k = 0; k < kOrbitSteps; ++k) {
+        Scene s = scene;
+        s.camera.orbit_deg = scene.camera.orbit_deg + kOrbitStepDeg * k;
+        const CameraUniforms c = raster_camera_uniforms(s);
+        for (const glm::mat4* m : {&c.tex, &c.view_projection, &c.fragcoord_to_ray})
+            for (int col = 0; col < 4; ++col)
+                for (int row = 0; row < 4; ++row) table.push_back((*m)[col][row]);
+        for (int i = 0; i < 3; ++i) table.push_back(c.eye[i]);
+    }
+    return base64_of(table);
+}
+
+// The sphere's mesh as uv_sphere_mesh() builds it, rounded to float as GL takes it, so the page
+// draws the raster's triangles without a generator of its own: "vertices" holds 6 little-endian
+// float32 per vertex (position, normal), "triangles" 3 uint32 indices per triangle.
+nlohmann::json mesh_json(const SphereSettings& sphere) {
+    const TriangleMesh mesh = uv_sphere_mesh(sphere);
+    std::vector<float> vertices;
+    vertices.reserve(6 * mesh.positions.size());
+    for (std::size_t k = 0; k < mesh.positions.size(); ++k)
+        for (const glm::dvec3* v : {&mesh.positions[k], &mesh.normals[k]})
+            for (int c = 0; c < 3; ++c) vertices.push_back(static_cast<float>((*v)[c]));
+    std::vector<std::uint32_t> triangles;
+    triangles.reserve(3 * mesh.triangles.size());
+    for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+    return {{"vertices", base64_of(vertices)}, {"triangles", base64_of(triangles)}};
+}
+
 nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
     const auto& m = s.material;
     nlohmann::json rotation;  // column-major, as glUniformMatrix3fv takes it
@@ -41,9 +89,10 @@ nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
         for (int r = 0; r < 3; ++r) rotation.push_back(world_to_env[c][r]);
     return {{"world_to_env", rotation}, {"bounces", s.raster.bounces},
             {"camera", {{"eye", vec_json(s.camera.eye)}, {"target", vec_json(s.camera.target)}, {"up", vec_json(s.camera.up)},
-                        {"fov_y", s.camera.fov_y}, {"orbit_deg", s.camera.orbit_deg}}},
+                        {"fov_y", s.camera.fov_y}, {"orbit_deg", s.camera.orbit_deg},
+                        {"table", camera_table(s)}, {"table_step_deg", kOrbitStepDeg}}},
             {"sphere", {{"center", vec_json(s.sphere.center)}, {"radius", s.sphere.radius},
-                        {"segments", s.sphere.segments}, {"rings", s.sphere.rings}}},
+                        {"mesh", mesh_json(s.sphere)}}},
             {"method", s.raster.method == "background" ? "fresnel" : s.raster.method},
             {"ior", m.ior}, {"ior_outside", m.ior_outside}, {"dispersion_offsets", vec_json(dispersion_offsets(s))},
             {"bias", m.fresnel_approx.bias}, {"scale", m.fresnel_approx.scale}, {"power", m.fresnel_approx.power},
@@ -108,6 +157,7 @@ LivePageSummary write_live_page(const Scene& scene, const LiveOptions& options, 
     data["coverage"] = coverage;
     std::string html(page_file("live.html"));
     html = replace_all(html, "@STYLE@", std::string(page_file("live.css")));
+    html = replace_all(html, "@PAGE_DATA@", std::string(page_script("page_data.js")));
     html = replace_all(html, "@SCRIPT@", std::string(page_file("live.js")));
     html = replace_all(html, "@DATA@", script_safe(data.dump()));
     write_text_file(path, html);

@@ -62,11 +62,11 @@ unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filte
     return texture;
 }
 
-void upload_indexed_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+void upload_indexed_mesh(const GpuMesh& mesh, unsigned& vao, unsigned buffers[2]) {
     upload_vec3_mesh(mesh.vertices, 6, mesh.indices, vao, buffers);
 }
 
-int upload_corner_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]) {
+int upload_corner_mesh(const GpuMesh& mesh, unsigned& vao, unsigned buffers[2]) {
     const CornerMesh corners = corner_mesh(mesh);
     upload_vec3_mesh(corners.vertices, kCornerVertexFloats, corners.indices, vao, buffers);
     return static_cast<int>(corners.indices.size());

@@ -21,11 +21,11 @@ unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filte
 
 // Uploads the mesh indexed into a new vertex array with a vertex buffer (attribute 0 the position,
 // 1 the normal) and an index buffer: buffers[0], buffers[1].
-void upload_indexed_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
+void upload_indexed_mesh(const GpuMesh& mesh, unsigned& vao, unsigned buffers[2]);
 
 // The same for corner_mesh(mesh), as sphere.vert takes it: attribute 0 the position, 1-3 the
 // triangle's corner positions, 4-6 their normals. Returns the index count.
-int upload_corner_mesh(const TriangleMesh& mesh, unsigned& vao, unsigned buffers[2]);
+int upload_corner_mesh(const GpuMesh& mesh, unsigned& vao, unsigned buffers[2]);
 
 // The background quad in clip coordinates at the far plane (z = w = 1), attribute 0, drawn as a
 // 4-vertex triangle strip.

@@ -65,6 +65,26 @@ glm::dmat4 window_to_clip(int width, int height) {
 
 }  // namespace
 
+}  // namespace glassbench::raster_detail
+
+namespace glassbench {
+
+CameraUniforms raster_camera_uniforms(const Scene& scene) {
+    using namespace raster_detail;
+    const Camera camera(scene.camera);
+    const glm::dmat4 proj = projection(scene, camera);
+    CameraUniforms c;
+    c.tex = glm::mat4(m_tex(camera, proj));
+    c.view_projection = glm::mat4(proj * camera.view());
+    c.fragcoord_to_ray = glm::mat4(m_tex(camera, proj) * window_to_clip(camera.width(), camera.height()));
+    c.eye = glm::vec3(camera.eye());
+    return c;
+}
+
+}  // namespace glassbench
+
+namespace glassbench::raster_detail {
+
 StageSource background_vertex(ShaderTarget target) { return stage(target, "", {"background.vert"}); }
 
 StageSource background_fragment(ShaderTarget target) { return stage(target, "", {"background.frag"}); }
@@ -81,20 +101,18 @@ StageSource sphere_fragment(const Scene& scene, ShaderTarget target) {
 }
 
 void set_background_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env) {
-    const Camera camera(scene.camera);
-    program.set("u_tex", glm::mat4(m_tex(camera, projection(scene, camera))));
+    program.set("u_tex", raster_camera_uniforms(scene).tex);
     program.set("u_world_to_env", world_to_env);
     program.set("u_env", kEnvUnit);
 }
 
 void set_sphere_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env) {
-    const Camera camera(scene.camera);
-    const glm::dmat4 proj = projection(scene, camera);
+    const CameraUniforms c = raster_camera_uniforms(scene);
     const auto& m = scene.material;
     const glm::dvec3 ior = scene.channel_ior();
-    program.set("u_view_projection", glm::mat4(proj * camera.view()));
-    program.set("u_fragcoord_to_ray", glm::mat4(m_tex(camera, proj) * window_to_clip(camera.width(), camera.height())));
-    program.set("u_eye", glm::vec3(camera.eye()));
+    program.set("u_view_projection", c.view_projection);
+    program.set("u_fragcoord_to_ray", c.fragcoord_to_ray);
+    program.set("u_eye", c.eye);
     program.set("u_center", glm::vec3(scene.sphere.center));
     program.set("u_radius", static_cast<float>(scene.sphere.radius));
     program.set("u_world_to_env", world_to_env);

@@ -102,14 +102,13 @@ struct RasterRenderer::Impl {
     int width = 0, height = 0;  // the output image's size
     Image frame;                // the supersampled frame before box_filter (ssaa > 1)
     GlContext context;
-    std::optional<NormalMap> normal_map;
+    const NormalMap* normal_map = nullptr;  // the caller's (RenderAssets)
     std::unique_ptr<RenderTarget> target;
     std::unique_ptr<GlProgram> background, sphere;
     unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_buffers[2] = {0, 0};
     unsigned env_texture = 0, normal_texture = 0;
     int sphere_indices = 0;
     glm::mat3 world_to_env{1.0f};
-    bool has_environment = false;
     bool uniforms_stale = true;  // the scene's material or the environment changed since they were set
 
     explicit Impl(const Scene& s)
@@ -136,7 +135,7 @@ RasterRenderer::Impl::~Impl() {
 
 void RasterRenderer::Impl::upload_geometry() {
     upload_background_quad(bg_vao, bg_vbo);
-    const TriangleMesh mesh = scene.raster.geometry == GeometryMode::mesh ? uv_sphere_mesh(scene.sphere)
+    const GpuMesh mesh = scene.raster.geometry == GeometryMode::mesh ? gpu_mesh(uv_sphere_mesh(scene.sphere))
                                                                            : silhouette_proxy(scene.sphere, camera.eye());
     sphere_indices = upload_corner_mesh(mesh, sphere_vao, sphere_buffers);
     check_gl("geometry upload");
@@ -184,13 +183,15 @@ void RasterRenderer::Impl::draw_sphere() {
     check_gl(("sphere pass (" + scene.raster.method + ")").c_str());
 }
 
-RasterRenderer::RasterRenderer(const Scene& scene) : m_impl(std::make_unique<Impl>(scene)) {
+RasterRenderer::RasterRenderer(const Scene& scene, const RenderAssets& assets) : m_impl(std::make_unique<Impl>(scene)) {
     const Scene& frame = m_impl->scene;
+    check_render_assets(scene, assets);
     check_limits(frame, m_impl->context.limits());
-    m_impl->normal_map = load_normal_map(frame);
+    m_impl->normal_map = assets.normal_map;
     m_impl->upload_geometry();
     m_impl->upload_normal_map();
     m_impl->target = std::make_unique<RenderTarget>(frame.camera.width, frame.camera.height, frame.raster.msaa);
+    set_environment(assets.environment);
 }
 
 RasterRenderer::~RasterRenderer() = default;
@@ -203,7 +204,6 @@ void RasterRenderer::set_fresnel_approx(const FresnelApprox& approx) {
     m_impl->uniforms_stale = true;
 }
 
-std::string RasterRenderer::gl_renderer() const { return m_impl->context.renderer(); }
 
 void RasterRenderer::set_environment(const Environment& environment) {
     auto& impl = *m_impl;
@@ -214,7 +214,6 @@ void RasterRenderer::set_environment(const Environment& environment) {
                                      impl.scene.source, cube.size(), impl.context.limits().max_cube_map_size));
     impl.env_texture = upload_cube_map(cube, impl.env_texture, kEnvUnit);
     impl.world_to_env = environment.world_to_env();
-    impl.has_environment = true;
     impl.uniforms_stale = true;
     check_gl("environment upload");
 }
@@ -227,7 +226,6 @@ Image RasterRenderer::render() {
 
 void RasterRenderer::render_into(Image& image) {
     auto& impl = *m_impl;
-    if (!impl.has_environment) throw Error("raster: render() called before set_environment()");
     impl.context.make_current();
     if (!impl.background) impl.build_programs();
     if (impl.uniforms_stale) {
@@ -275,9 +273,8 @@ RasterStats raster_stats(const Image& image) {
     return s;
 }
 
-Image render_raster(const Scene& scene, const Environment& environment) {
-    RasterRenderer renderer(scene);
-    renderer.set_environment(environment);
+Image render_raster(const Scene& scene, const RenderAssets& assets) {
+    RasterRenderer renderer(scene, assets);
     return renderer.render();
 }
 

@@ -9,31 +9,19 @@ namespace glassbench::raster_detail {
 
 namespace {
 
-void push_vertex(TriangleMesh& mesh, const glm::dvec3& position, const glm::dvec3& normal) {
+void push_vertex(GpuMesh& mesh, const glm::dvec3& position, const glm::dvec3& normal) {
     for (int k = 0; k < 3; ++k) mesh.vertices.push_back(static_cast<float>(position[k]));
     for (int k = 0; k < 3; ++k) mesh.vertices.push_back(static_cast<float>(normal[k]));
 }
 
 }  // namespace
 
-TriangleMesh uv_sphere_mesh(const SphereSettings& s) {
-    const double pi = glm::pi<double>();
-    TriangleMesh mesh;
-    for (int j = 0; j <= s.rings; ++j)
-        for (int i = 0; i <= s.segments; ++i) {
-            const double u = static_cast<double>(i) / s.segments, v = static_cast<double>(j) / s.rings;
-            const double phi = 2.0 * pi * (u - 0.5), theta = pi * v;
-            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-            push_vertex(mesh, s.center + s.radius * n, n);
-        }
-    const auto id = [&](int i, int j) { return static_cast<unsigned>(j * (s.segments + 1) + i); };
-    for (int j = 0; j < s.rings; ++j)
-        for (int i = 0; i < s.segments; ++i) {
-            // (i, j) -> (i+1, j) runs along +u (east), (i, j) -> (i, j+1) along +v (south): this
-            // order winds counter-clockwise seen from outside.
-            if (j > 0) mesh.indices.insert(mesh.indices.end(), {id(i, j), id(i + 1, j), id(i, j + 1)});
-            if (j < s.rings - 1) mesh.indices.insert(mesh.indices.end(), {id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-        }
+GpuMesh gpu_mesh(const TriangleMesh& in) {
+    GpuMesh mesh;
+    mesh.vertices.reserve(6 * in.positions.size());
+    for (std::size_t k = 0; k < in.positions.size(); ++k) push_vertex(mesh, in.positions[k], in.normals[k]);
+    mesh.indices.reserve(3 * in.triangles.size());
+    for (const auto& t : in.triangles) mesh.indices.insert(mesh.indices.end(), t.begin(), t.end());
     return mesh;
 }
 
@@ -41,7 +29,7 @@ namespace {
 
 // Appends a CornerMesh vertex at mesh point `point` carrying the corners of `triangle` (its three
 // indices into mesh), or zeros where no triangle reads them; returns its index.
-unsigned push_corner_vertex(CornerMesh& out, const TriangleMesh& mesh, unsigned point, const unsigned* triangle) {
+unsigned push_corner_vertex(CornerMesh& out, const GpuMesh& mesh, unsigned point, const unsigned* triangle) {
     const auto vertex = [&](unsigned v) { return mesh.vertices.begin() + 6 * static_cast<std::ptrdiff_t>(v); };
     const auto index = static_cast<unsigned>(out.vertices.size() / kCornerVertexFloats);
     out.vertices.insert(out.vertices.end(), vertex(point), vertex(point) + 3);
@@ -56,7 +44,7 @@ unsigned push_corner_vertex(CornerMesh& out, const TriangleMesh& mesh, unsigned 
 
 }  // namespace
 
-CornerMesh corner_mesh(const TriangleMesh& mesh) {
+CornerMesh corner_mesh(const GpuMesh& mesh) {
     constexpr unsigned kNone = ~0u;
     const std::size_t points = mesh.vertices.size() / 6;
     CornerMesh out;
@@ -75,7 +63,7 @@ CornerMesh corner_mesh(const TriangleMesh& mesh) {
     return out;
 }
 
-TriangleMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
+GpuMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
     const glm::dvec3 axis = s.center - eye;
     const double d = glm::length(axis);
     const glm::dvec3 w = axis / d;
@@ -85,7 +73,7 @@ TriangleMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
     const double along = d - s.radius;
     const double half = 1.01 * along * s.radius / std::sqrt(d * d - s.radius * s.radius);
     const glm::dvec3 c = eye + along * w;
-    TriangleMesh mesh;
+    GpuMesh mesh;
     push_vertex(mesh, c - half * a - half * b, -w);
     push_vertex(mesh, c + half * a - half * b, -w);
     push_vertex(mesh, c + half * a + half * b, -w);

@@ -1,6 +1,6 @@
-// The geometry the raster draws: the UV-sphere mesh with the scene's tessellation, the bounding
-// proxy of the analytic silhouette, and the near/far planes chosen from the sphere. Private to the
-// raster library. Depends on the scene library and GLM.
+// The geometry the raster draws: the scene's UV-sphere mesh (triangle_mesh.h) as float vertices,
+// the bounding proxy of the analytic silhouette, and the near/far planes chosen from the sphere.
+// Private to the raster library. Depends on the scene library and GLM.
 #pragma once
 
 #include <vector>
@@ -9,24 +9,23 @@
 
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/triangle_mesh.h"
 
 namespace glassbench::raster_detail {
 
 // Interleaved float vertices: world position (3) then unit outward normal (3).
-struct TriangleMesh {
+struct GpuMesh {
     std::vector<float> vertices;
     std::vector<unsigned> indices;  // counter-clockwise seen from outside
 };
 
-// Vertex (i, j), i in [0, segments], j in [0, rings], sits at u = i/segments, v = j/rings of the
-// sphere's UV convention (normal_map.h): n = (sin(pi v) cos(phi), cos(pi v), sin(pi v) sin(phi)),
-// phi = 2 pi (u - 0.5), position = center + radius n. Pole rows keep one triangle per segment.
-TriangleMesh uv_sphere_mesh(const SphereSettings& sphere);
+// The mesh's positions and normals rounded to float, its triangles as they are.
+GpuMesh gpu_mesh(const TriangleMesh& mesh);
 
 // A camera-facing quad that covers the sphere's whole silhouette: it lies in the plane
 // perpendicular to eye->centre through the sphere point nearest the eye, and spans the cone of
 // rays tangent to the sphere (half-angle asin(r/d)), enlarged by 1%.
-TriangleMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
+GpuMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
 
 // The mesh as sphere.vert takes it, indexed: vertices of 21 floats, the vertex's position, then a
 // triangle's three corner positions and their three normals, which sphere.vert passes on flat.
@@ -38,7 +37,7 @@ struct CornerMesh {
     std::vector<float> vertices;
     std::vector<unsigned> indices;
 };
-CornerMesh corner_mesh(const TriangleMesh& mesh);
+CornerMesh corner_mesh(const GpuMesh& mesh);
 constexpr int kCornerVertexFloats = 21;
 
 struct DepthRange {

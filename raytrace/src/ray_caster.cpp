@@ -14,7 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "glassbench/core/error.h"
-#include "glassbench/raytrace/sphere_mesh.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "ray_caster_access.h"
 
 namespace glassbench {
@@ -161,7 +161,7 @@ void RayCaster::Impl::add_analytic() {
 }
 
 void RayCaster::Impl::add_mesh(const SphereSettings& settings) {
-    const SphereMesh mesh = make_sphere_mesh(settings);
+    const TriangleMesh mesh = uv_sphere_mesh(settings);
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     check("creating the mesh geometry");
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,

@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "float_mode.h"
+#include "glassbench/core/clock.h"
 #include "glassbench/core/error.h"
 #include "glassbench/scene/validate.h"
 #include "transport.h"
@@ -26,12 +27,9 @@ namespace {
 constexpr int kTile = 16;      // tile edge, pixels
 constexpr int kOrderBase = 6;  // index of order0.R in reference_channels()
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-const ReferenceSettings& validated(const Scene& scene) {
+const ReferenceSettings& validated(const Scene& scene, const RenderAssets& assets) {
     validate_scene(scene);
+    check_render_assets(scene, assets);
     return scene.reference;
 }
 
@@ -73,10 +71,10 @@ std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample
 }
 
 struct ReferenceRenderer::Impl {
-    Impl(const Scene& scene, const Environment& env)
-        : settings(validated(scene)),
-          camera(scene.camera), environment(env), transport(scene, scene.reference),
-          brightest(env.brightest(scene.reference.environment)) {}
+    Impl(const Scene& scene, const RenderAssets& assets)
+        : settings(validated(scene, assets)),
+          camera(scene.camera), environment(assets.environment), transport(scene, scene.reference, assets.normal_map),
+          brightest(assets.environment.brightest(scene.reference.environment)) {}
 
     void render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const;
     void render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const;
@@ -161,9 +159,9 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
     }
 }
 
-ReferenceRenderer::ReferenceRenderer(const Scene& scene, const Environment& environment) {
+ReferenceRenderer::ReferenceRenderer(const Scene& scene, const RenderAssets& assets) {
     const auto start = std::chrono::steady_clock::now();
-    m_impl = std::make_unique<Impl>(scene, environment);
+    m_impl = std::make_unique<Impl>(scene, assets);
     m_impl->build_seconds = seconds_since(start);
 }
 

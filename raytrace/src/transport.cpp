@@ -72,10 +72,10 @@ HitColumns HitStore::columns() {
 
 HitColumns Block::hits() { return HitColumns{hit, t, px, py, pz, gx, gy, gz, sx, sy, sz, primitive}; }
 
-Optics::Optics(const Scene& scene)
+Optics::Optics(const Scene& scene, const NormalMap* normal_map)
     : mirror(scene.material.kind == MaterialKind::mirror), absorption(scene.material.absorption),
-      normal_map(load_normal_map(scene)), normal_strength(scene.material.normal_map.strength) {
-    average = scene.material.polarization == Polarization::average || normal_map.has_value();
+      normal_map(normal_map), normal_strength(scene.material.normal_map.strength) {
+    average = scene.material.polarization == Polarization::average || normal_map != nullptr;
     const glm::dvec3 ior = scene.channel_ior();
     for (int c = 0; c < 3; ++c) {
         auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.indices.sphere == ior[c]; });
@@ -109,8 +109,8 @@ ArrivedSplit interface_optics(const Optics& optics, std::size_t group, const Arr
     return out;
 }
 
-Transport::Transport(const Scene& scene, const ReferenceSettings& settings)
-    : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_optics(scene),
+Transport::Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map)
+    : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_optics(scene, normal_map),
       m_analytic(settings.geometry == GeometryMode::analytic), m_center(scene.sphere.center), m_radius(scene.sphere.radius) {}
 
 // Copies what the interfaces read from the lanes of the block's entries into the block.

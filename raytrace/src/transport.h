@@ -53,11 +53,11 @@ struct Optics {
     bool average;                           // unpolarised average at every interface (polarization
                                             // average, or a normal map)
     glm::dvec3 absorption;                  // Beer-Lambert coefficient per channel, per scene unit
-    std::optional<NormalMap> normal_map;
+    const NormalMap* normal_map;            // the caller's (RenderAssets), null for none
     double normal_strength;
     std::vector<Group> groups;              // at most kMaxGroups, in the order of the channels
 
-    explicit Optics(const Scene& scene);
+    Optics(const Scene& scene, const NormalMap* normal_map);
     bool absorbing() const;                 // some channel absorbs
 };
 
@@ -209,7 +209,7 @@ struct Root {
 
 class Transport {
 public:
-    Transport(const Scene& scene, const ReferenceSettings& settings);
+    Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map);
 
     const RayCaster& caster() const { return m_caster; }
     const Optics& optics() const { return m_optics; }

@@ -90,16 +90,15 @@ Scene raster_scene() {
 
 TEST(RasterDeterminism, FramesOfOneContextAreBitwiseIdentical) {
     const Scene s = raster_scene();
-    const Environment env = Environment::load(s);
-    RasterRenderer renderer(s);
-    renderer.set_environment(env);
+    const SceneAssets assets = SceneAssets::load(s);
+    RasterRenderer renderer(s, assets);
     expect_bitwise_deterministic([&] { return renderer.render().pixels; }, {0}, 3);
 }
 
 TEST(RasterDeterminism, FreshContextsAreBitwiseIdentical) {
     const Scene s = raster_scene();
-    const Environment env = Environment::load(s);
-    expect_bitwise_deterministic([&] { return render_raster(s, env).pixels; }, {0}, 2);
+    const SceneAssets assets = SceneAssets::load(s);
+    expect_bitwise_deterministic([&] { return render_raster(s, assets).pixels; }, {0}, 2);
 }
 
 // What a regression gate sees: the output files of separate processes, every channel read back

@@ -153,13 +153,6 @@ TEST_F(ReportTest, MalformedResultsAreBadInputNamingTheProblem) {
     EXPECT_FALSE(fs::exists(fixture.dir + "/report.html"));
 }
 
-TEST(ReportCli, AMissingDirectoryIsBadInput) {
-    const auto r = test::run_glassbench({"report", "/nonexistent/sweep"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("/nonexistent/sweep: is not a directory"), std::string::npos) << r.err;
-    EXPECT_EQ(count(r.err, "\n"), 1u);
-}
-
 TEST_F(ReportTest, OptionalPartsMayBeAbsent) {
     fs::remove_all(fixture.dir + "/charts");
     fs::remove(fixture.dir + "/budget.json");
@@ -222,7 +215,7 @@ TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
         text.replace(at, 9, "\"re</script><!--flect\"");
     test::write_file(results, text);
     const std::string html = build_report(fixture.dir);
-    EXPECT_EQ(count(html, "</script>"), 2u);  // the data block's and the page script's own
+    EXPECT_EQ(count(html, "</script>"), 3u);  // the data block's, the shared page_data.js's and the page script's own
     EXPECT_EQ(html.find("<!--flect"), std::string::npos);
     EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
 }

@@ -48,8 +48,7 @@ struct Differences {
 Differences object_differences(const Scene& scene) {
     const Environment env = Environment::load(scene);
     const Image ref = ReferenceRenderer(scene, env).render().image;
-    RasterRenderer raster(scene);
-    raster.set_environment(env);
+    RasterRenderer raster(scene, env);
     const Image approx = raster.render();
     const int rc = ref.channel_index("coverage"), ac = approx.channel_index("coverage");
     const Camera camera(scene.camera);

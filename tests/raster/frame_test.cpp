@@ -100,15 +100,16 @@ TEST(RasterFrame, BackgroundOnlyHasNoCoverage) {
 
 TEST(RasterFrame, LimitsAreRejectedBeforeDrawing) {
     Scene s = small_scene(32, "reflect");
+    const Environment env = Environment::load(s);
     s.camera.width = 20000;  // above GL_MAX_RENDERBUFFER_SIZE = 16384 on llvmpipe
-    EXPECT_THROW(RasterRenderer{s}, InputError);
+    EXPECT_THROW(RasterRenderer(s, env), InputError);
     s.camera.width = 16384;
     s.camera.height = 16384;
     s.raster.msaa = 4;  // 34 GiB of render target
-    EXPECT_THROW(RasterRenderer{s}, InputError);
+    EXPECT_THROW(RasterRenderer(s, env), InputError);
     s = small_scene(32, "no-such-method");
     try {
-        RasterRenderer renderer(s);
+        RasterRenderer renderer(s, env);
         FAIL() << "an unknown method was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("sphere-exact"), std::string::npos) << e.what();

@@ -15,8 +15,7 @@ namespace {
 TEST(SetFresnelApprox, MatchesAFreshRendererBitForBit) {
     Scene scene = small_scene(32, "fresnel");
     const Environment env = Environment::load(scene);
-    RasterRenderer raster(scene);
-    raster.set_environment(env);
+    RasterRenderer raster(scene, env);
     const Image before = raster.render();
     const FresnelApprox changed{0.04, 0.96, 3.0};
     raster.set_fresnel_approx(changed);
@@ -29,7 +28,8 @@ TEST(SetFresnelApprox, MatchesAFreshRendererBitForBit) {
 }
 
 TEST(SetFresnelApprox, RejectsNegativePowerAndNonFinite) {
-    RasterRenderer raster(small_scene(16, "fresnel"));
+    const Scene scene = small_scene(16, "fresnel");
+    RasterRenderer raster(scene, Environment::load(scene));
     EXPECT_THROW(raster.set_fresnel_approx({0.0, 1.0, -1.0}), InputError);
     EXPECT_THROW(raster.set_fresnel_approx({std::nan(""), 1.0, 5.0}), InputError);
 }

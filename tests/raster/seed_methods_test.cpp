@@ -172,7 +172,7 @@ TEST(NormalMap, BumpedReflectionMatchesTheCpuFrameAndSampler) {
     s.material.normal_map.strength = 2.0;
     const Environment env = Environment::load(s);
     const NormalMap map = NormalMap::builtin("waves");
-    const Image image = render_raster(s, env);
+    const Image image = render_raster(s, RenderAssets(env, &map));
     const Camera camera(s.camera);
     const DiffStats d = compare_to(
         image,

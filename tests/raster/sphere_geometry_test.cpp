@@ -12,13 +12,13 @@ namespace glassbench::raster_detail {
 namespace {
 
 const float* corner_vertex(const CornerMesh& m, unsigned v) { return &m.vertices[kCornerVertexFloats * static_cast<std::size_t>(v)]; }
-const float* mesh_vertex(const TriangleMesh& m, unsigned v) { return &m.vertices[6 * static_cast<std::size_t>(v)]; }
+const float* mesh_vertex(const GpuMesh& m, unsigned v) { return &m.vertices[6 * static_cast<std::size_t>(v)]; }
 
 TEST(CornerMesh, SameTrianglesAndEachLastVertexCarriesItsOwnTrianglesCorners) {
     SphereSettings sphere;
     sphere.segments = 12;
     sphere.rings = 7;
-    const TriangleMesh mesh = uv_sphere_mesh(sphere);
+    const GpuMesh mesh = gpu_mesh(uv_sphere_mesh(sphere));
     const CornerMesh corners = corner_mesh(mesh);
     ASSERT_EQ(corners.indices.size(), mesh.indices.size());
     std::set<unsigned> provoking;

@@ -22,8 +22,8 @@ glm::dvec3 accounted(const RayTree& tree) {
 }
 
 void expect_conserved(const Scene& scene, const char* what) {
-    const Environment env = Environment::load(scene);
-    const ReferenceRenderer renderer(scene, env);
+    const SceneAssets assets = SceneAssets::load(scene);
+    const ReferenceRenderer renderer(scene, assets);
     const Camera& cam = renderer.camera();
     for (int y = 0; y < cam.height(); ++y)
         for (int x = 0; x < cam.width(); ++x) {

@@ -94,10 +94,18 @@ std::vector<Case> edge_cases(const detail::Optics& optics) {
     return cases;
 }
 
+// A scene's optics with the normal map it names (Optics only points to the caller's map).
+struct SceneOptics {
+    explicit SceneOptics(const Scene& s) : map(load_normal_map(s)), optics(s, map ? &*map : nullptr) {}
+    std::optional<NormalMap> map;
+    detail::Optics optics;
+};
+
 // Runs the cases through Transport::interfaces, a block at a time, and compares every output with
 // interface_optics. Returns the number of mismatching values (the first few are reported).
 int mismatches(const Scene& scene, const std::vector<Case>& cases) {
-    const Transport transport(scene, scene.reference);
+    const SceneOptics scene_optics(scene);
+    const Transport transport(scene, scene.reference, scene_optics.optics.normal_map);
     int bad = 0;
     Lanes lanes;
     Block block;
@@ -151,7 +159,8 @@ int mismatches(const Scene& scene, const std::vector<Case>& cases) {
 }
 
 std::vector<Case> all_cases(const Scene& scene, int random) {
-    const detail::Optics optics(scene);
+    const SceneOptics scene_optics(scene);
+    const detail::Optics& optics = scene_optics.optics;
     std::vector<Case> cases = edge_cases(optics);
     std::mt19937_64 rng(0x5eed);
     for (int k = 0; k < random; ++k) cases.push_back(random_case(rng, static_cast<int>(optics.groups.size())));
@@ -186,7 +195,7 @@ TEST(InterfaceLoop, DispersionWithAbsorptionGivesTheScalarInterfaceBits) {
     Scene s = material_scene(1.52, 1.0003);
     s.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
     s.material.absorption = glm::dvec3(0.4, 0.15, 0.0);
-    ASSERT_EQ(detail::Optics(s).groups.size(), 3u);
+    ASSERT_EQ(SceneOptics(s).optics.groups.size(), 3u);
     EXPECT_EQ(mismatches(s, all_cases(s, kRandomCases)), 0);
 }
 
@@ -214,7 +223,7 @@ TEST(InterfaceLoop, EdgeCasesCoverTheTirBoundary) {
     // The edge cases step across the critical angle: both sides of it must be among them, or the
     // comparisons above would not reach the boundary.
     const Scene s = material_scene(1.5, 1.0);
-    const detail::Optics optics(s);
+    const detail::Optics optics(s, nullptr);
     int tir = 0, transmitted = 0;
     for (const Case& c : edge_cases(optics)) {
         if (!c.arrival.inside || c.arrival.direction.z < 0.5) continue;

@@ -48,8 +48,8 @@ struct OracleTree {
 
 class RecursiveTracer {
 public:
-    explicit RecursiveTracer(const Scene& scene)
-        : m_settings(scene.reference), m_caster(scene.sphere, scene.reference.geometry), m_optics(scene) {}
+    RecursiveTracer(const Scene& scene, const NormalMap* normal_map)
+        : m_settings(scene.reference), m_caster(scene.sphere, scene.reference.geometry), m_optics(scene, normal_map) {}
 
     OracleTree trace(const Ray& ray, const CounterRng& rng) const {
         OracleTree tree;
@@ -118,8 +118,8 @@ private:
 
 // The oracle's image with the reference's channels, spp 1 (each pixel's camera ray through its
 // centre, keyed as the renderer keys sample 0).
-Image oracle_image(const Scene& scene, const Environment& env) {
-    const RecursiveTracer tracer(scene);
+Image oracle_image(const Scene& scene, const Environment& env, const NormalMap* normal_map) {
+    const RecursiveTracer tracer(scene, normal_map);
     const Camera camera(scene.camera);
     Image image(camera.width(), camera.height(), reference_channels());
     const detail::FlushDenormalsScope ftz;  // as the renderer's tasks run
@@ -163,8 +163,10 @@ Scene courtyard_scene() {
 }
 
 void expect_oracle_bits(const Scene& scene) {
-    const Image want = oracle_image(scene, courtyard());
-    const Image got = ReferenceRenderer(scene, courtyard()).render().image;
+    const std::optional<NormalMap> normal_map = load_normal_map(scene);
+    const NormalMap* map = normal_map ? &*normal_map : nullptr;
+    const Image want = oracle_image(scene, courtyard(), map);
+    const Image got = ReferenceRenderer(scene, RenderAssets(courtyard(), map)).render().image;
     ASSERT_EQ(got.pixels.size(), want.pixels.size());
     int bad = 0;
     for (int y = 0; y < got.height; ++y)

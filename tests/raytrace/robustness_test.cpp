@@ -12,7 +12,7 @@
 #include "glassbench/core/image.h"
 #include "glassbench/raytrace/ray_caster.h"
 #include "glassbench/raytrace/reference.h"
-#include "glassbench/raytrace/sphere_mesh.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "test_scenes.h"
 
 namespace glassbench {
@@ -74,7 +74,7 @@ TEST(RobustRays, RaysFromStrictlyInsideFindTheSurface) {
 }
 
 // Nearest hit over every triangle by brute force in double precision (excluding `skip`).
-double brute_force_hit(const SphereMesh& mesh, const glm::dvec3& o, const glm::dvec3& d, int skip) {
+double brute_force_hit(const TriangleMesh& mesh, const glm::dvec3& o, const glm::dvec3& d, int skip) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
         if (static_cast<int>(k) == skip) continue;
@@ -98,7 +98,7 @@ TEST(RobustRays, MeshNeverSelfHitsNorMissesTheExit) {
     SphereSettings sphere;
     sphere.segments = 32;
     sphere.rings = 16;
-    const SphereMesh mesh = make_sphere_mesh(sphere);
+    const TriangleMesh mesh = uv_sphere_mesh(sphere);
     const RayCaster caster(sphere, GeometryMode::mesh);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -178,11 +178,13 @@ TEST(RobustRays, NoNaNOrInfOverIorSweepAndGrazingViews) {
     opaque.material.absorption = glm::dvec3(1e6);
     opaque.reference.mode = TransportMode::path;
     ASSERT_EQ(nonfinite_in_render(opaque), 0u) << "opaque, path mode";
-    for (double ior : {0.5, 1.0, 1.5, 3.0}) {  // a built-in map costs ~0.3 s to generate: fewer indices
+    const NormalMap noise = NormalMap::builtin("noise");
+    for (double ior : {0.5, 1.0, 1.5, 3.0}) {
         Scene grazing = grazing_view(ior);
         grazing.material.normal_map.builtin = "noise";
         grazing.material.normal_map.strength = 16.0;
-        ASSERT_EQ(nonfinite_in_render(grazing), 0u) << "grazing with a strong normal map, ior " << ior;
+        ASSERT_EQ(count_nonfinite(ReferenceRenderer(grazing, RenderAssets(env, &noise)).render().image), 0u)
+            << "grazing with a strong normal map, ior " << ior;
     }
 }
 

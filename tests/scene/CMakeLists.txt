@@ -1,4 +1,5 @@
 glassbench_add_test(scene_tests
+  assets_test.cpp
   camera_test.cpp
   cube_map_test.cpp
   environment_test.cpp
@@ -8,5 +9,6 @@ glassbench_add_test(scene_tests
   image_readers_test.cpp
   normal_map_test.cpp
   scene_file_test.cpp
+  triangle_mesh_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE glassbench::scene)

@@ -167,8 +167,7 @@ TEST(RasterStability, EveryMethodIsFiniteUnderHugeRadiance) {
         Scene m = s;
         m.raster.method = method;
         m.raster.bounces = method == "sphere-exact" ? 8 : 0;
-        RasterRenderer renderer(m);
-        renderer.set_environment(sun);
+        RasterRenderer renderer(m, sun);
         const Image lit = renderer.render();
         EXPECT_EQ(nonfinite_channels(lit), "") << method << ", sun of 1e5";
         // Background and sphere see the sun through convex combinations of texels: never above it.

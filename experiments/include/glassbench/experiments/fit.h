@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glassbench/scene/environment.h"
+#include "glassbench/scene/assets.h"
 #include "glassbench/core/image.h"
 #include "glassbench/scene/scene.h"
 
@@ -35,7 +35,7 @@ struct FresnelFit {
 
 // Minimises the object-region mean |error| of scene's `fresnel` method against `target` (an image
 // with R, G, B and coverage) over bias, scale and power >= 0, starting from `start`.
-FresnelFit fit_fresnel_approx(const Scene& scene, const Environment& environment, const Image& target,
+FresnelFit fit_fresnel_approx(const Scene& scene, const RenderAssets& assets, const Image& target,
                               const FresnelApprox& start, int max_evaluations);
 
 // For each IOR: the reference (cached in out_dir/fit/ref), then the seed's, Schlick's and the

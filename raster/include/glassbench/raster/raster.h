@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/image.h"
 #include "glassbench/scene/scene.h"
@@ -32,6 +36,18 @@ struct RasterStats {
 };
 RasterStats raster_stats(const Image& image);
 
+// The camera uniforms the programs read, in float as GL receives them (matrices column-major):
+// u_tex (seed section 2.2's M_tex, clip coordinates to the world direction from the eye),
+// u_view_projection, u_fragcoord_to_ray (window coordinates, gl_FragCoord, to that direction) and
+// u_eye. The raster sets them from this, and the live page receives them rather than recomputing.
+struct CameraUniforms {
+    glm::mat4 tex{1.0f};
+    glm::mat4 view_projection{1.0f};
+    glm::mat4 fragcoord_to_ray{1.0f};
+    glm::vec3 eye{0.0f};
+};
+CameraUniforms raster_camera_uniforms(const Scene& scene);
+
 // A program's two stages as GLSL ES 3.00 text for WebGL2 (the live page): the same embedded files
 // and #define switches the OSMesa renderer compiles, headed by the ES prelude instead of GL 4.5's.
 struct ShaderProgramSource {
@@ -45,21 +61,24 @@ ShaderProgramSource raster_program_source_es300(const Scene& scene);
 
 class RasterRenderer {
 public:
-    // Validates the scene (validate_scene), creates the OpenGL context (BackendError if OSMesa
-    // cannot), checks the frame against the GL limits (InputError naming the field) and loads the
-    // normal map. With raster.ssaa = n the frame is drawn at n*W x n*H and box-filtered to W x H, so
-    // each pixel averages the n x n sub-pixel centres a "grid" reference samples. Nothing is drawn yet.
-    explicit RasterRenderer(const Scene& scene);
+    // Validates the scene (validate_scene) and the assets (check_render_assets), creates the OpenGL
+    // context (BackendError if OSMesa cannot), checks the frame against the GL limits (InputError
+    // naming the field) and uploads the assets' normal map and environment (set_environment); it
+    // reads no file itself. With raster.ssaa = n the frame is drawn at n*W x n*H and box-filtered to
+    // W x H, so each pixel averages the n x n sub-pixel centres a "grid" reference samples. Nothing
+    // is drawn yet.
+    RasterRenderer(const Scene& scene, const RenderAssets& assets);
     ~RasterRenderer();
     RasterRenderer(const RasterRenderer&) = delete;
     RasterRenderer& operator=(const RasterRenderer&) = delete;
 
-    // Uploads the environment's cube map (RGBA32F, GL_LINEAR, no mipmaps, seamless) and rotation.
-    // Throws InputError if the face size exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+    // Uploads the environment's cube map (RGBA32F, GL_LINEAR, no mipmaps, seamless) and rotation,
+    // replacing the one drawn so far. Throws InputError if the face size exceeds
+    // GL_MAX_CUBE_MAP_TEXTURE_SIZE.
     void set_environment(const Environment& environment);
     // Draws one frame and reads it back: raster_channels(), rows top-down. The first call also
     // compiles the shaders (llvmpipe compiles at the first draw). Throws BackendError naming the
-    // pass on any GL error; Error if set_environment() was not called.
+    // pass on any GL error.
     Image render();
     // The same frame written into `image`, reusing its storage when it already has the frame's
     // size and channels (for repeated frames, as in benchmarks).
@@ -68,16 +87,14 @@ public:
     // without a new context and shader compile). Throws InputError if power is negative or any
     // value is not finite.
     void set_fresnel_approx(const FresnelApprox& approx);
-    // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
-    std::string gl_renderer() const;
 
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
 
-// RasterRenderer(scene), set_environment(environment), render().
-Image render_raster(const Scene& scene, const Environment& environment);
+// RasterRenderer(scene, assets).render().
+Image render_raster(const Scene& scene, const RenderAssets& assets);
 
 // Looks each direction up in `cube` through llvmpipe with the raster's texture set-up (RGBA32F,
 // seamless, no mipmaps, no rotation): the GPU side of the CPU sampler's fidelity tests. The

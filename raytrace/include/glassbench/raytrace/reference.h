@@ -14,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "glassbench/scene/assets.h"
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/image.h"
@@ -71,10 +72,11 @@ std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample
 
 class ReferenceRenderer {
 public:
-    // Uses scene.reference for the settings. Keeps a pointer to `environment`, which must outlive the
-    // renderer. Throws InputError (validate_scene) for values the physics cannot take, BackendError
-    // if Embree fails.
-    ReferenceRenderer(const Scene& scene, const Environment& environment);
+    // Uses scene.reference for the settings. Keeps pointers to the assets (the environment, the
+    // material's normal map), which must outlive the renderer. Throws InputError (validate_scene)
+    // for values the physics cannot take, Error if the assets do not match the scene
+    // (check_render_assets), BackendError if Embree fails.
+    ReferenceRenderer(const Scene& scene, const RenderAssets& assets);
     ~ReferenceRenderer();
     ReferenceRenderer(ReferenceRenderer&&) noexcept;
 

@@ -1,63 +1,33 @@
-// The report page's stylesheet and script, kept here as text so the page stays one file.
-#include "report_detail.h"
-
-namespace glassbench::report_detail {
-
-std::string_view report_style() {
-    return R"css(
-body { font: 14px/1.4 "DejaVu Sans", sans-serif; margin: 1.5em; color: #222; background: #fafafa; }
-h1 { font-size: 1.5em; } h2 { margin-top: 1.6em; border-bottom: 1px solid #ccc; }
-.controls { display: flex; flex-wrap: wrap; gap: 1.2em; align-items: center; margin: 0.8em 0; }
-.images { display: grid; grid-template-columns: repeat(auto-fit, minmax(200px, 1fr)); gap: 0.8em; }
-figure { margin: 0; } figcaption { font-size: 0.9em; color: #555; }
-canvas, .images img { width: 100%; image-rendering: pixelated; background: #000; display: block; }
-.images img { background: none; image-rendering: auto; }
-table { border-collapse: collapse; margin: 0.5em 0 1em; font-size: 0.9em; }
-th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }
-thead th, tbody th { background: #eee; text-align: left; }
-#overview tbody tr { cursor: pointer; } #overview tr.selected td { background: #dde8f8; }
-.chart img { width: 100%; max-width: 860px; height: auto; background: #fff; }
-pre { background: #fff; border: 1px solid #ddd; padding: 0.5em; overflow: auto; max-height: 20em; }
-)css";
-}
-
-std::string_view report_script() {
-    return R"js(
 (function () {
   'use strict';
   const data = JSON.parse(document.getElementById('gb-data').textContent);
   const body = document.body;
   const $ = (id) => document.getElementById(id);
-  // Every image's base64 RGBE is decoded to bytes once; a length mismatch leaves it undecoded.
-  const bytes = {};
+  // Every image's base64 RGBE is decoded to linear float RGBA once (page_data.js); a length mismatch
+  // leaves it undecoded.
+  const rgba = {};
   let decoded = 0;
   for (const [id, im] of Object.entries(data.images)) {
-    const bin = atob(im.rgbe);
-    if (bin.length !== im.w * im.h * 4) continue;
-    const b = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; ++i) b[i] = bin.charCodeAt(i);
-    bytes[id] = b;
+    const b = glassbench_page_data.bytes_of(im.rgbe);
+    if (b.length !== im.w * im.h * 4) continue;
+    rgba[id] = glassbench_page_data.rgbe_to_rgba(b);
     decoded += 1;
   }
   body.dataset.images = String(Object.keys(data.images).length);
   body.dataset.decoded = String(decoded);
-  // RGBE (Ward 1991): channel = (mantissa + 0.5) * 2^(exponent - 136); exponent 0 is black.
-  const unit = new Float32Array(256);
-  for (let e = 1; e < 256; ++e) unit[e] = Math.pow(2, e - 136);
   const srgb = (v) => (v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055);
 
   function draw(canvas, id) {
-    const im = data.images[id], b = bytes[id];
+    const im = data.images[id], f = rgba[id];
     canvas.dataset.drawn = '';
-    if (!b) return;
+    if (!f) return;
     canvas.width = im.w;
     canvas.height = im.h;
     const ctx = canvas.getContext('2d');
     const out = ctx.createImageData(im.w, im.h);
     const gain = Math.pow(2, Number($('exposure').value));
-    for (let p = 0; p < b.length; p += 4) {
-      const f = unit[b[p + 3]] * gain;
-      for (let c = 0; c < 3; ++c) out.data[p + c] = Math.round(255 * Math.min(1, Math.max(0, srgb((b[p + c] + 0.5) * f))));
+    for (let p = 0; p < f.length; p += 4) {
+      for (let c = 0; c < 3; ++c) out.data[p + c] = Math.round(255 * Math.min(1, Math.max(0, srgb(f[p + c] * gain))));
       out.data[p + 3] = 255;
     }
     ctx.putImageData(out, 0, 0);
@@ -126,7 +96,3 @@ std::string_view report_script() {
   fillPoints(data.rows[first].method, first);
   body.dataset.ready = '1';
 })();
-)js";
-}
-
-}  // namespace glassbench::report_detail
