@@ -5,21 +5,24 @@
 #include <functional>
 #include <string>
 
+#include "glassbench/core/image.h"
+#include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/scene.h"
+#include "progress.h"
 
 namespace glassbench::app {
 
 // Prints "glassbench: note: <text>" on stderr.
 void note(const std::string& text);
-// Prints "glassbench: warning: <text>" on stderr.
-void warning(const std::string& text);
 
-// A progress bar "label [####    ] 42%" on stderr, redrawn in place, if stderr is a terminal;
-// otherwise an empty function (no progress output in logs and pipes).
-std::function<void(int done, int total)> progress_bar(const std::string& label);
+// Throws Error (exit 70: a renderer bug) if the image holds a NaN or an infinity; called on
+// every rendered image before it is written, so a broken render never exits 0.
+void require_finite(const Image& image, const std::string& what);
 
 // Loads the environment of a scene and notes on stderr anything it clamped.
 Environment load_environment_noted(const Scene& scene);
+// The scene's assets (SceneAssets::load) with the environment's notes.
+SceneAssets load_assets_noted(const Scene& scene);
 
 }  // namespace glassbench::app

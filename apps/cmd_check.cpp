@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "command_list.h"
 #include "commands.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
@@ -36,6 +37,9 @@ public:
 void run_check(const CheckArgs& a) {
     if (a.dir.empty() == a.images.empty()) throw InputError("check: give either REF TEST or --dir DIR");
     if (!a.json.empty()) check_output_path(a.json);
+    std::vector<std::string> inputs = a.images;
+    inputs.insert(inputs.end(), {a.bounds, a.common.mask});
+    check_outputs_are_not_inputs({a.json}, inputs);
     const Bounds bounds = load_bounds(a.bounds);
     const auto pairs = a.dir.empty() ? std::vector{std::pair{a.images[0], a.images[1]}} : pairs_in_directory(a.dir);
     // Every pair is compared before anything is printed: bad input anywhere means no report at all.
@@ -55,7 +59,7 @@ void run_check(const CheckArgs& a) {
 
 void add_check_command(CLI::App& root) {
     auto a = std::make_shared<CheckArgs>();
-    CLI::App* cmd = root.add_subcommand("check", "Gate TEST against REF on a bounds file (exit 0 pass, 2 warn, 1 fail)");
+    CLI::App* cmd = root.add_subcommand("check", command_description("check"));
     cmd->add_option("--bounds", a->bounds, "Bounds file (JSON, see docs/compare.md)")->required();
     cmd->add_option("IMAGES", a->images, "REF TEST")->expected(2);
     cmd->add_option("--dir", a->dir, "Check every DIR/reference/NAME against DIR/test/NAME");

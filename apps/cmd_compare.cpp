@@ -1,6 +1,7 @@
 // `glassbench compare REF TEST`: per-pixel error maps, statistics per region as a table on stdout,
 // and on request JSON, CSV rows, an EXR of every map, a heatmap and a side-by-side sheet.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -9,10 +10,11 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
-#include "app_common.h"
+#include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
 #include "compare_options.h"
+#include "progress.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/comparison.h"
 #include "glassbench/core/error.h"
@@ -53,7 +55,7 @@ bool apply_out_dir(CompareArgs& a) {
 // error then measures sampling or the cube map's resampling, not the method (docs/compare.md).
 void warn_provenance(const Comparison& c) {
     const std::vector<std::string> m = provenance_mismatches(c.reference.provenance, c.test.provenance);
-    if (!m.empty()) warning(fmt::format("compare: {} (the background's error includes them)", fmt::join(m, "; ")));
+    if (!m.empty()) fmt::print(stderr, "glassbench: warning: compare: {} (the background's error includes them)\n", fmt::join(m, "; "));
 }
 
 void run_compare(CompareArgs a) {
@@ -65,22 +67,34 @@ void run_compare(CompareArgs a) {
         if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0))
             check_output_path(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
+    check_outputs_are_not_inputs({a.json, a.csv, a.maps, a.heatmap, a.sheet}, {a.reference, a.test, a.common.mask});
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
     warn_provenance(c);
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);
     const auto& values = c.maps.get(a.metric).values;
-    const Image heat = render_heatmap(values, c.maps.width, c.maps.height, c.valid,
-                                      heatmap_range(values, c.valid, a.metric, ho), ho);
-    const double ev = a.exposure == "auto" ? automatic_exposure(c.reference_colour) : exposure;
+    // The heatmap is drawn only for the outputs that show it: drawing loads OIIO (oiio_module.h).
+    const bool drawn = !a.heatmap.empty() || !a.sheet.empty();
+    const Image heat = drawn ? render_heatmap(values, c.maps.width, c.maps.height, c.valid,
+                                              heatmap_range(values, c.valid, a.metric, ho), ho)
+                             : Image();
+    const double ev = a.sheet.empty() || a.exposure != "auto" ? exposure : automatic_exposure(c.reference_colour);
     std::error_code ec;
     if (create_out_dir && !fs::create_directories(a.out_dir, ec))
         throw OutputError(a.out_dir + ": cannot create directory: " + ec.message());
-    if (!a.json.empty()) write_text_file(a.json, comparison_json(c).dump(2) + "\n");
-    if (!a.maps.empty()) write_exr(a.maps, maps_image(c.maps));
-    if (!a.heatmap.empty()) write_image(a.heatmap, heat);
-    if (!a.sheet.empty()) write_image(a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho));
-    if (!a.csv.empty()) append_csv(a.csv, c);
+    OutputBatch batch;
+    const std::function<void(int, int)> progress = progress_bar("writing");
+    const std::vector<std::function<void()>> stages{
+        [&] { if (!a.json.empty()) batch.add_text(a.json, comparison_json(c).dump(2) + "\n"); },
+        [&] { if (!a.maps.empty()) stage_exr(batch, a.maps, maps_image(c.maps)); },
+        [&] { if (!a.heatmap.empty()) stage_image(batch, a.heatmap, heat); },
+        [&] { if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho)); },
+        [&] { if (!a.csv.empty()) append_csv(batch, a.csv, c); }};
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+        stages[k]();
+        if (progress) progress(static_cast<int>(k + 1), static_cast<int>(stages.size()));
+    }
+    batch.commit();
     fmt::print("{}", comparison_table(c, a.metric));
 }
 
@@ -88,10 +102,10 @@ void run_compare(CompareArgs a) {
 
 void add_compare_command(CLI::App& root) {
     auto a = std::make_shared<CompareArgs>();
-    CLI::App* cmd = root.add_subcommand("compare", "Error maps, statistics per region, heatmaps of TEST against REF");
+    CLI::App* cmd = root.add_subcommand("compare", command_description("compare"));
     cmd->add_option("REF", a->reference, "Reference image (EXR, HDR, PNG, JPEG, TIFF)")->required();
     cmd->add_option("TEST", a->test, "Test image: same size and channels as REF")->required();
-    cmd->add_option("-o,--out", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");
+    cmd->add_option("-o,--output", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");
     cmd->add_option("--json", a->json, "Write every statistic, input and option as JSON");
     cmd->add_option("--csv", a->csv, "Append one row per region to this CSV file");
     cmd->add_option("--maps", a->maps, "Write every per-pixel map as a channel of an EXR");

@@ -1,4 +1,4 @@
-// `glassbench live SCENE -o DIR`: writes DIR/live.html, the self-contained WebGL2 page with the
+// `glassbench live --scene SCENE -o DIR`: writes DIR/live.html, the self-contained WebGL2 page with the
 // raster programs, the reference grid and a live error heatmap (docs/live.md).
 #include <filesystem>
 #include <memory>
@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
+#include "command_list.h"
 #include "commands.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/live/live.h"
 #include "glassbench/scene/scene_file.h"
@@ -25,12 +27,11 @@ struct LiveCommandOptions {
 
 void run_live(LiveCommandOptions& o) {
     validate_live_options(o.live);
-    std::error_code ec;
-    std::filesystem::create_directories(o.dir, ec);
-    if (ec) throw OutputError(fmt::format("-o {}: cannot create the directory: {}", o.dir, ec.message()));
     const Scene scene = load_scene(o.scene);
+    CreatedDirectory dir(o.dir);  // removed again if the page cannot be made (a bad --env)
     o.live.progress = progress_bar("references");
     const LivePageSummary s = write_live_page(scene, o.live, o.dir);
+    dir.keep();
     fmt::print("{}\n", (std::filesystem::path(o.dir) / "live.html").string());
     note(fmt::format("{} environments, {} reference images, {:.1f} MB", s.environments, s.references, s.bytes / 1e6));
 }
@@ -39,8 +40,8 @@ void run_live(LiveCommandOptions& o) {
 
 void add_live_command(CLI::App& root) {
     auto o = std::make_shared<LiveCommandOptions>();
-    CLI::App* cmd = root.add_subcommand("live", "Write the live WebGL2 page: raster programs, references, error map");
-    cmd->add_option("scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
+    CLI::App* cmd = root.add_subcommand("live", command_description("live"));
+    cmd->add_option("--scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
     cmd->add_option("-o,--output", o->dir, "Output directory (created if missing); the page is DIR/live.html")->required();
     cmd->add_option("--size", o->live.size, "Page image width and height, pixels [16, 1024]");
     cmd->add_option("--face-size", o->live.face_size, "Cube-map face size of the embedded environments, texels");

@@ -8,11 +8,13 @@
 #include <fmt/format.h>
 
 #include "app_common.h"
+#include "command_list.h"
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench::app {
 
@@ -40,13 +42,15 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 
 void run_raster(const RasterOptions& o) {
     check_output_path(o.output);
+    check_outputs_are_not_inputs({o.output}, {o.scene});
     Scene scene = load_scene(o.scene);
     apply_overrides(o, scene.raster);
-    RasterRenderer renderer(scene);  // checks the method and the GL limits before any real work
-    const Environment env = load_environment_noted(scene);
-    renderer.set_environment(env);
+    validate_scene(scene);  // the method and the fields before any file is read
+    const SceneAssets assets = load_assets_noted(scene);
+    RasterRenderer renderer(scene, assets);
     Image image = renderer.render();
-    image.attributes = raster_provenance(scene, env.face_size());
+    image.attributes = raster_provenance(scene, assets.environment.face_size());
+    require_finite(image, "raster " + scene.raster.method);
     write_image(o.output, image);
     const RasterStats s = raster_stats(image);
     note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",
@@ -58,7 +62,7 @@ void run_raster(const RasterOptions& o) {
 
 void add_raster_command(CLI::App& root) {
     auto o = std::make_shared<RasterOptions>();
-    CLI::App* cmd = root.add_subcommand("raster", "Draw the scene with a raster environment-mapping program (OSMesa)");
+    CLI::App* cmd = root.add_subcommand("raster", command_description("raster"));
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
     cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")

@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "command_list.h"
 #include "commands.h"
+#include "compare_options.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/experiments/stability.h"
 
@@ -30,7 +32,7 @@ void run_stability_command(const StabilityCliOptions& o) {
 void add_stability_command(CLI::App& root) {
     auto o = std::make_shared<StabilityCliOptions>();
     auto& s = o->stability;
-    CLI::App* cmd = root.add_subcommand("stability", "Where each raster method breaks: IOR, grazing views, tessellation");
+    CLI::App* cmd = root.add_subcommand("stability", command_description("stability"));
     cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
     cmd->add_option("-o,--output", s.out_dir, "Output directory (must exist)")->required();
     cmd->add_option("--method", s.methods, "Raster methods (default: all but background)")->delimiter(',');
@@ -39,7 +41,9 @@ void add_stability_command(CLI::App& root) {
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
     cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
     cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
-    cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")->capture_default_str();
+    cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")
+        ->capture_default_str()
+        ->check(finite_number());
     cmd->callback([o] { run_stability_command(*o); });
 }
 

@@ -15,7 +15,9 @@
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/core/json_file.h"
+#include "glassbench/core/page_scripts.h"
 #include "report_detail.h"
+#include "report_files.h"
 
 namespace glassbench {
 
@@ -60,11 +62,9 @@ std::string embed_png(PageData& page, const std::string& path, const ReportOptio
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
     const Image image = read_image(path);
     if (std::max(image.width, image.height) > options.max_image_size) {
-        const std::string tmp = temporary_path_for((fs::temp_directory_path() / "glassbench-heatmap.png").string());
-        write_png(tmp, box_downsample(image, options.max_image_size));
-        bytes = read_bytes(tmp);
-        std::error_code ec;
-        fs::remove(tmp, ec);
+        const TemporaryFile tmp;
+        write_png(tmp.path(), box_downsample(image, options.max_image_size));
+        bytes = read_bytes(tmp.path());
     }
     const std::string id = "h" + std::to_string(page.heatmaps.size());
     page.heatmaps[id] = "data:image/png;base64," +
@@ -172,11 +172,15 @@ std::string charts_section(const std::string& dir) {
         if (entry.path().extension() == ".svg") files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     std::string html;
-    for (std::size_t k = 0; k < files.size(); ++k) {
-        const std::string svg = inline_svg(read_bytes(files[k].string()), fmt::format("c{}-", k));
-        if (svg.empty()) throw InputError(files[k].string() + ": not an SVG file (no <svg element)");
-        html += "<figure class=\"chart\">\n" + svg + "\n<figcaption>" + html_escape(files[k].stem().string()) +
-                "</figcaption></figure>\n";
+    // Each chart is an <img> of a data URI, never inlined markup: an image cannot run a script or
+    // reach the page, whatever the file holds.
+    for (const auto& file : files) {
+        const std::string svg = read_bytes(file.string());
+        if (svg.find("<svg") == std::string::npos) throw InputError(file.string() + ": not an SVG file (no <svg element)");
+        const std::string name = html_escape(file.stem().string());
+        html += "<figure class=\"chart\">\n<img alt=\"" + name + "\" src=\"data:image/svg+xml;base64," +
+                base64_encode(reinterpret_cast<const std::uint8_t*>(svg.data()), svg.size()) + "\">\n<figcaption>" +
+                name + "</figcaption></figure>\n";
     }
     return html.empty() ? "<p>No charts (charts/ holds no .svg file).</p>\n" : html;
 }
@@ -253,7 +257,7 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
     const std::string extra = optional_tables(dir, "budget.json", "Error budget") +
                               optional_tables(dir, "fit.json", "Fresnel fit");
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
-                       html_escape(options.title) + "</title>\n<style>" + std::string(report_style()) +
+                       html_escape(options.title) + "</title>\n<style>" + std::string(report_file("report.css")) +
                        "</style></head>\n<body>\n<h1>" + html_escape(options.title) + "</h1>\n";
     html += fmt::format("<p>{} points from {}.</p>\n", rows.size(), html_escape(dir)) + live_section(options);
     html += "<h2>Images</h2>\n";
@@ -264,7 +268,8 @@ std::string build_report(const std::string& dir, const ReportOptions& options) {
                 html_escape(results["spec"].dump(2)) + "</pre></details>\n";
     const json data = {{"images", page.images}, {"heatmaps", page.heatmaps}, {"rows", page.rows}};
     html += "<script type=\"application/json\" id=\"gb-data\">" + script_json(data) + "</script>\n<script>" +
-            std::string(report_script()) + "</script>\n</body></html>\n";
+            std::string(page_script("page_data.js")) + "</script>\n<script>" + std::string(report_file("report.js")) +
+            "</script>\n</body></html>\n";
     return html;
 }
 

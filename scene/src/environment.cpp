@@ -214,6 +214,8 @@ Environment Environment::load(const Scene& scene) {
     case EnvironmentKind::equirect:
         src->equirect = EquirectMap(read_rgb(resolve_path(scene, e.equirect), env.m_report));
         width = src->equirect.width();
+        env.m_report.equirect_width = width;
+        env.m_report.equirect_height = src->equirect.height();
         break;
     case EnvironmentKind::faces:
         env.m_cube->cube = faces_to_cube(scene, env.m_report);

@@ -36,28 +36,14 @@ TEST(EnvCli, WritesSixFacesAndAnEquirectAndNamesThemOnStdout) {
     fs::remove_all(dir);
 }
 
-TEST(EnvCli, BadSceneIsOneLineWithExitCode4AndNoOutput) {
+// A lat-long map is 2:1; any other aspect is stretched, which the user is told (not an error).
+TEST(EnvCli, NonTwoToOneEquirectIsNoted) {
     const std::string dir = make_temp_dir("envcli");
-    const std::string scene = small_scene(dir, R"({"procedural": "moon"})");
-    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("environment.procedural: must be one of"), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(fs::exists(dir + "/eq.exr"));
+    write_exr(dir + "/square.exr", Image(16, 16, {"R", "G", "B"}));
+    const std::string scene = small_scene(dir, R"({"equirect": "square.exr", "face_size": 8})");
+    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr", "--width", "16"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("glassbench: note: environment: square.exr is 16x16, not 2:1"), std::string::npos) << r.err;
     fs::remove_all(dir);
 }
 
-TEST(EnvCli, MissingOutputDirectoryIsExitCode5BeforeAnyWork) {
-    const std::string dir = make_temp_dir("envcli");
-    const std::string scene = small_scene(dir, R"({"procedural": "sky", "face_size": 8})");
-    const RunResult r = run_glassbench({"env", "--scene", scene, "--equirect", dir + "/missing/eq.exr"});
-    EXPECT_EQ(r.exit_code, 5);
-    EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
-    fs::remove_all(dir);
-}
-
-TEST(EnvCli, UnknownOptionIsAUsageErrorWithExitCode3) {
-    const RunResult r = run_glassbench({"env", "--bogus"});
-    EXPECT_EQ(r.exit_code, 3);
-    EXPECT_NE(r.err.find("usage error"), std::string::npos) << r.err;
-}

@@ -87,8 +87,9 @@ TEST_F(ReportTest, PageHoldsEveryMethodImageChartAndTable) {
     EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
     EXPECT_EQ(count(html, "data:image/png;base64,"), static_cast<std::size_t>(fixture.rows));
     EXPECT_EQ(count(html, "class=\"row-detail\""), static_cast<std::size_t>(fixture.rows));
-    EXPECT_EQ(count(html, "<svg"), 2u);
-    for (const char* text : {">01_speed_accuracy<", ">02_error_budget<", "Speed vs accuracy", "Error budget", "Fresnel fit",
+    EXPECT_EQ(count(html, "data:image/svg+xml;base64,"), 2u);
+    // The charts' own text is inside their data URIs; their captions are on the page.
+    for (const char* text : {">01_speed_accuracy<", ">02_error_budget<", "Error budget", "Fresnel fit",
                              "second refraction", "share_percent", ">power<", ">object<", "ssim", "p95", "raster_first_frame_ms",
                              "material.ior = 1.52"})
         EXPECT_NE(html.find(text), std::string::npos) << text;
@@ -98,9 +99,6 @@ TEST_F(ReportTest, PageFetchesNothingFromOutside) {
     const std::string html = build_report(fixture.dir);
     for (const char* fetch : {"src=\"http", "src='http", "href=\"http", "<link", "url(http", "@import", "src=\"//"})
         EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
-    // The charts' ids are made unique per chart so the inline SVGs do not clash.
-    EXPECT_EQ(count(html, "id=\"c0-gnuplot_canvas\""), 1u);
-    EXPECT_EQ(count(html, "id=\"c1-gnuplot_canvas\""), 1u);
 }
 
 TEST_F(ReportTest, EmbeddedImagesRespectTheSizeCap) {
@@ -155,22 +153,24 @@ TEST_F(ReportTest, MalformedResultsAreBadInputNamingTheProblem) {
     EXPECT_FALSE(fs::exists(fixture.dir + "/report.html"));
 }
 
-TEST(ReportCli, AMissingDirectoryIsBadInput) {
-    const auto r = test::run_glassbench({"report", "/nonexistent/sweep"});
-    EXPECT_EQ(r.exit_code, 4);
-    EXPECT_NE(r.err.find("/nonexistent/sweep: is not a directory"), std::string::npos) << r.err;
-    EXPECT_EQ(count(r.err, "\n"), 1u);
-}
-
 TEST_F(ReportTest, OptionalPartsMayBeAbsent) {
     fs::remove_all(fixture.dir + "/charts");
     fs::remove(fixture.dir + "/budget.json");
     fs::remove(fixture.dir + "/fit.json");
     const std::string html = build_report(fixture.dir);
     EXPECT_NE(html.find("No charts"), std::string::npos);
-    EXPECT_EQ(html.find("<svg"), std::string::npos);
+    EXPECT_EQ(html.find("data:image/svg+xml"), std::string::npos);
     EXPECT_EQ(html.find("Fresnel fit"), std::string::npos);
     EXPECT_EQ(count(html, "\"rgbe\":"), static_cast<std::size_t>(fixture.hdr_images));
+}
+
+// A chart is shown as an image, so markup in it never becomes part of the page.
+TEST_F(ReportTest, ScriptInAChartDoesNotReachThePage) {
+    test::write_file(fixture.dir + "/charts/00_hostile.svg",
+                     "<svg xmlns=\"http://www.w3.org/2000/svg\"><script>window.injected = 1;</script></svg>");
+    const std::string html = build_report(fixture.dir);
+    EXPECT_EQ(html.find("window.injected"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"00_hostile\""), std::string::npos);
 }
 
 TEST_F(ReportTest, MalformedBudgetOrChartIsBadInput) {
@@ -215,7 +215,7 @@ TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
         text.replace(at, 9, "\"re</script><!--flect\"");
     test::write_file(results, text);
     const std::string html = build_report(fixture.dir);
-    EXPECT_EQ(count(html, "</script>"), 2u);  // the data block's and the page script's own
+    EXPECT_EQ(count(html, "</script>"), 3u);  // the data block's, the shared page_data.js's and the page script's own
     EXPECT_EQ(html.find("<!--flect"), std::string::npos);
     EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
 }

@@ -1,6 +1,8 @@
-// Image: a float image with named channels, and reading/writing it through OpenImageIO.
+// Image: a float image with named channels, and reading/writing it.
 // Files are read as linear float (8/16-bit PNG/JPEG decoded from sRGB unless asked for raw values);
-// every write is atomic (temp file in the same directory, then rename). Depends on OIIO (hidden).
+// every write goes through an OutputBatch (atomic_file.h). EXR and plain PNG files are read with
+// OpenEXR and libpng; everything else, and every write, goes through OIIO, loaded on first use
+// (oiio_module.h).
 #pragma once
 
 #include <cstddef>
@@ -9,6 +11,8 @@
 #include <vector>
 
 namespace glassbench {
+
+class OutputBatch;
 
 // Interleaved float pixels; row 0 is the top row of the written file.
 struct Image {
@@ -46,8 +50,16 @@ struct ReadOptions {
     long long max_pixels = 1LL << 28;        // larger images are rejected as bad input (memory guard)
 };
 
+struct ImageFile {
+    Image image;
+    bool float_format = false;  // stored as half/float (kept linear), not as integers
+};
+
 // Reads any image OIIO can read. Throws InputError naming the path for a missing, unreadable,
 // truncated, corrupt or oversized file.
+ImageFile read_image_file(const std::string& path, const ReadOptions& options = {});
+
+// read_image_file's image.
 Image read_image(const std::string& path, const ReadOptions& options = {});
 
 // Counts NaN and infinite values in the image.
@@ -67,6 +79,12 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
 
 // Chooses write_exr or write_png by extension (.exr, .png); the .hdr writer takes RGB only.
 void write_image(const std::string& path, const Image& image, const PngOptions& png = {});
+
+// As write_exr, but encoded into a temporary of `batch`: the file appears at batch.commit().
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image);
+
+// As write_image, but encoded into a temporary of `batch`: the file appears at batch.commit().
+void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png = {});
 
 // Throws OutputError unless write_image could write `path`: a supported extension and
 // check_output_path(). Call for every output before any work, so no run writes some outputs and fails.
