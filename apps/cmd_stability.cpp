@@ -1,5 +1,5 @@
 // `glassbench stability`: where each raster method breaks, over the IOR (bubbles included),
-// grazing views and the tessellation; failure maps and a summary table.
+// grazing views, the tessellation and the environment's distance; failure maps and a summary table.
 #include <memory>
 #include <string>
 
@@ -39,6 +39,7 @@ void add_stability_command(CLI::App& root) {
     cmd->add_option("--ior", s.iors, "material.ior values (default 0.5 ... 3)")->delimiter(',');
     cmd->add_option("--segments", s.segments, "Mesh tessellations, segments (rings = segments / 2)")->delimiter(',');
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
+    cmd->add_option("--distance", s.distances, "Environment distances in sphere radii, each > 1 (the parallax axis)")->delimiter(',');
     cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
     cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
     cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")

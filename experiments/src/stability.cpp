@@ -12,6 +12,7 @@
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/raster/raster.h"
+#include "glassbench/scene/camera.h"
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_charts.h"
 #include "sweep_detail.h"
@@ -44,6 +45,10 @@ void check_options(const Scene& scene, const StabilityOptions& o) {
         if (!(n > 0) || !std::isfinite(n)) throw InputError(fmt::format("stability: --ior: {} is not a positive index", n));
     for (int s : o.segments)
         if (s < 4 || s > 4096) throw InputError(fmt::format("stability: --segments: {} must be in [4, 4096]", s));
+    for (double k : o.distances) {
+        if (!(k > 1.0 && k <= 1e6)) throw InputError(fmt::format("stability: --distance: {} must be in (1, 1e6] sphere radii", k));
+        nearby_environment_placement(scene, k);  // throws if the eye and the sphere cannot both fit
+    }
     sweep_detail::check_truth_spp(o.truth_spp, "stability: --truth-spp");
     if (o.size < 0 || o.size > 4096) throw InputError(fmt::format("stability: --size: {} must be in [0, 4096]", o.size));
 }
@@ -95,12 +100,30 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     const double error = row.contains(e) && row[e].is_number() ? row[e].get<double>() : NAN;
     if (error > o.error_threshold) out.push_back("error over threshold");
     if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
+    // Along the distance axis nothing but the environment's distance changes: the error that grows
+    // is the direction-only lookup's parallax.
+    if (row["params"]["axis"] == "distance" && error > o.error_threshold) out.push_back("parallax");
     return out;
 }
 
 std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{}", v.get<double>()); }
 
 }  // namespace
+
+Scene nearby_environment_placement(Scene s, double radii) {
+    const glm::dvec3 o = s.sphere.center, eye = orbited_eye(s.camera);
+    const double r = s.sphere.radius, d = glm::length(eye - o), distance = radii * r;
+    s.environment.distance = distance;
+    s.environment.center = o;
+    if (d < distance && r < distance) return s;
+    // On the segment towards the eye at u = (d - r) / 2, both lie (d + r) / 2 from the centre.
+    if ((d + r) / 2.0 >= distance)
+        throw InputError(fmt::format("{}: stability: --distance: {} radii cannot hold both the eye ({} from the sphere's "
+                                     "centre) and the sphere",
+                                     s.source, radii, d));
+    s.environment.center = o + (d - r) / 2.0 * (eye - o) / d;
+    return s;
+}
 
 std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options) {
     check_options(scene, options);
@@ -139,6 +162,7 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
             s.sphere.rings = std::max(2, seg / 2);
             add(m, "tessellation", "sphere.tessellation.segments", seg, s);
         }
+        for (double k : options.distances) add(m, "distance", "environment.distance", k, nearby_environment_placement(base, k));
     }
     return points;
 }

@@ -74,7 +74,7 @@ struct ReferenceRenderer::Impl {
     Impl(const Scene& scene, const RenderAssets& assets)
         : settings(validated(scene, assets)),
           camera(scene.camera), environment(assets.environment), transport(scene, scene.reference, assets.normal_map),
-          brightest(assets.environment.brightest(scene.reference.environment)) {}
+          brightest(assets.environment.brightest(scene.reference.environment)), placement(scene.environment) {}
 
     void render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const;
     void render_row(int y, int x0, int x1, Image& image, TileWorkspace& work, long long& rays) const;
@@ -85,7 +85,13 @@ struct ReferenceRenderer::Impl {
     const Environment& environment;
     detail::Transport transport;
     float brightest;
+    EnvironmentSettings placement;  // its distance and centre decide where each leaf looks it up
     double build_seconds = 0.0;
+
+    // The direction `leaf` looks the environment up in (environment_direction).
+    glm::dvec3 lookup_direction(const PathLeaf& leaf) const {
+        return environment_direction(placement, leaf.origin, leaf.direction);
+    }
 };
 
 void ReferenceRenderer::Impl::render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const {
@@ -103,10 +109,10 @@ void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
     work.radiance.resize(leaves.size());
     if (settings.environment == EnvironmentLookup::source) {
         work.directions.resize(leaves.size());
-        for (std::size_t k = 0; k < leaves.size(); ++k) work.directions[k] = leaves[k].path.direction;
+        for (std::size_t k = 0; k < leaves.size(); ++k) work.directions[k] = lookup_direction(leaves[k].path);
         environment.source_radiance_many(work.directions.data(), leaves.size(), work.radiance.data());
     } else {
-        for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(leaves[k].path.direction);
+        for (std::size_t k = 0; k < leaves.size(); ++k) work.radiance[k] = glm::vec3(lookup_direction(leaves[k].path));
         environment.radiance_many(work.radiance.data(), leaves.size(), work.radiance.data());
     }
     for (std::size_t k = 0; k < leaves.size(); ++k) {
@@ -191,7 +197,7 @@ RayTree ReferenceRenderer::trace(const Ray& ray, std::uint64_t path_key) const {
 glm::dvec3 ReferenceRenderer::radiance(const RayTree& tree) const {
     glm::dvec3 sum(0.0);
     for (const PathLeaf& l : tree.leaves)
-        sum += l.weight() * glm::dvec3(m_impl->environment.radiance(l.direction, m_impl->settings.environment));
+        sum += l.weight() * glm::dvec3(m_impl->environment.radiance(m_impl->lookup_direction(l), m_impl->settings.environment));
     return sum;
 }
 

@@ -267,7 +267,8 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         const int inside = b.inside[c][j] != 0.0 ? 1 : 0;
         if (analytic && b.escape[c][j] != 0.0) {
             ++counters.segments[static_cast<std::size_t>(root)];
-            leaves.emplace_back(root, glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws, wp, l.order[k] + inside);
+            leaves.emplace_back(root, glm::dvec3(b.px[j], b.py[j], b.pz[j]), glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws,
+                                wp, l.order[k] + inside);
             return;
         }
         const std::size_t i = count++;
@@ -338,7 +339,8 @@ std::size_t Transport::cast_block(const Lanes& l, std::size_t begin, std::size_t
         const std::size_t k = begin + j;
         ++counters.segments[static_cast<std::size_t>(l.root[k])];
         if (!b.hit[j]) {
-            leaves.emplace_back(l.root[k], glm::dvec3(l.dx[k], l.dy[k], l.dz[k]), glm::dvec3(l.ws[0][k], l.ws[1][k], l.ws[2][k]),
+            leaves.emplace_back(l.root[k], glm::dvec3(l.ox[k], l.oy[k], l.oz[k]), glm::dvec3(l.dx[k], l.dy[k], l.dz[k]),
+                                glm::dvec3(l.ws[0][k], l.ws[1][k], l.ws[2][k]),
                                 glm::dvec3(l.wp[0][k], l.wp[1][k], l.wp[2][k]), l.order[k]);
             continue;
         }
@@ -385,7 +387,7 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     for (std::size_t k = 0; k < n; ++k) {
         const Ray& ray = roots[k].ray;
         if (!hits.hit[k]) {
-            leaves.emplace_back(static_cast<int>(k), ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
+            leaves.emplace_back(static_cast<int>(k), ray.origin, ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
             continue;
         }
         counters.hit[k] = 1;

@@ -182,8 +182,8 @@ struct Leaf {
     int root;
     PathLeaf path;
 
-    Leaf(int root_, const glm::dvec3& direction, const glm::dvec3& ws, const glm::dvec3& wp, int order)
-        : root(root_), path{direction, ws, wp, order} {}
+    Leaf(int root_, const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& ws, const glm::dvec3& wp, int order)
+        : root(root_), path{direction, ws, wp, order, origin} {}
 };
 
 // Per camera ray of a batch: what tracing it cost and cut.

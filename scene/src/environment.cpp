@@ -195,6 +195,17 @@ std::size_t Environment::source_bytes() const {
     return m_source->kind == EnvironmentKind::faces ? cube_bytes() : 0;
 }
 
+glm::dvec3 environment_direction(const EnvironmentSettings& e, const glm::dvec3& origin, const glm::dvec3& direction) {
+    if (!e.finite()) return direction;
+    const glm::dvec3 f = origin - e.center;
+    const double b = glm::dot(f, direction);
+    const double c = glm::dot(f, f) - e.distance * e.distance;  // < 0: the origin is inside
+    const double root = std::sqrt(std::max(0.0, b * b - c));
+    // The root without cancellation: for b > 0, -b + root = -c / (b + root).
+    const double t = b > 0.0 ? -c / (b + root) : root - b;
+    return glm::normalize(f + t * direction);
+}
+
 int automatic_face_size(EnvironmentKind kind, int source_width) {
     switch (kind) {
     case EnvironmentKind::equirect: return std::clamp(source_width / 2, 16, 2048);

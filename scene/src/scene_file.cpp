@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -86,6 +87,14 @@ void parse_environment(const JsonReader& r, EnvironmentSettings& e) {
         e.face_size = static_cast<int>(r.integer("face_size", e.face_size, 1, kFaceSizeRange.hi));
     }
     e.rotation_deg = r.number("rotation_deg", e.rotation_deg);
+    if (r.has("distance") && r.raw("distance").is_string()) {
+        r.choice("distance", "infinite", {"infinite"});
+        e.distance = std::numeric_limits<double>::infinity();
+    } else if (r.has("distance")) {
+        e.distance = r.number("distance", 1.0, [](double v) { return v > 0.0 && v <= kMaxEnvironmentDistance; },
+                              fmt::format("must be in (0, {}] scene units or \"infinite\"", kMaxEnvironmentDistance));
+    }
+    e.center = r.vec3("center", e.center);
     r.finish();
 }
 
@@ -210,6 +219,10 @@ nlohmann::json environment_json(const EnvironmentSettings& e) {
     }
     if (e.kind != EnvironmentKind::faces) j["face_size"] = e.face_size == 0 ? nlohmann::json("auto") : nlohmann::json(e.face_size);
     j["rotation_deg"] = e.rotation_deg;
+    if (e.finite()) {  // an infinite environment writes neither, so its JSON (and hash) is as before
+        j["distance"] = e.distance;
+        j["center"] = vec(e.center);
+    }
     return j;
 }
 

@@ -66,6 +66,27 @@ void check_sphere(const Checker& c, const Scene& s) {
         c.fail("camera.eye", fmt::format("is inside the sphere (distance {} <= radius {})", d, s.sphere.radius));
 }
 
+// A finite environment is a sphere around the scene: the eye and the sphere must lie strictly inside
+// it, or rays would start beyond what they look up.
+void check_environment_distance(const Checker& c, const Scene& s) {
+    const EnvironmentSettings& e = s.environment;
+    if (!e.finite()) {
+        if (!std::isinf(e.distance) || e.distance < 0.0) c.fail("environment.distance", fmt::format("must be > 0 or \"infinite\", got {}", e.distance));
+        if (e.center != glm::dvec3(0.0)) c.fail("environment.center", "needs a finite environment.distance");
+        return;
+    }
+    if (!(e.distance > 0.0 && e.distance <= kMaxEnvironmentDistance))
+        c.fail("environment.distance", fmt::format("must be in (0, {}] or \"infinite\", got {}", kMaxEnvironmentDistance, e.distance));
+    c.finite("environment.center", e.center);
+    const double eye = glm::length(orbited_eye(s.camera) - e.center);
+    if (!(eye < e.distance))
+        c.fail("camera.eye", fmt::format("must be inside the environment's sphere (distance {} from its centre, radius {})", eye, e.distance));
+    const double far_side = glm::length(s.sphere.center - e.center) + s.sphere.radius;
+    if (!(far_side < e.distance))
+        c.fail("sphere", fmt::format("must lie inside the environment's sphere (reaches {} from its centre, radius {})", far_side,
+                                     e.distance));
+}
+
 void check_environment(const Checker& c, const EnvironmentSettings& e) {
     c.range("environment.face_size", e.face_size, kFaceSizeRange);
     c.finite("environment.rotation_deg", e.rotation_deg);
@@ -142,6 +163,7 @@ void validate_scene(const Scene& scene) {
     check_camera(c, scene);
     check_sphere(c, scene);
     check_environment(c, scene.environment);
+    check_environment_distance(c, scene);
     check_material(c, scene.material);
     check_reference(c, scene.reference);
     check_raster(c, scene);

@@ -7,6 +7,7 @@
 #include "experiment_scenes.h"
 #include "glassbench/core/error.h"
 #include "glassbench/experiments/stability.h"
+#include "glassbench/scene/validate.h"
 #include "run_binary.h"
 
 using namespace glassbench;
@@ -17,14 +18,30 @@ TEST(StabilityPoints, OneAxisAtATimePerMethod) {
     options.methods = {"refract", "fresnel"};
     options.iors = {0.8, 1.5};
     options.segments = {8};
+    options.distances = {10, 3};
     const auto points = stability_points(test::tiny_glass_scene(), options);
-    ASSERT_EQ(points.size(), 2u * (2 + 2 + 1));  // per method: 2 IORs, 2 rim views, 1 tessellation
+    ASSERT_EQ(points.size(), 2u * (2 + 2 + 1 + 2));  // per method: 2 IORs, 2 rim views, 1 tessellation, 2 distances
     EXPECT_EQ(points[2].params["axis"], "view");
     EXPECT_NE(points[2].scene.camera.target, points[0].scene.camera.target);
     EXPECT_EQ(points[4].scene.sphere.segments, 8);
     EXPECT_EQ(points[4].scene.sphere.rings, 4);
+    EXPECT_EQ(points[5].params["axis"], "distance");
+    EXPECT_EQ(points[5].scene.environment.distance, 10.0);
+    EXPECT_EQ(points[5].truth.environment.distance, 10.0);  // the truth sees the same nearby world
     options.methods = {"nonsense"};
     EXPECT_THROW(stability_points(test::tiny_glass_scene(), options), InputError);
+}
+
+TEST(StabilityPoints, NearbyEnvironmentHoldsTheEyeAndTheSphere) {
+    const Scene scene = test::tiny_glass_scene();  // eye 4 from the centre of a unit sphere
+    for (double radii : {100.0, 5.0, 3.0, 2.6}) {
+        const Scene s = nearby_environment_placement(scene, radii);
+        EXPECT_EQ(s.environment.distance, radii);
+        EXPECT_NO_THROW(validate_scene(s)) << radii;
+        // Centred on the glass while the eye fits; else between them, both (4 + 1) / 2 from the centre.
+        EXPECT_EQ(s.environment.center, radii > 4.0 ? glm::dvec3(0.0) : glm::dvec3(0.0, 0.0, 1.5)) << radii;
+    }
+    EXPECT_THROW(nearby_environment_placement(scene, 2.5), InputError);  // (4 + 1) / 2 is not inside 2.5
 }
 
 TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
@@ -35,6 +52,7 @@ TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
     options.iors = {0.8, 1.5};
     options.grazing = false;
     options.segments = {};
+    options.distances = {};
     options.size = 32;
     options.truth_spp = 1;
     options.error_threshold = 10.0;  // far above any error under the sky: only the pixel flags decide

@@ -37,6 +37,18 @@ TEST(SweepSpec, PointsAreTheCartesianProductWithTheFirstAxisSlowest) {
     for (std::size_t k = 0; k < points.size(); ++k) EXPECT_EQ(points[k].index, k);
 }
 
+TEST(SweepSpec, TheEnvironmentDistanceIsAnAxisTheTruthSharesToo) {
+    const auto points = sweep_points(spec_of(R"({
+      "scene": {"camera": {"width": 16, "height": 16}, "sphere": {"center": [0.5, 0, 0]}},
+      "axes": [{"path": "environment.distance", "values": ["infinite", 1000000, 6]}]
+    })"));
+    ASSERT_EQ(points.size(), 3u);
+    EXPECT_FALSE(points[0].scene.environment.finite());
+    EXPECT_EQ(points[1].scene.environment.distance, 1e6);
+    EXPECT_EQ(points[2].scene.environment.distance, 6.0);
+    EXPECT_EQ(points[2].truth.environment.distance, 6.0);  // the truth is the same nearby world
+}
+
 TEST(SweepSpec, ShardsPartitionThePointsWhateverTheirCount) {
     const auto points = sweep_points(spec_of(kTwoAxes));
     for (int n = 1; n <= 7; ++n) {

@@ -8,6 +8,7 @@ glassbench_add_test(raytrace_tests
   cli_test.cpp
   bypass_test.cpp
   independent_truth_test.cpp
+  nearby_environment_test.cpp
   interface_test.cpp
   recursive_oracle_test.cpp
 )

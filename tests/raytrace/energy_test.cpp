@@ -2,6 +2,7 @@
 // camera ray, plus the reported cut tail, sum to exactly 1.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -86,18 +87,24 @@ TEST(Energy, EachPolarisationIsConservedOnItsOwn) {
 }
 
 TEST(Energy, WhiteEnvironmentRendersOneMinusTheReportedTail) {
-    Scene scene = test::white_scene(32, 32);
-    scene.reference.spp = 4;
-    const Environment env = Environment::load(scene);
-    const ReferenceImage out = ReferenceRenderer(scene, env).render();
-    const int tail = out.image.channel_index("tail");
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) {
-            // The image is float: 1e-6 covers its rounding; every channel has the same tail here.
-            EXPECT_NEAR(out.image.at(x, y, 0) + out.image.at(x, y, tail), 1.0, 1e-6) << x << "," << y;
-            EXPECT_LE(out.image.at(x, y, tail), out.stats.max_tail);
-        }
-    EXPECT_NEAR(out.stats.tail_radiance_bound, out.stats.max_tail, 1e-6);  // brightest texel is 1
+    // At infinity and on a sphere just around the glass (and off its centre): a white environment
+    // looks white from wherever a ray leaves, so the furnace holds at any distance.
+    for (const double distance : {std::numeric_limits<double>::infinity(), 4.5}) {
+        Scene scene = test::white_scene(32, 32);
+        scene.reference.spp = 4;
+        scene.environment.distance = distance;
+        if (std::isfinite(distance)) scene.environment.center = glm::dvec3(0.2, -0.1, 0.3);
+        const Environment env = Environment::load(scene);
+        const ReferenceImage out = ReferenceRenderer(scene, env).render();
+        const int tail = out.image.channel_index("tail");
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                // The image is float: 1e-6 covers its rounding; every channel has the same tail here.
+                EXPECT_NEAR(out.image.at(x, y, 0) + out.image.at(x, y, tail), 1.0, 1e-6) << x << "," << y << ", R " << distance;
+                EXPECT_LE(out.image.at(x, y, tail), out.stats.max_tail);
+            }
+        EXPECT_NEAR(out.stats.tail_radiance_bound, out.stats.max_tail, 1e-6);  // brightest texel is 1
+    }
 }
 
 TEST(Energy, AbsorptionOnlyRemovesLight) {

@@ -56,7 +56,7 @@ public:
         tree.segments = 1;
         const std::optional<SurfaceHit> hit = m_caster.cast(CastRay(ray.origin, ray.direction, -1));
         if (!hit) {
-            tree.leaves.push_back({0, PathLeaf{ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1}});
+            tree.leaves.push_back({0, PathLeaf{ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1, ray.origin}});
             return tree;
         }
         tree.hit = true;
@@ -107,7 +107,7 @@ private:
         ++tree.segments;
         const Branch child{ws, wp, probability, rng, parent.group, parent.order + (s.inside[c] ? 1 : 0), parent.depth + 1, s.inside[c]};
         const std::optional<SurfaceHit> next = m_caster.cast(CastRay(hit.position, s.direction[c], hit.primitive));
-        if (!next) tree.leaves.push_back({generation + 1, PathLeaf{s.direction[c], ws, wp, child.order}});
+        if (!next) tree.leaves.push_back({generation + 1, PathLeaf{s.direction[c], ws, wp, child.order, hit.position}});
         else arrive(s.direction[c], *next, child, generation + 1, tree);
     }
 
@@ -133,8 +133,9 @@ Image oracle_image(const Scene& scene, const Environment& env, const NormalMap* 
             for (const OracleTree::Leaf& l : tree.leaves) {
                 // The lookup the renderer makes, in its batch form (the same bits as in a batch).
                 glm::vec3 seen;
-                if (scene.reference.environment == EnvironmentLookup::source) env.source_radiance_many(&l.path.direction, 1, &seen);
-                else env.radiance_many(std::array<glm::vec3, 1>{glm::vec3(l.path.direction)}.data(), 1, &seen);
+                const glm::dvec3 direction = environment_direction(scene.environment, l.path.origin, l.path.direction);
+                if (scene.reference.environment == EnvironmentLookup::source) env.source_radiance_many(&direction, 1, &seen);
+                else env.radiance_many(std::array<glm::vec3, 1>{glm::vec3(direction)}.data(), 1, &seen);
                 const glm::dvec3 radiance = l.path.weight() * glm::dvec3(seen);
                 total += radiance;
                 if (l.path.order >= 0) orders[std::min(l.path.order, 3)] += radiance;
@@ -212,6 +213,17 @@ const RegressionScene kRegressionScenes[] = {
          s.reference.geometry = GeometryMode::mesh;
          s.reference.mode = TransportMode::path;
          s.material.normal_map.builtin = "bumps";
+     }},
+    {"NearbyEnvironmentOffCentre",
+     [](Scene& s) {  // the courtyard on a sphere of radius 6 about a point beside the glass
+         s.environment.distance = 6.0;
+         s.environment.center = glm::dvec3(0.7, -0.4, 0.3);
+     }},
+    {"NearbyEnvironmentMesh",
+     [](Scene& s) {
+         s.environment.distance = 8.0;
+         s.sphere.center = glm::dvec3(0.5, 0.0, 0.0);
+         s.reference.geometry = GeometryMode::mesh;
      }},
 };
 

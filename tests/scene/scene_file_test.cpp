@@ -98,6 +98,18 @@ TEST(SceneFile, SerialisedSceneParsesBackToTheSameScene) {
     EXPECT_EQ(scene_to_json(b), j);
 }
 
+TEST(SceneFile, EnvironmentDistanceIsInfiniteUnlessGivenAndRoundTrips) {
+    const Scene infinite = parse("{}");
+    EXPECT_FALSE(infinite.environment.finite());
+    EXPECT_FALSE(scene_to_json(infinite)["environment"].contains("distance"));  // the JSON (and hash) of earlier scenes
+    EXPECT_FALSE(parse(R"({"environment": {"distance": "infinite"}})").environment.finite());
+    const Scene near = parse(R"({"environment": {"distance": 12.5, "center": [1, -2, 0.5]}})");
+    EXPECT_EQ(near.environment.distance, 12.5);
+    EXPECT_EQ(near.environment.center, glm::dvec3(1, -2, 0.5));
+    const json j = scene_to_json(near);
+    EXPECT_EQ(scene_to_json(parse_scene(j, "s.json", ".")), j);
+}
+
 TEST(SceneFile, EveryShippedSceneLoads) {
     const std::string dir = std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes";
     int count = 0;

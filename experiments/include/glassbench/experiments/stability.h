@@ -22,6 +22,9 @@ struct StabilityOptions {
     std::vector<double> iors{0.5, 0.67, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.33, 1.52, 2.0, 2.5, 3.0};  // material.ior values
     bool grazing = true;               // add the rim views ("rim 20deg", "rim 8deg" fields of view)
     std::vector<int> segments{6, 12, 24, 48, 128};  // mesh tessellations (rings = segments / 2)
+    // environment.distance in sphere radii ("distance" axis: the environment painted on a sphere
+    // that near; nearby_environment_placement), each > 1
+    std::vector<double> distances{100, 20, 10, 5, 3};
     int size = 96;                     // image width and height, pixels (0: the scene's)
     int truth_spp = 4;                 // reference samples per pixel (a perfect square)
     double error_threshold = 0.1;      // a point fails when its object mean |error| exceeds this
@@ -29,9 +32,15 @@ struct StabilityOptions {
     double facet_factor = 2.0;         // ... or (tessellation) its error exceeds this x the finest mesh's
 };
 
-// The points, in order: for each method, the IOR axis, the grazing views, the tessellations. Each
-// point's params hold "axis" ("ior", "view", "tessellation"), "raster.method" and the axis value.
+// The points, in order: for each method, the IOR axis, the grazing views, the tessellations, the
+// environment distances. Each point's params hold "axis" ("ior", "view", "tessellation",
+// "distance"), "raster.method" and the axis value.
 std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options);
+
+// The scene with its environment on a sphere of `radii` sphere radii: centred on the sphere, or, if
+// the eye would be outside, on the point of the segment from the sphere to the eye that leaves the
+// eye and the sphere equally far inside. Throws InputError if no point can hold both.
+Scene nearby_environment_placement(Scene scene, double radii);
 
 // Runs the points, writes results.json, one failure map per point (failures/NNNNN.png: red =
 // undefined direction, magenta = NaN/Inf, cyan = TIR, blue = Fresnel clamped, orange = |error|

@@ -1,8 +1,7 @@
-// Reference renderer, the ground truth: one glass or mirror sphere under a distant environment.
-// Every interface splits into its reflected and transmitted branch with exact Fresnel weights (s and
-// p carried separately, or averaged), with TIR, dispersion, Beer-Lambert absorption and normal maps;
-// or one path per channel is sampled with the same expectation. The leaving rays read the scene's
-// environment as given (or the raster's cube map); pixels are stratified or grid-sampled, in TBB tiles.
+// Reference renderer, the ground truth: one glass or mirror sphere under an environment infinitely
+// distant or painted on a sphere around it. Every interface splits with exact s and p Fresnel
+// weights (TIR, dispersion, absorption, normal maps), or one path per channel is sampled with the
+// same expectation; the leaving rays read the environment as given (or the raster's cube map).
 // Depends on ray_caster.h, fresnel.h and the scene library.
 #pragma once
 
@@ -29,6 +28,8 @@ struct PathLeaf {
     glm::dvec3 weight_s{0.0};   // s-polarised throughput per channel (R, G, B), in [0, 1] in split mode
     glm::dvec3 weight_p{0.0};   // p-polarised throughput per channel
     int order = -1;             // internal segments: 0 external reflection, 1 TT, 2 TRT, ...; -1 primary miss
+    glm::dvec3 origin{0.0};     // where it leaves: the last surface point, or the eye for a primary miss
+                                // (a finite environment is looked up where the ray meets its sphere)
     // Radiance weight for unpolarised incident light.
     glm::dvec3 weight() const { return 0.5 * (weight_s + weight_p); }
 };

@@ -84,6 +84,14 @@ private:
 // the faces' own size for faces; 512 for a procedural or constant environment.
 int automatic_face_size(EnvironmentKind kind, int source_width);
 
+// The direction in which the environment is looked up for a ray leaving the scene from `origin`
+// along the unit `direction`. Infinitely distant: the direction itself. Painted on a sphere of
+// radius R about c (environment.distance, environment.center): the direction from c to where the
+// ray meets it, f + t d with f = origin - c and t the positive root of |f + t d|^2 = R^2, normalised
+// (origin inside the sphere, so the root is unique). This is the world the reference sees; the
+// raster's programs look up `direction` itself, which is the approximation being measured.
+glm::dvec3 environment_direction(const EnvironmentSettings& environment, const glm::dvec3& origin, const glm::dvec3& direction);
+
 // The cube map's resampling error against the source over a set of directions: per direction the
 // mean over R, G, B of |cube - source|.
 struct ResamplingError {

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -44,6 +46,11 @@ struct EnvironmentSettings {
     int face_size = 0;                         // cube-map face size when converting, texels, [1, 4096];
                                                // 0 = automatic (environment.h, automatic_face_size)
     double rotation_deg = 0.0;                 // rotation of the environment about +Y, degrees
+    // Radius of the sphere the environment is painted on, scene units, (0, kMaxEnvironmentDistance];
+    // infinity ("infinite"): infinitely distant, only directions matter.
+    double distance = std::numeric_limits<double>::infinity();
+    glm::dvec3 center{0.0};                    // centre of that sphere (a finite distance only)
+    bool finite() const { return std::isfinite(distance); }
 };
 
 enum class MaterialKind { mirror, glass };

@@ -25,6 +25,7 @@ inline constexpr IntRange kSeedRange{0, 1LL << 53};    // reference.seed (exact 
 inline constexpr IntRange kMsaaRange{1, 4};            // raster.msaa: 1, 2 or 4
 inline constexpr IntRange kSsaaRange{1, 16};           // raster.ssaa, per side
 inline constexpr IntRange kBouncesRange{0, 4096};      // raster.bounces
+inline constexpr double kMaxEnvironmentDistance = 1e12;  // environment.distance, scene units
 inline constexpr double kMaxNormalStrength = 16.0;     // material.normal_map.strength, [0, 16]
 inline constexpr double kMinWavelengthNm = 300.0;      // material.dispersion.wavelengths_nm
 inline constexpr double kMaxWavelengthNm = 2500.0;
@@ -42,7 +43,8 @@ void check_raster_method(const std::string& method, const std::string& where);
 int spp_side(long long spp);
 
 // Checks every field against its rule and the rules that join sections (the eye outside the
-// sphere, an up vector not along the view, the supersampled frame within kImageSideRange).
+// sphere, an up vector not along the view, the supersampled frame within kImageSideRange, the eye
+// and the sphere inside a finite environment's sphere).
 // Throws InputError "<scene.source>: <field>: <rule>, got <value>" for the first that fails.
 void validate_scene(const Scene& scene);
 
