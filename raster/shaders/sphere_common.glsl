@@ -17,6 +17,30 @@ vec3 env(vec3 d) {
     return texture(u_env, u_world_to_env * d).rgb;
 }
 
+// The environment's sphere (environment.distance and .center; distance 0 = infinitely distant),
+// for the parallax-corrected lookup of the parallax method.
+uniform vec3 u_env_center;
+uniform float u_env_distance;
+
+// Radiance arriving along the unit d at the surface point p. The seed's programs and every method
+// but parallax look up d alone, as if the environment were infinitely distant. GB_PARALLAX (Bjorke,
+// "Image-Based Lighting", GPU Gems ch. 19, 2004) intersects the ray with the environment's sphere
+// and looks up the direction from its centre to that point: environment_direction of the scene
+// library (the reference's lookup), in float, with the same cancellation-free root.
+vec3 env_from(vec3 p, vec3 d) {
+#ifdef GB_PARALLAX
+    if (u_env_distance > 0.0) {
+        vec3 f = p - u_env_center;
+        float b = dot(f, d);
+        float c = dot(f, f) - u_env_distance * u_env_distance;
+        float root = sqrt(max(0.0, b * b - c));
+        float t = b > 0.0 ? -c / (b + root) : root - b;
+        return env(normalize(f + t * d));
+    }
+#endif
+    return env(d);
+}
+
 // Seed section 2.5.1: refract() returns vec3(0) at total internal reflection (GLSL ES 3.00
 // section 8.4) and a cube lookup with a zero direction is undefined. Seed-faithful builds keep the
 // zero vector and flag the pixel undefined; GB_GUARD_TIR substitutes the mirror direction, where

@@ -38,6 +38,7 @@ std::string defines(const Scene& scene) {
     add(scene.raster.guard_tir, "GB_GUARD_TIR");
     add(scene.material.dispersion.has_value(), "GB_DISPERSION");
     add(scene.material.polarization == Polarization::average, "GB_POLARIZATION_AVERAGE");
+    add(scene.raster.method == "parallax", "GB_PARALLAX");
     return d;
 }
 
@@ -94,7 +95,9 @@ StageSource sphere_vertex(ShaderTarget target) { return stage(target, "", {"sphe
 StageSource sphere_fragment(const Scene& scene, ShaderTarget target) {
     check_raster_method(scene.raster.method, "raster.method");
     if (scene.raster.method == "background") throw Error("raster: the background method has no sphere program");
-    std::string method = "method_" + scene.raster.method + ".glsl";
+    // parallax is fresnel-exact with its lookups corrected (GB_PARALLAX, defines()).
+    const std::string program = scene.raster.method == "parallax" ? "fresnel-exact" : scene.raster.method;
+    std::string method = "method_" + program + ".glsl";
     std::replace(method.begin(), method.end(), '-', '_');
     return stage(target, defines(scene),
                  {"sphere_common.glsl", "normal_map.glsl", "fresnel.glsl", "surface.glsl", method, "sphere_main.glsl"});
@@ -117,6 +120,8 @@ void set_sphere_uniforms(const GlProgram& program, const Scene& scene, const glm
     program.set("u_radius", static_cast<float>(scene.sphere.radius));
     program.set("u_world_to_env", world_to_env);
     program.set("u_env", kEnvUnit);
+    program.set("u_env_center", glm::vec3(scene.environment.center));
+    program.set("u_env_distance", scene.environment.finite() ? static_cast<float>(scene.environment.distance) : 0.0f);
     program.set("u_normal_map", kNormalMapUnit);
     program.set("u_normal_strength", static_cast<float>(m.normal_map.strength));
     program.set("u_fresnel_approx", glm::vec3(m.fresnel_approx.bias, m.fresnel_approx.scale, m.fresnel_approx.power));

@@ -142,7 +142,7 @@ void check_raster(const Checker& c, const Scene& s) {
 
 const std::vector<std::string>& raster_method_names() {
     static const std::vector<std::string> names = {"background", "normal", "reflect", "refract", "fresnel",
-                                                   "dispersion", "fresnel-exact", "sphere-exact"};
+                                                   "dispersion", "fresnel-exact", "sphere-exact", "parallax"};
     return names;
 }
 

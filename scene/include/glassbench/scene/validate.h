@@ -31,7 +31,8 @@ inline constexpr double kMinWavelengthNm = 300.0;      // material.dispersion.wa
 inline constexpr double kMaxWavelengthNm = 2500.0;
 
 // The raster programs (docs/raster.md), in the order charts and tables list them: background (no
-// sphere), the seed's normal, reflect, refract, fresnel, dispersion, and fresnel-exact, sphere-exact.
+// sphere), the seed's normal, reflect, refract, fresnel, dispersion, then fresnel-exact,
+// sphere-exact and the field's fix for a nearby environment, parallax.
 const std::vector<std::string>& raster_method_names();
 // The method name that stands for the reference itself in sweeps (a point rendered by the
 // reference at its own settings, compared with the truth); a scene may name it, the raster not.
