@@ -129,6 +129,7 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
     s.raster.msaa = 1;
     s.raster.geometry = GeometryMode::mesh;
     s.reference.spp = o.spp;
+    s.reference.sampling = PixelSampling::grid;  // at spp 1: the pixel centres the page draws
     if (!s.material.normal_map.image.empty())
         throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
     return s;

@@ -18,7 +18,9 @@ struct LiveOptions {
     int size = 256;                                       // page image width = height, pixels, [16, 1024]
     int face_size = 256;                                  // cube-map face size of every environment, texels, [8, 1024]
     std::vector<double> ior_grid{1.1, 1.33, 1.52, 1.8, 2.4};  // IORs with references (the scene's is added), (1, 4]
-    int spp = 4;                                          // reference samples per pixel, a perfect square
+    // reference samples per pixel, a perfect square n*n on the n x n grid of sub-pixel centres;
+    // 1 (pixel centres) is the page's own footprint, so the error map compares like with like
+    int spp = 1;
     std::vector<std::string> environments;                // extra equirect images (EXR/HDR), named by file stem
     std::function<void(int done, int total)> progress;    // after each reference image; may be empty
 };
