@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <thread>
@@ -10,6 +12,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfThreading.h>
 
 #include "glassbench/core/error.h"
@@ -97,10 +100,95 @@ int pool_threads() {
     return threads;
 }
 
+// Every attribute a header declares must fit in the file. OpenEXR allocates an attribute's value at
+// its declared size before reading it, so a file of a few hundred bytes declaring a gigabyte value
+// costs a gigabyte before it fails (found by fuzz_normal_map). Headers are attribute lists (name,
+// type name, 32-bit little-endian size, value) ended by an empty name; a multi-part file holds one
+// per part, ended by an empty header. The values are skipped, not read. Throws InputError.
+void check_header_sizes(const std::string& path, std::ifstream& in, std::uint64_t file_size, int version) {
+    constexpr int kLongNames = 0x400, kMultiPart = 0x1000;  // version flags (OpenEXR file layout, "Version Field")
+    const auto fail = [&](const std::string& why) { throw InputError(path + ": OpenEXR header: " + why); };
+    // Without the long-names flag OpenEXR reads at most 31 characters of a name and takes what
+    // follows for the type and the size, so a longer name is refused here rather than misread.
+    const std::size_t longest = version & kLongNames ? 255 : 31;
+    const auto name = [&]() {
+        std::string text;
+        if (!std::getline(in, text, '\0')) fail("an attribute name or type runs past the end of the file");
+        if (text.size() > longest) fail("an attribute name or type is longer than " + std::to_string(longest) + " characters");
+        return text;
+    };
+    for (int part = 0;; ++part) {
+        std::string attribute = name();
+        if (attribute.empty()) {
+            if (part == 0 || !(version & kMultiPart)) fail("a header holds no attribute");
+            return;  // the empty header ending a multi-part file's list
+        }
+        for (; !attribute.empty(); attribute = name()) {
+            name();  // the type
+            unsigned char size_bytes[4];
+            if (!in.read(reinterpret_cast<char*>(size_bytes), 4)) fail("attribute " + attribute + " has no size");
+            const std::uint64_t size = size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
+                                       static_cast<std::uint64_t>(size_bytes[3]) << 24;
+            const std::uint64_t left = file_size - static_cast<std::uint64_t>(in.tellg());
+            if (size > left)
+                fail("attribute " + attribute + " declares " + std::to_string(size) + " bytes, the file holds " +
+                     std::to_string(left) + " more");
+            in.seekg(static_cast<std::streamoff>(size), std::ios::cur);
+        }
+        if (!(version & kMultiPart)) return;
+    }
+}
+
+// The first part's data window from the header alone, after check_header_sizes. OpenEXR's
+// InputFile allocates the chunk offset table of the declared window as it opens, so the caller
+// checks this window first.
+Imath::Box2i declared_window(const std::string& path) {
+    std::ifstream raw(path, std::ios::binary);
+    unsigned char head[8] = {};
+    if (!raw.read(reinterpret_cast<char*>(head), 8)) throw InputError(path + ": OpenEXR header: shorter than its magic number and version");
+    int version = head[4] | head[5] << 8 | head[6] << 16 | head[7] << 24;
+    check_header_sizes(path, raw, std::filesystem::file_size(path), version);
+    raw.clear();
+    raw.seekg(8);
+    Imf::StdIFStream in(raw, path.c_str());
+    Imf::Header header;
+    header.readFrom(in, version);
+    return header.dataWindow();
+}
+
+// Decodes the window's last rows (about 2^16 pixels of them, at least one row) into a scratch
+// buffer. A header may declare any window, while its pixels are only as real as its chunks: this
+// fails a truncated or lying file (a 344-byte file declared gigabytes of floats, found by
+// fuzz_normal_map) before the whole window is allocated, at the cost of decoding a few rows twice.
+void decode_last_rows(Imf::InputFile& file, const std::vector<Channel>& channels, const Imath::Box2i& window) {
+    const long long width = static_cast<long long>(window.max.x) - window.min.x + 1;
+    const long long rows = std::clamp<long long>((1LL << 16) / width, 1, static_cast<long long>(window.max.y) - window.min.y + 1);
+    const int first = static_cast<int>(window.max.y - rows + 1);
+    std::vector<float> scratch(static_cast<std::size_t>(width * rows));
+    char* const base = reinterpret_cast<char*>(scratch.data()) - window.min.x * static_cast<std::ptrdiff_t>(sizeof(float)) -
+                       first * static_cast<std::ptrdiff_t>(width * sizeof(float));
+    Imf::FrameBuffer frame;
+    frame.insert(channels.front().name, Imf::Slice(Imf::FLOAT, base, sizeof(float), width * sizeof(float)));
+    file.setFrameBuffer(frame);
+    file.readPixels(first, window.max.y);
+}
+
 }  // namespace
 
 bool read_exr(const std::string& path, long long max_pixels, oiio_module::DecodedImage& out) {
     if (!has_exr_magic(path)) return false;
+    try {
+        const Imath::Box2i declared = declared_window(path);
+        const long long w = static_cast<long long>(declared.max.x) - declared.min.x + 1;
+        const long long h = static_cast<long long>(declared.max.y) - declared.min.y + 1;
+        if (w > 0 && h > 0 && w * h > max_pixels)
+            throw InputError(path + ": image of " + std::to_string(w) + "x" + std::to_string(h) +
+                             " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path + ": OpenEXR exception: " + one_line(e.what()));
+    }
     std::unique_ptr<Imf::InputFile> file = open_exr(path, 0);
     try {
         const Imf::Header& header = file->header();
@@ -124,6 +212,7 @@ bool read_exr(const std::string& path, long long max_pixels, oiio_module::Decode
             if (text && name.rfind(prefix, 0) == 0) out.attributes.emplace_back(name.substr(prefix.size()), text->value());
         }
         check_decoded_size(path, width, height, static_cast<int>(channels.size()));
+        decode_last_rows(*file, channels, window);
         if (width * height >= (1 << 18)) file = open_exr(path, pool_threads());
         const std::size_t nc = channels.size();
         out.width = static_cast<int>(width);
