@@ -100,11 +100,61 @@ int pool_threads() {
     return threads;
 }
 
-// Every attribute a header declares must fit in the file. OpenEXR allocates an attribute's value at
-// its declared size before reading it, so a file of a few hundred bytes declaring a gigabyte value
-// costs a gigabyte before it fails (found by fuzz_normal_map). Headers are attribute lists (name,
-// type name, 32-bit little-endian size, value) ended by an empty name; a multi-part file holds one
-// per part, ended by an empty header. The values are skipped, not read. Throws InputError.
+// The encoded sizes of OpenEXR's fixed-size attribute types (OpenEXR file layout, "Attribute
+// Types"). OpenEXR reads these fields whatever size the attribute declares.
+std::uint32_t fixed_size(const std::string& type) {
+    static const std::pair<const char*, std::uint32_t> sizes[] = {
+        {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1}, {"double", 8},
+        {"envmap", 1}, {"float", 4}, {"int", 4}, {"keycode", 28}, {"lineOrder", 1}, {"m33f", 36}, {"m33d", 72},
+        {"m44f", 64}, {"m44d", 128}, {"rational", 8}, {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8}, {"v2f", 8},
+        {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24}};
+    for (const auto& [name, size] : sizes)
+        if (type == name) return size;
+    return 0;
+}
+
+std::uint32_t little_endian(const unsigned char* b) {
+    return b[0] | b[1] << 8 | b[2] << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+}
+
+// Whether a value's encoding ends exactly at its declared size, for the types OpenEXR parses by
+// their own structure rather than by the size: a channel list (entries of a name and 16 bytes,
+// ended by an empty name), a preview (width, height, then 4 bytes a pixel), a string vector
+// (length-prefixed strings). Any other type is read by its size.
+bool value_fits(const std::string& type, const std::string& v) {
+    if (type == "chlist") {
+        std::size_t at = 0;
+        for (;;) {
+            const std::size_t end = v.find('\0', at);
+            if (end == std::string::npos || end - at > 255) return false;
+            if (end == at) return end + 1 == v.size();
+            at = end + 1 + 16;
+            if (at > v.size()) return false;
+        }
+    }
+    if (type == "preview") {
+        if (v.size() < 8) return false;
+        const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+        return 8 + 4ull * little_endian(b) * little_endian(b + 4) == v.size();
+    }
+    if (type == "stringvector") {
+        for (std::size_t at = 0; at < v.size();) {
+            if (v.size() - at < 4) return false;
+            const std::uint64_t length = little_endian(reinterpret_cast<const unsigned char*>(v.data()) + at);
+            at += 4;
+            if (length > v.size() - at) return false;
+            at += static_cast<std::size_t>(length);
+        }
+    }
+    return true;
+}
+
+// Every attribute a header declares must be what OpenEXR will read. OpenEXR allocates a value at
+// the size it reads before reading it, and parses fixed-size types and channel lists by their own
+// structure whatever size they declare, so one attribute that lies desynchronises the rest: a
+// file of a few hundred bytes then costs gigabytes before it fails (found by fuzz_normal_map).
+// Headers are attribute lists (name, type name, 32-bit little-endian size, value) ended by an
+// empty name; a multi-part file holds one per part, ended by an empty header. Throws InputError.
 void check_header_sizes(const std::string& path, std::ifstream& in, std::uint64_t file_size, int version) {
     constexpr int kLongNames = 0x400, kMultiPart = 0x1000;  // version flags (OpenEXR file layout, "Version Field")
     const auto fail = [&](const std::string& why) { throw InputError(path + ": OpenEXR header: " + why); };
@@ -124,16 +174,21 @@ void check_header_sizes(const std::string& path, std::ifstream& in, std::uint64_
             return;  // the empty header ending a multi-part file's list
         }
         for (; !attribute.empty(); attribute = name()) {
-            name();  // the type
+            const std::string type = name();
             unsigned char size_bytes[4];
             if (!in.read(reinterpret_cast<char*>(size_bytes), 4)) fail("attribute " + attribute + " has no size");
-            const std::uint64_t size = size_bytes[0] | size_bytes[1] << 8 | size_bytes[2] << 16 |
-                                       static_cast<std::uint64_t>(size_bytes[3]) << 24;
+            const std::uint64_t size = little_endian(size_bytes);
             const std::uint64_t left = file_size - static_cast<std::uint64_t>(in.tellg());
             if (size > left)
                 fail("attribute " + attribute + " declares " + std::to_string(size) + " bytes, the file holds " +
                      std::to_string(left) + " more");
-            in.seekg(static_cast<std::streamoff>(size), std::ios::cur);
+            const std::uint32_t fixed = fixed_size(type);
+            if (fixed != 0 && size != fixed)
+                fail("attribute " + attribute + " of type " + type + " declares " + std::to_string(size) + " bytes, the type has " +
+                     std::to_string(fixed));
+            std::string value(static_cast<std::size_t>(size), '\0');
+            in.read(value.data(), static_cast<std::streamsize>(size));
+            if (!value_fits(type, value)) fail("attribute " + attribute + " of type " + type + " does not fill its " + std::to_string(size) + " bytes");
         }
         if (!(version & kMultiPart)) return;
     }

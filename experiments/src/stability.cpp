@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <utility>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -23,6 +25,24 @@ namespace {
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
+
+// The built-in axes and the parameter each varies (its key in a point's params).
+const std::pair<const char*, const char*> kAxes[] = {
+    {"ior", "material.ior"}, {"view", "camera.view"}, {"tessellation", "sphere.tessellation.segments"},
+    {"distance", "environment.distance"}};
+
+const char* axis_key(const std::string& axis) {
+    for (const auto& [name, key] : kAxes)
+        if (axis == name) return key;
+    throw Error("stability: no axis named " + axis);
+}
+
+// The distance axis's first point: the environment infinitely distant, the baseline its growth is
+// measured from.
+constexpr const char* kInfinite = "infinite";
+
+// An axis value's place in its axis's order: a number itself, "infinite" beyond every number.
+double axis_order(const ojson& value) { return value.is_number() ? value.get<double>() : INFINITY; }
 
 // The camera aimed at the silhouette point above the sphere's centre (the tangent point in the
 // plane of the view and up vectors), where incidence is grazing, with a narrow field of view.
@@ -88,8 +108,9 @@ void write_failure_map(const std::string& dir, const ojson& row, double threshol
     write_png(path, map, png);
 }
 
-// Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method.
-std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error) {
+// Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method;
+// infinite_error: its error with the environment infinitely distant (the distance axis's baseline).
+std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double infinite_error) {
     std::vector<std::string> out;
     const auto count = [&](const char* key) { return row["counts"].value(key, 0.0); };
     if (count("nan") + count("inf") > 0) out.push_back("NaN/Inf");
@@ -100,9 +121,10 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     const double error = row.contains(e) && row[e].is_number() ? row[e].get<double>() : NAN;
     if (error > o.error_threshold) out.push_back("error over threshold");
     if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
-    // Along the distance axis nothing but the environment's distance changes: the error that grows
-    // is the direction-only lookup's parallax.
-    if (row["params"]["axis"] == "distance" && error > o.error_threshold) out.push_back("parallax");
+    // Along the distance axis nothing but the environment's distance changes, so what the error
+    // gains over the infinitely distant baseline is the lookup's parallax; it fails the point when
+    // that growth alone exceeds the threshold.
+    if (row["params"]["axis"] == "distance" && error - infinite_error > o.error_threshold) out.push_back("parallax");
     return out;
 }
 
@@ -134,11 +156,11 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
     Scene base = scene;
     if (options.size > 0) base.camera.width = base.camera.height = options.size;
     std::vector<SweepPoint> points;
-    const auto add = [&](const std::string& method, const char* axis, const char* key, const ojson& value, Scene s) {
+    const auto add = [&](const std::string& method, const char* axis, const ojson& value, Scene s) {
         s.raster.method = method;
         SweepPoint p;
         p.index = points.size();
-        p.params = ojson{{"axis", axis}, {"raster.method", method}, {key, value}};
+        p.params = ojson{{"axis", axis}, {"raster.method", method}, {axis_key(axis), value}};
         p.truth = s;
         p.truth.reference.spp = options.truth_spp;
         p.truth.reference.geometry = GeometryMode::analytic;
@@ -151,18 +173,24 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
             Scene s = base;
             s.material.ior = n;
             s.material.dispersion.reset();  // one index per point, so the axis reads directly
-            add(m, "ior", "material.ior", n, s);
+            add(m, "ior", n, s);
         }
         if (options.grazing)
-            for (double fov : {20.0, 8.0}) add(m, "view", "camera.view", fmt::format("rim {}deg", fov), rim_view(base, fov));
+            for (double fov : {20.0, 8.0}) add(m, "view", fmt::format("rim {}deg", fov), rim_view(base, fov));
         for (int seg : options.segments) {
             Scene s = base;
             s.raster.geometry = GeometryMode::mesh;
             s.sphere.segments = seg;
             s.sphere.rings = std::max(2, seg / 2);
-            add(m, "tessellation", "sphere.tessellation.segments", seg, s);
+            add(m, "tessellation", seg, s);
         }
-        for (double k : options.distances) add(m, "distance", "environment.distance", k, nearby_environment_placement(base, k));
+        if (!options.distances.empty()) {
+            Scene infinite = base;
+            infinite.environment.distance = std::numeric_limits<double>::infinity();
+            infinite.environment.center = glm::dvec3(0.0);
+            add(m, "distance", kInfinite, infinite);
+        }
+        for (double k : options.distances) add(m, "distance", k, nearby_environment_placement(base, k));
     }
     return points;
 }
@@ -184,6 +212,16 @@ ojson failing_ranges(const std::vector<const ojson*>& points) {
         i = j - 1;
     }
     return ranges;
+}
+
+// The method's error on the distance axis's infinitely distant baseline (infinity if it has none).
+double infinite_error(const ojson& rows, const std::string& method) {
+    const ojson::json_pointer e(sweep_error_pointer());
+    for (const auto& row : rows)
+        if (row["method"] == method && row["params"]["axis"] == "distance" && row["params"][axis_key("distance")] == kInfinite &&
+            row.contains(e) && row[e].is_number())
+            return row[e].get<double>();
+    return INFINITY;
 }
 
 double finest_error(const ojson& rows, const std::string& method) {
@@ -209,17 +247,17 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     write_text_file(options.out_dir + "/results.json", ojson{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}}.dump(2) + "\n");
     fs::create_directories(options.out_dir + "/failures");
     ojson table = ojson::array();
-    std::map<std::string, double> finest;
+    std::map<std::string, double> finest, infinite;
     for (const auto& row : rows) {
         const std::string method = row["method"], axis = row["params"]["axis"];
-        if (!finest.count(method)) finest[method] = finest_error(rows, method);
-        const std::string key = axis == "ior" ? "material.ior" : axis == "view" ? "camera.view" : "sphere.tessellation.segments";
+        if (!finest.count(method)) finest[method] = finest_error(rows, method), infinite[method] = infinite_error(rows, method);
+        const std::string key = axis_key(axis);
         const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
         write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
         const ojson::json_pointer e(sweep_error_pointer());
         table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
                          {"counts", row["counts"]}, {"error", row.contains(e) ? row[e] : ojson(nullptr)},
-                         {"fails", reasons(row, options, finest[method])}, {"failure_map", map}});
+                         {"fails", reasons(row, options, finest[method], infinite[method])}, {"failure_map", map}});
     }
     ojson summary = ojson::object();
     for (const auto& point : table) {
@@ -229,7 +267,7 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
         for (const auto& p : table)
             if (p["method"] == method && p["axis"] == axis) same.push_back(&p);
         if (axis != "view")
-            std::stable_sort(same.begin(), same.end(), [](const ojson* a, const ojson* b) { return (*a)["value"].get<double>() < (*b)["value"].get<double>(); });
+            std::stable_sort(same.begin(), same.end(), [](const ojson* a, const ojson* b) { return axis_order((*a)["value"]) < axis_order((*b)["value"]); });
         summary[method][axis] = failing_ranges(same);
     }
     const ojson doc{{"scene", scene.source},

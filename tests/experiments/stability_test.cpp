@@ -20,14 +20,17 @@ TEST(StabilityPoints, OneAxisAtATimePerMethod) {
     options.segments = {8};
     options.distances = {10, 3};
     const auto points = stability_points(test::tiny_glass_scene(), options);
-    ASSERT_EQ(points.size(), 2u * (2 + 2 + 1 + 2));  // per method: 2 IORs, 2 rim views, 1 tessellation, 2 distances
+    // Per method: 2 IORs, 2 rim views, 1 tessellation, the infinitely distant baseline and 2 distances.
+    ASSERT_EQ(points.size(), 2u * (2 + 2 + 1 + 1 + 2));
     EXPECT_EQ(points[2].params["axis"], "view");
     EXPECT_NE(points[2].scene.camera.target, points[0].scene.camera.target);
     EXPECT_EQ(points[4].scene.sphere.segments, 8);
     EXPECT_EQ(points[4].scene.sphere.rings, 4);
-    EXPECT_EQ(points[5].params["axis"], "distance");
-    EXPECT_EQ(points[5].scene.environment.distance, 10.0);
-    EXPECT_EQ(points[5].truth.environment.distance, 10.0);  // the truth sees the same nearby world
+    EXPECT_EQ(points[5].params["environment.distance"], "infinite");
+    EXPECT_FALSE(points[5].scene.environment.finite());
+    EXPECT_EQ(points[6].params["axis"], "distance");
+    EXPECT_EQ(points[6].scene.environment.distance, 10.0);
+    EXPECT_EQ(points[6].truth.environment.distance, 10.0);  // the truth sees the same nearby world
     options.methods = {"nonsense"};
     EXPECT_THROW(stability_points(test::tiny_glass_scene(), options), InputError);
 }
@@ -42,6 +45,31 @@ TEST(StabilityPoints, NearbyEnvironmentHoldsTheEyeAndTheSphere) {
         EXPECT_EQ(s.environment.center, radii > 4.0 ? glm::dvec3(0.0) : glm::dvec3(0.0, 0.0, 1.5)) << radii;
     }
     EXPECT_THROW(nearby_environment_placement(scene, 2.5), InputError);  // (4 + 1) / 2 is not inside 2.5
+}
+
+TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
+    const std::string dir = test::make_temp_dir("stability_distance");
+    StabilityOptions options;
+    options.out_dir = dir;
+    options.methods = {"fresnel-exact", "parallax"};
+    options.iors = {};
+    options.grazing = false;
+    options.segments = {};
+    options.distances = {3};
+    options.size = 32;
+    options.truth_spp = 1;
+    const auto doc = run_stability(test::tiny_glass_scene(), options);
+    ASSERT_EQ(doc["points"].size(), 4u);
+    const auto error = [&](int k) { return doc["points"][k]["error"].get<double>(); };
+    EXPECT_EQ(doc["points"][0]["value"], "infinite");
+    EXPECT_EQ(doc["points"][1]["value"], 3.0);
+    // A room of 3 radii moves what the sun-lit sky shows in the glass: the direction-only lookup's
+    // error grows; the parallax lookup follows the room, so its error grows less.
+    EXPECT_GT(error(1), error(0));
+    EXPECT_LT(error(3) - error(2), error(1) - error(0));
+    EXPECT_TRUE(doc["summary"]["parallax"].contains("distance"));
+    EXPECT_NE(stability_table(doc).find("distance"), std::string::npos);
+    fs::remove_all(dir);
 }
 
 TEST(RunStability, CountsTirForABubbleAndNotForGlass) {

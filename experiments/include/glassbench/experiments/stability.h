@@ -22,8 +22,8 @@ struct StabilityOptions {
     std::vector<double> iors{0.5, 0.67, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.33, 1.52, 2.0, 2.5, 3.0};  // material.ior values
     bool grazing = true;               // add the rim views ("rim 20deg", "rim 8deg" fields of view)
     std::vector<int> segments{6, 12, 24, 48, 128};  // mesh tessellations (rings = segments / 2)
-    // environment.distance in sphere radii ("distance" axis: the environment painted on a sphere
-    // that near; nearby_environment_placement), each > 1
+    // environment.distance in sphere radii ("distance" axis, after an infinitely distant baseline:
+    // the environment painted on a sphere that near; nearby_environment_placement), each > 1
     std::vector<double> distances{100, 20, 10, 5, 3};
     int size = 96;                     // image width and height, pixels (0: the scene's)
     int truth_spp = 4;                 // reference samples per pixel (a perfect square)
