@@ -133,9 +133,10 @@ bool value_fits(const std::string& type, const std::string& v) {
         }
     }
     if (type == "preview") {
-        if (v.size() < 8) return false;
+        if (v.size() < 8 || (v.size() - 8) % 4 != 0) return false;
         const auto* b = reinterpret_cast<const unsigned char*>(v.data());
-        return 8 + 4ull * little_endian(b) * little_endian(b + 4) == v.size();
+        // The pixel count fits in 64 bits (two 32-bit factors); 4 times it need not, so compare counts.
+        return std::uint64_t{little_endian(b)} * little_endian(b + 4) == (v.size() - 8) / 4;
     }
     if (type == "stringvector") {
         for (std::size_t at = 0; at < v.size();) {
