@@ -13,6 +13,7 @@
 #include "glassbench/scene/environment.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene_file.h"
+#include "embree_user_geometry.h"
 
 namespace {
 
@@ -87,14 +88,7 @@ void BM_BareEmbreeSphereIntersect1(benchmark::State& state) {
     BareSphere sphere{float(sp.center.x), float(sp.center.y), float(sp.center.z), float(sp.radius)};
     RTCDevice device = rtcNewDevice(nullptr);
     RTCScene scene = rtcNewScene(device);
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geom, 1);
-    rtcSetGeometryUserData(geom, &sphere);
-    rtcSetGeometryBoundsFunction(geom, bare_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(geom, bare_intersect);
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
+    glassbench::detail::attach_user_primitive(device, scene, &sphere, bare_bounds, bare_intersect);  // set-up, not timed
     rtcCommitScene(scene);
     const int w = camera.width(), h = camera.height();
     std::atomic<long long> hits{0};

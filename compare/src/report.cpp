@@ -154,11 +154,9 @@ std::string csv_field(const std::string& s) {
 // Full float precision for machine-read files.
 std::string csv_number(double v) { return std::isinf(v) ? "inf" : fmt::format("{:.9g}", v); }
 
-}  // namespace
-
+// The CSV columns, in order: reference, test, flip, region, pixels, then the quantities listed
+// in docs/compare.md.
 std::string csv_header() { return fmt::format("reference,test,flip,region,pixels,{}", fmt::join(csv_quantities(), ",")); }
-
-namespace {
 
 // The existing text of the CSV file (empty if there is none), after checking its header.
 std::string existing_csv(const std::string& path) {

@@ -23,6 +23,20 @@ namespace glassbench {
 
 namespace {
 
+// Writes `size` bytes to `fd`; throws OutputError "<name>: cannot write: <reason>" (the system's
+// reason, such as "No space left on device").
+void write_bytes(int fd, const void* data, std::size_t size, const std::string& name) {
+    const auto* p = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t n = write(fd, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw OutputError(name + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC));
+        p += n;
+        size -= static_cast<std::size_t>(n);
+    }
+}
+
+
 // ---- Temporaries the signal handlers remove -------------------------------------------------
 // A fixed table, so that the handler only reads memory that is never freed and calls unlink(2),
 // which is async-signal-safe. state: 0 free, 1 being filled, 2 a live temporary.
@@ -371,15 +385,5 @@ std::string existing_output_text(const std::string& path) {
     return text;
 }
 
-void write_bytes(int fd, const void* data, std::size_t size, const std::string& name) {
-    const auto* p = static_cast<const char*>(data);
-    while (size > 0) {
-        const ssize_t n = write(fd, p, size);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw OutputError(name + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC));
-        p += n;
-        size -= static_cast<std::size_t>(n);
-    }
-}
 
 }  // namespace glassbench

@@ -44,6 +44,8 @@ RenderAssets AssetCache::get(const Scene& scene) {
     const nlohmann::json file = scene_to_json(scene);
     const std::string base_dir = fs::absolute(scene.base_dir).lexically_normal().string();
     nlohmann::json key = file["environment"];
+    key.erase("distance");  // where the environment is painted does not change its texels
+    key.erase("center");
     key["base_dir"] = base_dir;
     auto& env = m_envs[key.dump()];
     if (!env) env = std::make_unique<Environment>(Environment::load(scene));

@@ -18,6 +18,9 @@ namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 using XOf = std::function<double(const ojson& row)>;
 
+// A row fails when it has NaN, Inf or undefined-direction pixels, or its error exceeds `threshold`.
+bool row_fails(const ojson& row, double threshold);
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double number_at(const ojson& row, const std::string& pointer) {
@@ -162,13 +165,14 @@ Chart tessellation(const ojson& rows) {
     return tessellation_chart(std::move(series), "object mean |error| (linear radiance)");
 }
 
-}  // namespace
-
 bool row_fails(const ojson& row, double threshold) {
     for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
         if (number_at(row, key) > 0) return true;
     return error_of(row) > threshold;
 }
+
+}  // namespace
+
 
 std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     const ojson& rows = results.at("rows");

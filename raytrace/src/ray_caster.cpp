@@ -15,6 +15,7 @@
 
 #include "glassbench/core/error.h"
 #include "glassbench/scene/triangle_mesh.h"
+#include "embree_user_geometry.h"
 #include "ray_caster_access.h"
 
 namespace glassbench {
@@ -148,15 +149,7 @@ struct RayCaster::Impl {
 };
 
 void RayCaster::Impl::add_analytic() {
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    check("creating the sphere geometry");
-    rtcSetGeometryUserPrimitiveCount(geom, 1);
-    rtcSetGeometryUserData(geom, &sphere);
-    rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(geom, sphere_intersect);
-    rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
+    detail::attach_user_primitive(device, scene, &sphere, sphere_bounds, sphere_intersect);
     check("setting up the sphere geometry");
 }
 

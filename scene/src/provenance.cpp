@@ -11,6 +11,20 @@ namespace glassbench {
 
 namespace {
 
+// FNV-1a 64-bit hash of the scene's complete JSON (scene_to_json), as 16 hex digits: the same
+// scene gives the same hash whatever file it came from.
+std::string scene_hash(const Scene& scene) {
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis
+    for (const unsigned char c : scene_to_json(scene).dump()) {
+        h ^= c;
+        h *= 1099511628211ull;  // FNV prime
+    }
+    return fmt::format("{:016x}", h);
+}
+
+// glassbench's version (CMake's project version).
+const char* glassbench_version() { return GLASSBENCH_VERSION; }
+
 std::string grid(int n) { return fmt::format("{}x{}", n, n); }
 
 std::string environment_name(const Scene& scene, EnvironmentLookup lookup, int face_size) {
@@ -66,15 +80,5 @@ std::vector<std::string> provenance_mismatches(const Attributes& reference, cons
     return out;
 }
 
-std::string scene_hash(const Scene& scene) {
-    std::uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis
-    for (const unsigned char c : scene_to_json(scene).dump()) {
-        h ^= c;
-        h *= 1099511628211ull;  // FNV prime
-    }
-    return fmt::format("{:016x}", h);
-}
-
-const char* glassbench_version() { return GLASSBENCH_VERSION; }
 
 }  // namespace glassbench

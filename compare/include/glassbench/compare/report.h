@@ -20,14 +20,11 @@ nlohmann::ordered_json comparison_json(const Comparison& comparison);
 // median, then median, p95, p99, max (with location) and fractions over thresholds of `metric`.
 std::string comparison_table(const Comparison& comparison, const std::string& metric);
 
-// The CSV columns, in order: reference, test, flip, region, pixels, then the quantities listed
-// in docs/compare.md.
-std::string csv_header();
-
 // Stages in `batch` the CSV file at path with one row per region appended, the header first if the
-// file does not exist or is empty (a special file such as /dev/stdout gets the header and rows);
-// an existing file whose first line is not csv_header() is refused (InputError) rather than
-// extended with mismatched columns.
+// file does not exist or is empty (a special file such as /dev/stdout gets the header and rows):
+// reference, test, flip, region, pixels, then the quantities listed in docs/compare.md. An
+// existing file whose first line is another header is refused (InputError) rather than extended
+// with mismatched columns.
 void append_csv(OutputBatch& batch, const std::string& path, const Comparison& comparison);
 
 // The checks append_csv makes before writing (directory writable, existing header matches), so a

@@ -85,8 +85,4 @@ void write_text_file(const std::string& path, const std::string& text);
 // not there yet and for a special file (which is written through, never read).
 std::string existing_output_text(const std::string& path);
 
-// Writes `size` bytes to `fd`; throws OutputError "<name>: cannot write: <reason>" (the system's
-// reason, such as "No space left on device").
-void write_bytes(int fd, const void* data, std::size_t size, const std::string& name);
-
 }  // namespace glassbench

@@ -17,9 +17,6 @@ namespace glassbench {
 // The error every sweep chart plots, as a JSON pointer into a row.
 inline const char* sweep_error_pointer() { return "/stats/object/abs/mean"; }
 
-// A row fails when it has NaN, Inf or undefined-direction pixels, or its error exceeds `threshold`.
-bool row_fails(const nlohmann::ordered_json& row, double threshold);
-
 // The charts the results call for, by file stem ("01_speed_accuracy", "02_error_vs_ior",
 // "03_convergence", "04_tessellation"). The failure threshold is the spec's largest threshold.
 std::vector<std::pair<std::string, Chart>> sweep_charts(const nlohmann::ordered_json& results);

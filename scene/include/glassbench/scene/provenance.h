@@ -29,11 +29,4 @@ std::string attribute(const Attributes& attributes, const std::string& key);
 // ("footprints differ: stratified 4x4 vs grid 1x1"); empty if both match or either lacks provenance.
 std::vector<std::string> provenance_mismatches(const Attributes& reference, const Attributes& test);
 
-// FNV-1a 64-bit hash of the scene's complete JSON (scene_to_json), as 16 hex digits: the same
-// scene gives the same hash whatever file it came from.
-std::string scene_hash(const Scene& scene);
-
-// glassbench's version, "0.1.0" (CMake's project version).
-const char* glassbench_version();
-
 }  // namespace glassbench
