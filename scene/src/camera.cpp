@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "glassbench/core/error.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench {
 
@@ -22,14 +23,9 @@ glm::dvec3 orbited_eye(const CameraSettings& s) {
 Camera::Camera(const CameraSettings& s)
     : m_width(s.width), m_height(s.height), m_tan_half_fov(std::tan(glm::radians(s.fov_y) * 0.5)),
       m_fov_y_rad(glm::radians(s.fov_y)), m_eye(orbited_eye(s)), m_target(s.target) {
-    if (s.width < 1 || s.height < 1) throw InputError("camera: width and height must be >= 1");
-    if (!(s.fov_y > 0.0 && s.fov_y < 180.0)) throw InputError("camera.fov_y: must be in (0, 180) degrees");
-    const glm::dvec3 f = m_target - m_eye;
-    if (glm::length(f) < 1e-9) throw InputError("camera.target: must differ from camera.eye");
-    m_forward = glm::normalize(f);
-    const glm::dvec3 r = glm::cross(m_forward, s.up);
-    if (glm::length(r) < 1e-6 * glm::length(s.up)) throw InputError("camera.up: must not be parallel to the view direction");
-    m_right = glm::normalize(r);
+    validate_camera(s, "camera");
+    m_forward = glm::normalize(m_target - m_eye);
+    m_right = glm::normalize(glm::cross(m_forward, s.up));
     m_up = glm::cross(m_right, m_forward);
 }
 

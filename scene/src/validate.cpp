@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -18,7 +19,7 @@ bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v
 // Builds "<source>: <field>: <rule>, got <value>" messages for one scene.
 class Checker {
 public:
-    explicit Checker(const Scene& scene) : m_source(scene.source) {}
+    explicit Checker(std::string source) : m_source(std::move(source)) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
         throw InputError(fmt::format("{}: {}: {}", m_source, field, problem));
@@ -40,8 +41,7 @@ private:
     std::string m_source;
 };
 
-void check_camera(const Checker& c, const Scene& s) {
-    const CameraSettings& cam = s.camera;
+void check_camera(const Checker& c, const CameraSettings& cam) {
     c.finite("camera.eye", cam.eye);
     c.finite("camera.target", cam.target);
     c.finite("camera.up", cam.up);
@@ -159,8 +159,8 @@ int spp_side(long long spp) {
 }
 
 void validate_scene(const Scene& scene) {
-    const Checker c(scene);
-    check_camera(c, scene);
+    const Checker c(scene.source);
+    check_camera(c, scene.camera);
     check_sphere(c, scene);
     check_environment(c, scene.environment);
     check_environment_distance(c, scene);
@@ -168,5 +168,7 @@ void validate_scene(const Scene& scene) {
     check_reference(c, scene.reference);
     check_raster(c, scene);
 }
+
+void validate_camera(const CameraSettings& camera, const std::string& source) { check_camera(Checker(source), camera); }
 
 }  // namespace glassbench

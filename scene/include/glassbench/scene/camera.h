@@ -20,7 +20,7 @@ struct Ray {
 
 class Camera {
 public:
-    // Throws InputError for settings no camera can have (see scene_file.h for the messages).
+    // Throws InputError for settings no camera can have (validate_camera, the scene's one set of rules).
     explicit Camera(const CameraSettings& settings);
 
     int width() const { return m_width; }

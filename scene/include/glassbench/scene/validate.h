@@ -49,4 +49,8 @@ int spp_side(long long spp);
 // Throws InputError "<scene.source>: <field>: <rule>, got <value>" for the first that fails.
 void validate_scene(const Scene& scene);
 
+// The camera section's rules alone (validate_scene's first), for a camera built without a scene;
+// messages start "<source>: camera.<field>: ".
+void validate_camera(const CameraSettings& camera, const std::string& source);
+
 }  // namespace glassbench
