@@ -99,7 +99,7 @@ std::string bare_sphere_fragment(const Scene& scene) {
 class BareFrame {
 public:
     BareFrame(const Scene& scene, const Environment& env) : m_size(scene.camera.width), m_samples(scene.raster.msaa) {
-        const GpuMesh mesh = gpu_mesh(uv_sphere_mesh(scene.sphere));
+        const GpuMesh mesh = gpu_mesh(uv_sphere_mesh(scene.sphere()));
         m_indices = static_cast<GLsizei>(mesh.indices.size());
         upload_background_quad(m_bg_vao, m_bg_vbo);
         // Indexed, position and normal interleaved, the normal interpolated by the rasteriser.
@@ -107,10 +107,10 @@ public:
         upload_cube_map(env.cube(), 0, 0);
         m_background = std::make_unique<GlProgram>("bare background", assemble(background_vertex(ShaderTarget::gl45)),
                                                    std::string(shader_source("prelude_gl45.glsl")) + kBareBackgroundFragment);
-        set_background_uniforms(*m_background, scene, env.world_to_env());
+        set_background_uniforms(*m_background, raster_camera_uniforms(scene), env.world_to_env());
         if (scene.raster.method != "background") {
             m_sphere = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene));
-            set_sphere_uniforms(*m_sphere, scene, env.world_to_env());
+            set_sphere_uniforms(*m_sphere, scene, 0, raster_camera_uniforms(scene), env.world_to_env());
         }
         make_targets();
         m_pixels.resize(static_cast<std::size_t>(m_size) * m_size * 4);

@@ -84,7 +84,7 @@ void bare_intersect(const RTCIntersectFunctionNArguments* a) {
 // Primary rays of the default camera at 512x512 through a bare Embree scene, all cores.
 void BM_BareEmbreeSphereIntersect1(benchmark::State& state) {
     const Camera camera(default_scene().camera);
-    const auto& sp = default_scene().sphere;
+    const auto& sp = default_scene().sphere();
     BareSphere sphere{float(sp.center.x), float(sp.center.y), float(sp.center.z), float(sp.radius)};
     RTCDevice device = rtcNewDevice(nullptr);
     RTCScene scene = rtcNewScene(device);

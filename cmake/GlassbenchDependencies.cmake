@@ -19,3 +19,6 @@ if(NOT TARGET CLI11::CLI11)
 endif()
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # core checks PNG image data before libpng sees it (png_check.h)
+# Mesh files (OBJ, PLY, glTF 2.0) for the scene's mesh objects: one reader for all three
+# (docs/scene-format.md, "Mesh files", says why assimp rather than tinyobjloader + tinygltf).
+find_package(assimp REQUIRED)

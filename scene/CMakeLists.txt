@@ -5,6 +5,7 @@ add_library(glassbench_scene STATIC
   src/environment.cpp
   src/equirect_map.cpp
   src/glass.cpp
+  src/mesh_file.cpp
   src/normal_map.cpp
   src/scene_file.cpp
   src/triangle_mesh.cpp
@@ -15,7 +16,7 @@ add_library(glassbench::scene ALIAS glassbench_scene)
 target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glassbench_scene
   PUBLIC glassbench::core glm::glm nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt TBB::tbb glassbench_warnings)
+  PRIVATE fmt::fmt TBB::tbb assimp::assimp glassbench_warnings)
 # GCC -O3 vectorises build_cube's texel loop (procedural "direction" environment), and which of the
 # vector and scalar loop versions runs varied between runs: ~20 texels of a 32^2 cube differed by
 # 1 ulp, with 2 TBB threads (tests/determinism). Both renderers read this cube, so it stays scalar.

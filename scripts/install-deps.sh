@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev libglm-dev libosmesa6-dev libtbb-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev zlib1g-dev
+  libassimp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev zlib1g-dev
   gnuplot-nox fonts-dejavu-core jq hyperfine
   chromium
   clang libclang-rt-14-dev

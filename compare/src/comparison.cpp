@@ -13,7 +13,7 @@ namespace glassbench {
 namespace {
 
 std::vector<std::string> compared_channels(const std::vector<std::string>& channels) {
-    static const std::vector<std::string> auxiliary{"coverage", "rays", "tail", "undefined", "tir", "fresnel_clamped"};
+    static const std::vector<std::string> auxiliary{"coverage", "rays", "tail", "object_id", "undefined", "tir", "fresnel_clamped"};
     std::vector<std::string> kept;
     for (const auto& c : channels)
         if (std::find(auxiliary.begin(), auxiliary.end(), c) == auxiliary.end() && c.rfind("order", 0) != 0) kept.push_back(c);

@@ -73,7 +73,7 @@ double rung_error(const ojson& row) {
 }  // namespace
 
 std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& options) {
-    if (scene.material.kind != MaterialKind::glass)
+    if (scene.material().kind != MaterialKind::glass)
         throw InputError(scene.source + ": material.kind: the budget needs glass (a mirror has no refraction to budget)");
     if (options.bounces < 1 || options.bounces > 16)
         throw InputError(fmt::format("budget: --bounces must be in [1, 16], got {}", options.bounces));
@@ -86,8 +86,8 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
     truth.reference.geometry = GeometryMode::analytic;
     // Rungs before the dispersion step use one index for all channels: the middle (G) channel's.
     Scene mono = sized;
-    if (mono.material.dispersion) mono.material.ior = mono.material.dispersion->y;
-    mono.material.dispersion.reset();
+    if (mono.material().dispersion) mono.material().ior = mono.material().dispersion->y;
+    mono.material().dispersion.reset();
     mono.raster.msaa = 1;
     const auto with = [](Scene s, const char* method, GeometryMode geometry, int bounces) {
         s.raster.method = method;
@@ -106,7 +106,7 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
     add("exact Fresnel", with(mono, "fresnel-exact", GeometryMode::analytic, 0));
     add("second refraction", with(mono, "sphere-exact", GeometryMode::analytic, 0));
     add(fmt::format("internal bounces ({})", options.bounces), with(mono, "sphere-exact", GeometryMode::analytic, options.bounces));
-    if (scene.material.dispersion) {
+    if (scene.material().dispersion) {
         Scene dispersed = sized;
         dispersed.raster.msaa = 1;
         add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));

@@ -44,7 +44,7 @@ private:
 ojson approx_json(const FresnelApprox& a) { return ojson{{"bias", a.bias}, {"scale", a.scale}, {"power", a.power}}; }
 
 void check_options(const Scene& scene, const FitOptions& o) {
-    if (scene.material.kind != MaterialKind::glass)
+    if (scene.material().kind != MaterialKind::glass)
         throw InputError(scene.source + ": material.kind: the Fresnel fit needs glass (a mirror has no Fresnel mix)");
     if (o.iors.empty()) throw InputError("fit: --ior: give at least one index");
     for (double n : o.iors)
@@ -100,8 +100,8 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
     ojson table = ojson::array();
     for (double ior : options.iors) {
         Scene s = scene;
-        s.material.ior = ior;
-        s.material.dispersion.reset();  // the seed's fresnel program takes one index
+        s.material().ior = ior;
+        s.material().dispersion.reset();  // the seed's fresnel program takes one index
         s.raster.method = "fresnel";
         Scene truth = s;
         truth.reference.spp = options.truth_spp;
@@ -109,7 +109,7 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
         const RenderAssets assets = assets_cache.get(s);
         std::string truth_rel;
         const Image target = sweep_detail::truth_image(truth, assets, work, truth_rel).image;
-        const FresnelApprox seed{}, schlick = schlick_fresnel(ior, s.material.ior_outside);
+        const FresnelApprox seed{}, schlick = schlick_fresnel(ior, s.material().ior_outside);
         FresnelObjective objective(s, assets, target);
         const double seed_error = objective(seed), schlick_error = objective(schlick);
         // Starting from the better of the two, the simplex never returns worse than both.

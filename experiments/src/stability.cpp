@@ -47,8 +47,8 @@ double axis_order(const ojson& value) { return value.is_number() ? value.get<dou
 // The camera aimed at the silhouette point above the sphere's centre (the tangent point in the
 // plane of the view and up vectors), where incidence is grazing, with a narrow field of view.
 Scene rim_view(Scene s, double fov_deg) {
-    const glm::dvec3 c = s.sphere.center, eye = s.camera.eye;
-    const double d = glm::length(eye - c), r = s.sphere.radius;
+    const glm::dvec3 c = s.sphere().center, eye = s.camera.eye;
+    const double d = glm::length(eye - c), r = s.sphere().radius;
     const glm::dvec3 a = (eye - c) / d;
     const glm::dvec3 u = glm::normalize(s.camera.up - glm::dot(s.camera.up, a) * a);
     const double cos_phi = r / d, sin_phi = std::sqrt(std::max(0.0, 1.0 - cos_phi * cos_phi));
@@ -58,7 +58,7 @@ Scene rim_view(Scene s, double fov_deg) {
 }
 
 void check_options(const Scene& scene, const StabilityOptions& o) {
-    if (scene.material.kind != MaterialKind::glass)
+    if (scene.material().kind != MaterialKind::glass)
         throw InputError(scene.source + ": material.kind: the stability sweep needs glass");
     for (const auto& m : o.methods) check_raster_method(m, "stability: --method");
     for (double n : o.iors)
@@ -133,8 +133,8 @@ std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::strin
 }  // namespace
 
 Scene nearby_environment_placement(Scene s, double radii) {
-    const glm::dvec3 o = s.sphere.center, eye = orbited_eye(s.camera);
-    const double r = s.sphere.radius, d = glm::length(eye - o), distance = radii * r;
+    const glm::dvec3 o = s.sphere().center, eye = orbited_eye(s.camera);
+    const double r = s.sphere().radius, d = glm::length(eye - o), distance = radii * r;
     s.environment.distance = distance;
     s.environment.center = o;
     if (d < distance && r < distance) return s;
@@ -171,8 +171,8 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
     for (const auto& m : methods) {
         for (double n : options.iors) {
             Scene s = base;
-            s.material.ior = n;
-            s.material.dispersion.reset();  // one index per point, so the axis reads directly
+            s.material().ior = n;
+            s.material().dispersion.reset();  // one index per point, so the axis reads directly
             add(m, "ior", n, s);
         }
         if (options.grazing)
@@ -180,8 +180,8 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
         for (int seg : options.segments) {
             Scene s = base;
             s.raster.geometry = GeometryMode::mesh;
-            s.sphere.segments = seg;
-            s.sphere.rings = std::max(2, seg / 2);
+            s.sphere().segments = seg;
+            s.sphere().rings = std::max(2, seg / 2);
             add(m, "tessellation", seg, s);
         }
         if (!options.distances.empty()) {

@@ -49,12 +49,25 @@ RenderAssets AssetCache::get(const Scene& scene) {
     key["base_dir"] = base_dir;
     auto& env = m_envs[key.dump()];
     if (!env) env = std::make_unique<Environment>(Environment::load(scene));
-    if (!scene.material.normal_map.enabled()) return {*env};
+    const std::vector<TriangleMesh>* placed = meshes(scene, file, base_dir);
+    if (!scene.material().normal_map.enabled()) return {*env, nullptr, placed};
     // The map's texels depend on its source only (the strength scales them in the shading).
-    const NormalMapSettings& n = scene.material.normal_map;
+    const NormalMapSettings& n = scene.material().normal_map;
     auto& map = m_normal_maps[nlohmann::json{{"name", n.builtin}, {"image", n.image}, {"base_dir", base_dir}}.dump()];
     if (!map) map = std::make_unique<NormalMap>(*load_normal_map(scene));
-    return {*env, map.get()};
+    return {*env, map.get(), placed};
+}
+
+// The placed meshes depend on the objects' shapes and placements, and their checks on the camera
+// and the environment's sphere, not on the materials.
+const std::vector<TriangleMesh>* AssetCache::meshes(const Scene& scene, const nlohmann::json& file, const std::string& base_dir) {
+    if (!has_mesh_objects(scene)) return nullptr;
+    nlohmann::json key = {{"objects", file["objects"]}, {"camera", file["camera"]}, {"environment", file["environment"]},
+                          {"base_dir", base_dir}};
+    for (auto& o : key["objects"]) o.erase("material");
+    auto& placed = m_meshes[key.dump()];
+    if (!placed) placed = std::make_unique<std::vector<TriangleMesh>>(SceneAssets::load_meshes(scene));
+    return placed.get();
 }
 
 // The ground truth of a point, rendered once per cache key and kept in out_dir/ref/<key>.exr with
@@ -179,8 +192,8 @@ ojson stats_json(const Comparison& c, const std::vector<double>& thresholds) {
 ojson scene_summary(const Scene& scene) {
     const bool mesh = scene.raster.geometry == GeometryMode::mesh;
     // uv_sphere_mesh: two triangles per quad except one at each pole, segments x (2 rings - 2).
-    const long long triangles = 2LL * scene.sphere.segments * (scene.sphere.rings - 1);
-    return ojson{{"ior", scene.material.ior}, {"ior_outside", scene.material.ior_outside},
+    const long long triangles = 2LL * scene.sphere().segments * (scene.sphere().rings - 1);
+    return ojson{{"ior", scene.material().ior}, {"ior_outside", scene.material().ior_outside},
                  {"geometry", mesh ? "mesh" : "analytic"}, {"triangles", mesh ? ojson(triangles) : ojson(nullptr)}};
 }
 

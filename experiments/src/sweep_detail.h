@@ -27,6 +27,8 @@ public:
 private:
     std::map<std::string, std::unique_ptr<Environment>> m_envs;
     std::map<std::string, std::unique_ptr<NormalMap>> m_normal_maps;
+    std::map<std::string, std::unique_ptr<std::vector<TriangleMesh>>> m_meshes;
+    const std::vector<TriangleMesh>* meshes(const Scene& scene, const nlohmann::json& file, const std::string& base_dir);
 };
 
 struct Rendered {

@@ -191,7 +191,7 @@ std::string reference_cache_key(const Scene& scene) {
     j["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
     // The files the truth reads are keyed by their bytes: a replaced env.exr renders a new truth.
     nlohmann::json contents = nlohmann::json::object();
-    std::vector<std::string> files{scene.environment.equirect, scene.material.normal_map.image};
+    std::vector<std::string> files{scene.environment.equirect, scene.material().normal_map.image};
     files.insert(files.end(), scene.environment.faces.begin(), scene.environment.faces.end());
     for (const auto& f : files)
         if (!f.empty()) contents[f] = hex64(hash_input_file(resolve_path(scene, f), "an image"));

@@ -29,11 +29,11 @@ Image face_image(const CubeMap& cube, int face) {
 
 Scene reference_scene(const Scene& scene, const std::string& material, double ior, const glm::dvec3& offsets) {
     Scene s = scene;
-    s.material.normal_map = NormalMapSettings{};
-    s.material.kind = material == "mirror" ? MaterialKind::mirror : MaterialKind::glass;
-    s.material.ior = ior;
-    s.material.dispersion.reset();
-    if (material == "dispersion") s.material.dispersion = glm::dvec3(ior) + offsets;
+    s.material().normal_map = NormalMapSettings{};
+    s.material().kind = material == "mirror" ? MaterialKind::mirror : MaterialKind::glass;
+    s.material().ior = ior;
+    s.material().dispersion.reset();
+    if (material == "dispersion") s.material().dispersion = glm::dvec3(ior) + offsets;
     return s;
 }
 
@@ -70,16 +70,16 @@ nlohmann::json page_programs(const Scene& scene) {
     nlohmann::json programs;
     const auto to_json = [](const ShaderProgramSource& p) { return nlohmann::json{{"vertex", p.vertex}, {"fragment", p.fragment}}; };
     Scene s = scene;
-    s.material.dispersion.reset();  // sphere-exact follows the glass references: one index
+    s.material().dispersion.reset();  // sphere-exact follows the glass references: one index
     for (const auto& method : raster_method_names()) {
         s.raster.method = method;
         if (method == "background") {
             programs[method] = to_json(raster_program_source_es300(s));
             continue;
         }
-        s.material.normal_map = NormalMapSettings{};
+        s.material().normal_map = NormalMapSettings{};
         programs[method]["plain"] = to_json(raster_program_source_es300(s));
-        s.material.normal_map.builtin = NormalMap::builtin_names().front();
+        s.material().normal_map.builtin = NormalMap::builtin_names().front();
         programs[method]["normal_map"] = to_json(raster_program_source_es300(s));
     }
     return programs;
@@ -109,14 +109,14 @@ nlohmann::json normal_maps_json() {
 }
 
 glm::dvec3 dispersion_offsets(const Scene& scene) {
-    if (scene.material.dispersion) return *scene.material.dispersion - glm::dvec3(scene.material.ior);
-    const glm::dvec3 bk7 = sellmeier_indices("BK7", scene.material.wavelengths_nm);
+    if (scene.material().dispersion) return *scene.material().dispersion - glm::dvec3(scene.material().ior);
+    const glm::dvec3 bk7 = sellmeier_indices("BK7", scene.material().wavelengths_nm);
     return bk7 - glm::dvec3(bk7.g);
 }
 
 nlohmann::json references_json(const Scene& scene, const LiveOptions& options, const std::vector<NamedEnvironment>& envs,
                                std::string& coverage) {
-    std::vector<std::pair<std::string, double>> materials{{"mirror", scene.material.ior}};
+    std::vector<std::pair<std::string, double>> materials{{"mirror", scene.material().ior}};
     for (double ior : options.ior_grid) {
         materials.emplace_back("glass", ior);
         materials.emplace_back("dispersion", ior);

@@ -83,7 +83,7 @@ nlohmann::json mesh_json(const SphereSettings& sphere) {
 }
 
 nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
-    const auto& m = s.material;
+    const auto& m = s.material();
     nlohmann::json rotation;  // column-major, as glUniformMatrix3fv takes it
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) rotation.push_back(world_to_env[c][r]);
@@ -91,8 +91,8 @@ nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
             {"camera", {{"eye", vec_json(s.camera.eye)}, {"target", vec_json(s.camera.target)}, {"up", vec_json(s.camera.up)},
                         {"fov_y", s.camera.fov_y}, {"orbit_deg", s.camera.orbit_deg},
                         {"table", camera_table(s)}, {"table_step_deg", kOrbitStepDeg}}},
-            {"sphere", {{"center", vec_json(s.sphere.center)}, {"radius", s.sphere.radius},
-                        {"mesh", mesh_json(s.sphere)}}},
+            {"sphere", {{"center", vec_json(s.sphere().center)}, {"radius", s.sphere().radius},
+                        {"mesh", mesh_json(s.sphere())}}},
             {"method", s.raster.method == "background" ? "fresnel" : s.raster.method},
             {"ior", m.ior}, {"ior_outside", m.ior_outside}, {"dispersion_offsets", vec_json(dispersion_offsets(s))},
             {"bias", m.fresnel_approx.bias}, {"scale", m.fresnel_approx.scale}, {"power", m.fresnel_approx.power},
@@ -130,7 +130,7 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
     s.raster.geometry = GeometryMode::mesh;
     s.reference.spp = o.spp;
     s.reference.sampling = PixelSampling::grid;  // at spp 1: the pixel centres the page draws
-    if (!s.material.normal_map.image.empty())
+    if (!s.material().normal_map.image.empty())
         throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
     return s;
 }
@@ -145,8 +145,8 @@ LivePageSummary write_live_page(const Scene& scene, const LiveOptions& options, 
     const std::string path = (std::filesystem::path(dir) / "live.html").string();
     check_output_path(path);
     LiveOptions o = options;
-    if (std::find(o.ior_grid.begin(), o.ior_grid.end(), scene.material.ior) == o.ior_grid.end() && scene.material.ior > 1.0)
-        o.ior_grid.push_back(scene.material.ior);
+    if (std::find(o.ior_grid.begin(), o.ior_grid.end(), scene.material().ior) == o.ior_grid.end() && scene.material().ior > 1.0)
+        o.ior_grid.push_back(scene.material().ior);
     std::sort(o.ior_grid.begin(), o.ior_grid.end());
     const Scene s = live_scene(scene, o);
     const auto envs = page_environments(s, o);

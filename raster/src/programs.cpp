@@ -30,14 +30,15 @@ StageSource stage(ShaderTarget target, std::string defines, std::vector<std::str
                        std::move(files)};
 }
 
-std::string defines(const Scene& scene) {
+std::string defines(const Scene& scene, std::size_t object) {
     std::string d;
     const auto add = [&](bool on, const char* name) { if (on) d += fmt::format("#define {}\n", name); };
-    add(scene.material.normal_map.enabled(), "GB_NORMAL_MAP");
-    add(scene.raster.geometry == GeometryMode::analytic, "GB_ANALYTIC");
+    const ObjectSettings& o = scene.objects.at(object);
+    add(o.material.normal_map.enabled(), "GB_NORMAL_MAP");
+    add(scene.raster.geometry == GeometryMode::analytic && o.shape == ShapeKind::sphere, "GB_ANALYTIC");
     add(scene.raster.guard_tir, "GB_GUARD_TIR");
-    add(scene.material.dispersion.has_value(), "GB_DISPERSION");
-    add(scene.material.polarization == Polarization::average, "GB_POLARIZATION_AVERAGE");
+    add(o.material.dispersion.has_value(), "GB_DISPERSION");
+    add(o.material.polarization == Polarization::average, "GB_POLARIZATION_AVERAGE");
     add(scene.raster.method == "parallax", "GB_PARALLAX");
     return d;
 }
@@ -48,8 +49,8 @@ glm::dmat4 m_tex(const Camera& camera, const glm::dmat4& projection) {
     return glm::dmat4(glm::transpose(glm::dmat3(camera.view()))) * glm::inverse(projection);
 }
 
-glm::dmat4 projection(const Scene& scene, const Camera& camera) {
-    const DepthRange depth = depth_range(scene.sphere, camera.eye());
+glm::dmat4 projection(const Scene& scene, const std::vector<TriangleMesh>* meshes, const Camera& camera) {
+    const DepthRange depth = depth_range(object_bounds(scene, meshes), camera.eye());
     return camera.projection(depth.near_plane, depth.far_plane);
 }
 
@@ -70,10 +71,10 @@ glm::dmat4 window_to_clip(int width, int height) {
 
 namespace glassbench {
 
-CameraUniforms raster_camera_uniforms(const Scene& scene) {
+CameraUniforms raster_camera_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     using namespace raster_detail;
     const Camera camera(scene.camera);
-    const glm::dmat4 proj = projection(scene, camera);
+    const glm::dmat4 proj = projection(scene, meshes, camera);
     CameraUniforms c;
     c.tex = glm::mat4(m_tex(camera, proj));
     c.view_projection = glm::mat4(proj * camera.view());
@@ -92,32 +93,33 @@ StageSource background_fragment(ShaderTarget target) { return stage(target, "", 
 
 StageSource sphere_vertex(ShaderTarget target) { return stage(target, "", {"sphere.vert"}); }
 
-StageSource sphere_fragment(const Scene& scene, ShaderTarget target) {
+StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object) {
     check_raster_method(scene.raster.method, "raster.method");
     if (scene.raster.method == "background") throw Error("raster: the background method has no sphere program");
     // parallax is fresnel-exact with its lookups corrected (GB_PARALLAX, defines()).
     const std::string program = scene.raster.method == "parallax" ? "fresnel-exact" : scene.raster.method;
     std::string method = "method_" + program + ".glsl";
     std::replace(method.begin(), method.end(), '-', '_');
-    return stage(target, defines(scene),
+    return stage(target, defines(scene, object),
                  {"sphere_common.glsl", "normal_map.glsl", "fresnel.glsl", "surface.glsl", method, "sphere_main.glsl"});
 }
 
-void set_background_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env) {
-    program.set("u_tex", raster_camera_uniforms(scene).tex);
+void set_background_uniforms(const GlProgram& program, const CameraUniforms& camera, const glm::mat3& world_to_env) {
+    program.set("u_tex", camera.tex);
     program.set("u_world_to_env", world_to_env);
     program.set("u_env", kEnvUnit);
 }
 
-void set_sphere_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env) {
-    const CameraUniforms c = raster_camera_uniforms(scene);
-    const auto& m = scene.material;
-    const glm::dvec3 ior = scene.channel_ior();
+void set_sphere_uniforms(const GlProgram& program, const Scene& scene, std::size_t object, const CameraUniforms& c,
+                         const glm::mat3& world_to_env) {
+    const ObjectSettings& o = scene.objects.at(object);
+    const auto& m = o.material;
+    const glm::dvec3 ior = m.channel_ior();
     program.set("u_view_projection", c.view_projection);
     program.set("u_fragcoord_to_ray", c.fragcoord_to_ray);
     program.set("u_eye", c.eye);
-    program.set("u_center", glm::vec3(scene.sphere.center));
-    program.set("u_radius", static_cast<float>(scene.sphere.radius));
+    program.set("u_center", glm::vec3(o.sphere.center));  // read by sphere programs only
+    program.set("u_radius", static_cast<float>(o.sphere.radius));
     program.set("u_world_to_env", world_to_env);
     program.set("u_env", kEnvUnit);
     program.set("u_env_center", glm::vec3(scene.environment.center));

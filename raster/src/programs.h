@@ -3,11 +3,13 @@
 // they read. Private to the raster library. Depends on the scene library and GLM.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <glm/mat3x3.hpp>
 
 #include "gl_program.h"
+#include "glassbench/raster/raster.h"
 #include "glassbench/scene/scene.h"
 
 namespace glassbench::raster_detail {
@@ -18,19 +20,22 @@ enum class ShaderTarget { gl45, es300 };
 // The background pass's stages.
 StageSource background_vertex(ShaderTarget target);
 StageSource background_fragment(ShaderTarget target);
-// The sphere pass's stages for scene.raster.method (not "background") and the scene's switches.
+// The object pass's stages for scene.raster.method (not "background") and the switches of object
+// `object` (its material; the analytic silhouette only for a sphere).
 StageSource sphere_vertex(ShaderTarget target);
-StageSource sphere_fragment(const Scene& scene, ShaderTarget target);
+StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object = 0);
 
 // Texture units the programs sample: the environment cube map and the normal map.
 constexpr int kEnvUnit = 0;
 constexpr int kNormalMapUnit = 1;
 
 // Sets the background program's uniforms for the scene's camera (u_tex = seed section 2.2's
-// M_tex) and the environment rotation.
-void set_background_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env);
-// Sets every uniform a sphere program reads, from the scene's camera, sphere, material and raster
-// settings and the environment rotation.
-void set_sphere_uniforms(const GlProgram& program, const Scene& scene, const glm::mat3& world_to_env);
+// M_tex, from raster_camera_uniforms) and the environment rotation.
+void set_background_uniforms(const GlProgram& program, const CameraUniforms& camera, const glm::mat3& world_to_env);
+// Sets every uniform an object's program reads, from the scene's camera (`camera`, whose depth range
+// spans every object), object `object`'s sphere and material, the raster settings and the
+// environment rotation.
+void set_sphere_uniforms(const GlProgram& program, const Scene& scene, std::size_t object, const CameraUniforms& camera,
+                         const glm::mat3& world_to_env);
 
 }  // namespace glassbench::raster_detail

@@ -95,6 +95,23 @@ void unpack_frame(const std::vector<float>& rgba, int samples, Image& image) {
 
 }  // namespace
 
+// One object's pass: its program and geometry.
+struct ObjectPass {
+    std::size_t object = 0;
+    std::unique_ptr<GlProgram> program;
+    unsigned vao = 0, buffers[2] = {0, 0};
+    int indices = 0;
+};
+
+// sphere-exact follows its chords through the sphere in closed form: it has no mesh to follow.
+void check_methods(const Scene& scene) {
+    if (scene.raster.method != "sphere-exact") return;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].shape != ShapeKind::sphere)
+            throw InputError(fmt::format("{}: raster.method: sphere-exact traces a sphere in closed form and cannot draw objects[{}], a mesh",
+                                         scene.source, i));
+}
+
 struct RasterRenderer::Impl {
     Scene scene;   // the frame's scene: camera.width/height are the output's times raster.ssaa
     Camera camera;
@@ -103,11 +120,12 @@ struct RasterRenderer::Impl {
     Image frame;                // the supersampled frame before box_filter (ssaa > 1)
     GlContext context;
     const NormalMap* normal_map = nullptr;  // the caller's (RenderAssets)
+    const std::vector<TriangleMesh>* meshes = nullptr;  // the caller's (RenderAssets)
     std::unique_ptr<RenderTarget> target;
-    std::unique_ptr<GlProgram> background, sphere;
-    unsigned bg_vao = 0, bg_vbo = 0, sphere_vao = 0, sphere_buffers[2] = {0, 0};
+    std::unique_ptr<GlProgram> background;
+    std::vector<ObjectPass> passes;  // one per object, in the scene's order (none for "background")
+    unsigned bg_vao = 0, bg_vbo = 0;
     unsigned env_texture = 0, normal_texture = 0;
-    int sphere_indices = 0;
     glm::mat3 world_to_env{1.0f};
     bool uniforms_stale = true;  // the scene's material or the environment changed since they were set
 
@@ -117,27 +135,37 @@ struct RasterRenderer::Impl {
     void upload_geometry();
     void upload_normal_map();
     void build_programs();
-    void draw_sphere();
+    void set_uniforms();
+    void draw_objects();
 };
 
 RasterRenderer::Impl::~Impl() {
     context.make_current();
     background.reset();
-    sphere.reset();
+    for (ObjectPass& p : passes) {
+        p.program.reset();
+        glDeleteVertexArrays(1, &p.vao);
+        glDeleteBuffers(2, p.buffers);
+    }
     target.reset();
     glDeleteVertexArrays(1, &bg_vao);
     glDeleteBuffers(1, &bg_vbo);
-    glDeleteVertexArrays(1, &sphere_vao);
-    glDeleteBuffers(2, sphere_buffers);
     glDeleteTextures(1, &env_texture);
     glDeleteTextures(1, &normal_texture);
 }
 
 void RasterRenderer::Impl::upload_geometry() {
     upload_background_quad(bg_vao, bg_vbo);
-    const GpuMesh mesh = scene.raster.geometry == GeometryMode::mesh ? gpu_mesh(uv_sphere_mesh(scene.sphere))
-                                                                           : silhouette_proxy(scene.sphere, camera.eye());
-    sphere_indices = upload_corner_mesh(mesh, sphere_vao, sphere_buffers);
+    if (scene.raster.method == "background") return;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectSettings& o = scene.objects[i];
+        ObjectPass& pass = passes.emplace_back();
+        pass.object = i;
+        const GpuMesh mesh = o.shape == ShapeKind::mesh ? gpu_mesh((*meshes)[i])
+                             : scene.raster.geometry == GeometryMode::mesh ? gpu_mesh(uv_sphere_mesh(o.sphere))
+                                                                           : silhouette_proxy(o.sphere, camera.eye());
+        pass.indices = upload_corner_mesh(mesh, pass.vao, pass.buffers);
+    }
     check_gl("geometry upload");
 }
 
@@ -155,39 +183,50 @@ void RasterRenderer::Impl::upload_normal_map() {
 void RasterRenderer::Impl::build_programs() {
     background = std::make_unique<GlProgram>("background", background_vertex(ShaderTarget::gl45),
                                              background_fragment(ShaderTarget::gl45));
-    if (scene.raster.method != "background")
-        sphere = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
-                                             sphere_fragment(scene, ShaderTarget::gl45));
+    for (ObjectPass& p : passes)
+        p.program = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
+                                                sphere_fragment(scene, ShaderTarget::gl45, p.object));
 }
 
-void RasterRenderer::Impl::draw_sphere() {
+void RasterRenderer::Impl::set_uniforms() {
+    const CameraUniforms c = raster_camera_uniforms(scene, meshes);
+    set_background_uniforms(*background, c, world_to_env);
+    for (const ObjectPass& p : passes) set_sphere_uniforms(*p.program, scene, p.object, c, world_to_env);
+}
+
+void RasterRenderer::Impl::draw_objects() {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
-    // The analytic silhouette decides coverage in the fragment shader, so with MSAA it must run
-    // per sample to give a fractional coverage.
-    const bool per_sample = scene.raster.geometry == GeometryMode::analytic && scene.raster.msaa > 1;
-    if (per_sample) {
-        glEnable(GL_SAMPLE_SHADING);
-        glMinSampleShading(1.0f);
-    }
     // corner_mesh() stores each triangle's corners in its last vertex (GL's default).
     glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
-    sphere->use();
-    glBindVertexArray(sphere_vao);
-    glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
-    if (per_sample) glDisable(GL_SAMPLE_SHADING);
+    for (const ObjectPass& p : passes) {
+        // The analytic silhouette decides coverage in the fragment shader, so with MSAA it must run
+        // per sample to give a fractional coverage.
+        const bool per_sample = scene.raster.geometry == GeometryMode::analytic && scene.objects[p.object].shape == ShapeKind::sphere &&
+                                scene.raster.msaa > 1;
+        if (per_sample) {
+            glEnable(GL_SAMPLE_SHADING);
+            glMinSampleShading(1.0f);
+        }
+        p.program->use();
+        glBindVertexArray(p.vao);
+        glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+        if (per_sample) glDisable(GL_SAMPLE_SHADING);
+    }
     glDisable(GL_CULL_FACE);
     glDisable(GL_DEPTH_TEST);
-    check_gl(("sphere pass (" + scene.raster.method + ")").c_str());
+    check_gl(("object pass (" + scene.raster.method + ")").c_str());
 }
 
 RasterRenderer::RasterRenderer(const Scene& scene, const RenderAssets& assets) : m_impl(std::make_unique<Impl>(scene)) {
     const Scene& frame = m_impl->scene;
     check_render_assets(scene, assets);
+    check_methods(frame);
     check_limits(frame, m_impl->context.limits());
     m_impl->normal_map = assets.normal_map;
+    m_impl->meshes = assets.meshes;
     m_impl->upload_geometry();
     m_impl->upload_normal_map();
     m_impl->target = std::make_unique<RenderTarget>(frame.camera.width, frame.camera.height, frame.raster.msaa);
@@ -200,7 +239,7 @@ void RasterRenderer::set_fresnel_approx(const FresnelApprox& approx) {
     if (!std::isfinite(approx.bias) || !std::isfinite(approx.scale) || !std::isfinite(approx.power) || approx.power < 0)
         throw InputError(fmt::format("{}: material.fresnel_approx: need finite bias, scale and power >= 0, got ({}, {}, {})",
                                      m_impl->scene.source, approx.bias, approx.scale, approx.power));
-    m_impl->scene.material.fresnel_approx = approx;
+    for (ObjectSettings& o : m_impl->scene.objects) o.material.fresnel_approx = approx;
     m_impl->uniforms_stale = true;
 }
 
@@ -229,8 +268,7 @@ void RasterRenderer::render_into(Image& image) {
     impl.context.make_current();
     if (!impl.background) impl.build_programs();
     if (impl.uniforms_stale) {
-        set_background_uniforms(*impl.background, impl.scene, impl.world_to_env);
-        if (impl.sphere) set_sphere_uniforms(*impl.sphere, impl.scene, impl.world_to_env);
+        impl.set_uniforms();
         impl.uniforms_stale = false;
     }
     impl.target->begin();
@@ -239,7 +277,7 @@ void RasterRenderer::render_into(Image& image) {
     glBindVertexArray(impl.bg_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     check_gl("background pass");
-    if (impl.sphere) impl.draw_sphere();
+    if (!impl.passes.empty()) impl.draw_objects();
     impl.target->resolve_and_read();
     const auto sized = [](Image& i, int w, int h) {
         if (i.width != w || i.height != h || i.channels != raster_channels()) i = Image(w, h, raster_channels());

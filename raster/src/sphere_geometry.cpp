@@ -1,9 +1,14 @@
 #include "sphere_geometry.h"
 
 #include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
+
+#include "glassbench/core/error.h"
 
 namespace glassbench::raster_detail {
 
@@ -82,9 +87,34 @@ GpuMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
     return mesh;
 }
 
-DepthRange depth_range(const SphereSettings& s, const glm::dvec3& eye) {
-    const double d = glm::length(s.center - eye);
-    return {0.5 * (d - s.radius), 2.0 * (d + s.radius)};
+std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
+    std::vector<SphereSettings> bounds;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectSettings& o = scene.objects[i];
+        if (o.shape == ShapeKind::sphere) {
+            bounds.push_back(o.sphere);
+            continue;
+        }
+        if (!meshes || meshes->size() <= i) throw Error(fmt::format("raster: objects[{}] is a mesh and no triangles were given for it", i));
+        glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        for (const glm::dvec3& p : (*meshes)[i].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        SphereSettings b;
+        b.center = 0.5 * (lo + hi);
+        b.radius = 0.5 * glm::length(hi - lo);
+        bounds.push_back(b);
+    }
+    return bounds;
+}
+
+DepthRange depth_range(const std::vector<SphereSettings>& bounds, const glm::dvec3& eye) {
+    DepthRange r{std::numeric_limits<double>::infinity(), 0.0};
+    for (const SphereSettings& s : bounds) {
+        const double d = glm::length(s.center - eye);
+        r.near_plane = std::min(r.near_plane, 0.5 * (d - s.radius));
+        r.far_plane = std::max(r.far_plane, 2.0 * (d + s.radius));
+    }
+    r.near_plane = std::max(r.near_plane, 1e-6 * r.far_plane);
+    return r;
 }
 
 }  // namespace glassbench::raster_detail

@@ -44,8 +44,12 @@ struct DepthRange {
     double near_plane;
     double far_plane;
 };
-// near = (d - r)/2 and far = 2 (d + r), with d the eye-centre distance: the whole sphere lies well
-// inside the depth range whatever the camera distance.
-DepthRange depth_range(const SphereSettings& sphere, const glm::dvec3& eye);
+// A sphere around each object: a sphere object itself, a mesh's box centre and half-diagonal.
+// `meshes` as RenderAssets::meshes (null when the scene has no mesh object).
+std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<TriangleMesh>* meshes);
+// near = min (d - r)/2 and far = max 2 (d + r) over the bounds, with d the eye-centre distance:
+// every object lies well inside the depth range whatever the camera distance. near is kept above
+// 1e-6 far for a bound that reaches round the eye.
+DepthRange depth_range(const std::vector<SphereSettings>& bounds, const glm::dvec3& eye);
 
 }  // namespace glassbench::raster_detail

@@ -8,8 +8,9 @@
 namespace glassbench::detail {
 
 // Creates a one-primitive user geometry with these callbacks, commits it and attaches it to
-// `scene`, which keeps it. Embree reports failures through the device's error function.
-inline void attach_user_primitive(RTCDevice device, RTCScene scene, void* user_data, RTCBoundsFunction bounds,
+// `scene`, which keeps it; returns its geometry id. Embree reports failures through the device's
+// error function.
+inline unsigned attach_user_primitive(RTCDevice device, RTCScene scene, void* user_data, RTCBoundsFunction bounds,
                                   RTCIntersectFunctionN intersect) {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geom, 1);
@@ -17,8 +18,9 @@ inline void attach_user_primitive(RTCDevice device, RTCScene scene, void* user_d
     rtcSetGeometryBoundsFunction(geom, bounds, nullptr);
     rtcSetGeometryIntersectFunction(geom, intersect);
     rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
+    const unsigned id = rtcAttachGeometry(scene, geom);
     rtcReleaseGeometry(geom);
+    return id;
 }
 
 }  // namespace glassbench::detail

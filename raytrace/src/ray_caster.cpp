@@ -38,6 +38,7 @@ struct CastContext {
 struct AnalyticSphere {
     glm::dvec3 center{0.0};
     double radius = 1.0;
+    int primitive = 0;  // the sphere's id among the scene's primitives (CastRay::leaving)
 };
 
 // Nearest positive root of |o + t d - c|^2 = r^2 in double precision. The discriminant is formed as
@@ -48,7 +49,7 @@ struct AnalyticSphere {
 bool sphere_distance(const AnalyticSphere& s, const CastRay& ray, double& t) {
     const glm::dvec3 f = ray.origin - s.center;
     const double b = glm::dot(f, ray.direction);
-    if (ray.leaving == 0) {
+    if (ray.leaving == s.primitive) {
         t = -2.0 * b;
         return b < 0.0;
     }
@@ -93,33 +94,51 @@ void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
     }
 }
 
-// Mesh mode: a ray leaving a triangle never hits that triangle again (it is planar).
+// A mesh's first primitive among the scene's (its triangles' ids follow on).
+struct MeshBase {
+    int first = 0;
+};
+
+// A ray leaving a triangle never hits that triangle again (it is planar).
 void reject_leaving_triangle(const RTCFilterFunctionNArguments* args) {
     const auto* ctx = reinterpret_cast<const CastContext*>(args->context);
+    const int first = static_cast<const MeshBase*>(args->geometryUserPtr)->first;
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i]) continue;
         const unsigned id = RTCRayN_id(args->ray, args->N, i);
-        if (id >= ctx->count || static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ctx->rays[id].leaving)
+        if (id >= ctx->count || first + static_cast<int>(RTCHitN_primID(args->hit, args->N, i)) == ctx->rays[id].leaving)
             args->valid[i] = 0;
     }
 }
 
 // Embree's hit record of one ray, whatever the packet it came in.
 struct RawHit {
-    unsigned prim = 0;
+    unsigned geom = 0, prim = 0;
     float tfar = 0.0f, u = 0.0f, v = 0.0f;
 };
 
 }  // namespace
 
-struct RayCaster::Impl {
-    GeometryMode mode = GeometryMode::analytic;
+// One object as Embree holds it: an analytic sphere, or triangles (a mesh object, or a sphere's
+// UV mesh in mesh mode).
+struct Part {
+    int object = 0;                     // index in the scene's objects
+    int first = 0;                      // its first primitive among the scene's
+    bool analytic = false;
     AnalyticSphere sphere;
+    MeshBase base;                      // the filter's view of `first`
     std::vector<glm::dvec3> positions;  // the mesh as Embree holds it (float-rounded), in double
     std::vector<glm::dvec3> normals;
     std::vector<std::array<unsigned, 3>> triangles;
     std::vector<glm::dvec3> face_normals;  // unit, outward
-    double offset = 0.0;                   // origin offset off the leaving triangle, scene units
+    double offset = 0.0;                   // origin offset off a leaving triangle, scene units
+    int count() const { return analytic ? 1 : static_cast<int>(triangles.size()); }
+};
+
+struct RayCaster::Impl {
+    GeometryMode mode = GeometryMode::analytic;
+    std::vector<Part> parts;  // by Embree geometry id; primitives numbered on in this order
+    bool single_sphere = false;  // one analytic sphere: every leaving ray takes the closed form
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
     std::mutex error_mutex;
@@ -139,22 +158,28 @@ struct RayCaster::Impl {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error.empty()) throw BackendError(fmt::format("embree: {}: {}", step, error));
     }
-    void add_analytic();
-    void add_mesh(const SphereSettings& settings);
+    void start();
+    void add_analytic(Part& part);
+    void add_mesh(Part& part, const TriangleMesh& mesh, double extent);
+    void finish();
+    const Part& part_of(int primitive) const;
     SurfaceHit mesh_hit(const CastRay& ray, const RawHit& raw) const;
-    void analytic_hit(const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const;
+    void analytic_hit(const Part& part, const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const;
     CastRay offset_from_leaving(const CastRay& ray) const;
+    bool closed_form(const CastRay& ray) const;
     void closed_form_hit(const CastRay& ray, std::optional<SurfaceHit>& hit) const;
     void cast_embree(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const;
 };
 
-void RayCaster::Impl::add_analytic() {
-    detail::attach_user_primitive(device, scene, &sphere, sphere_bounds, sphere_intersect);
+void RayCaster::Impl::add_analytic(Part& part) {
+    part.sphere.primitive = part.first;
+    if (detail::attach_user_primitive(device, scene, &part.sphere, sphere_bounds, sphere_intersect) != parts.size() - 1)
+        throw Error("embree: geometry ids out of order");
     check("setting up the sphere geometry");
 }
 
-void RayCaster::Impl::add_mesh(const SphereSettings& settings) {
-    const TriangleMesh mesh = uv_sphere_mesh(settings);
+void RayCaster::Impl::add_mesh(Part& part, const TriangleMesh& mesh, double extent) {
+    std::vector<glm::dvec3>& positions = part.positions;
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     check("creating the mesh geometry");
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -169,26 +194,33 @@ void RayCaster::Impl::add_mesh(const SphereSettings& settings) {
     }
     for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
         for (int c = 0; c < 3; ++c) idx[3 * k + c] = mesh.triangles[k][c];
-    normals = mesh.normals;
-    triangles = mesh.triangles;
-    for (const auto& t : triangles)
-        face_normals.push_back(glm::normalize(glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]])));
+    part.normals = mesh.normals;
+    part.triangles = mesh.triangles;
+    for (const auto& t : part.triangles)
+        part.face_normals.push_back(glm::normalize(glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]])));
     // About 8 float ulps of the largest coordinate: more than the rounding of the origin to float.
-    offset = 1e-6 * (std::max({std::abs(settings.center.x), std::abs(settings.center.y), std::abs(settings.center.z)}) +
-                     settings.radius);
+    part.offset = 1e-6 * extent;
+    part.base.first = part.first;
+    rtcSetGeometryUserData(geom, &part.base);
     rtcSetGeometryIntersectFilterFunction(geom, reject_leaving_triangle);
     rtcCommitGeometry(geom);
-    rtcAttachGeometry(scene, geom);
+    if (rtcAttachGeometry(scene, geom) != parts.size() - 1) throw Error("embree: geometry ids out of order");
     rtcReleaseGeometry(geom);
     check("setting up the mesh geometry");
+}
+
+const Part& RayCaster::Impl::part_of(int primitive) const {
+    const auto it = std::upper_bound(parts.begin(), parts.end(), primitive, [](int p, const Part& part) { return p < part.first; });
+    return *(it - 1);
 }
 
 // Embree finds the triangle in float; the distance and barycentrics are recomputed in double
 // (Moller & Trumbore 1997) on the same float-rounded vertices, falling back to Embree's values for a
 // ray in the triangle's plane.
 SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RawHit& raw) const {
-    const auto& tri = triangles[raw.prim];
-    const glm::dvec3 &p0 = positions[tri[0]], &p1 = positions[tri[1]], &p2 = positions[tri[2]];
+    const Part& part = parts[raw.geom];
+    const auto& tri = part.triangles[raw.prim];
+    const glm::dvec3 &p0 = part.positions[tri[0]], &p1 = part.positions[tri[1]], &p2 = part.positions[tri[2]];
     const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
     const glm::dvec3 pv = glm::cross(ray.direction, e2);
     const double det = glm::dot(e1, pv);
@@ -205,45 +237,97 @@ SurfaceHit RayCaster::Impl::mesh_hit(const CastRay& ray, const RawHit& raw) cons
     h.t = std::max(t, 0.0);
     h.position = ray.origin + h.t * ray.direction;
     h.geometric_normal = glm::normalize(glm::cross(e1, e2));
-    h.shading_normal = glm::normalize((1.0 - u - v) * normals[tri[0]] + u * normals[tri[1]] + v * normals[tri[2]]);
-    h.primitive = static_cast<int>(raw.prim);
+    const auto& n = part.normals;
+    h.shading_normal = glm::normalize((1.0 - u - v) * n[tri[0]] + u * n[tri[1]] + v * n[tri[2]]);
+    h.primitive = part.first + static_cast<int>(raw.prim);
+    h.object = part.object;
     return h;
 }
 
 // Constructed in place (see transport.h: a copied temporary stalls store forwarding).
-void RayCaster::Impl::analytic_hit(const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const {
-    const SpherePoint p = sphere_point(sphere.center, sphere.radius, ray.origin, ray.direction, t);
-    hit.emplace(t, p.position, p.normal, p.normal, 0);
+void RayCaster::Impl::analytic_hit(const Part& part, const CastRay& ray, double t, std::optional<SurfaceHit>& hit) const {
+    const SpherePoint p = sphere_point(part.sphere.center, part.sphere.radius, ray.origin, ray.direction, t);
+    hit.emplace(t, p.position, p.normal, p.normal, part.first, part.object);
 }
 
 // Float traversal cannot tell on which side of a triangle a float-rounded origin lies, so a ray
-// leaving the mesh starts a few ulps off its triangle, on the side it heads to (Woop-style
+// leaving a mesh starts a few ulps off its triangle, on the side it heads to (Woop-style
 // offsetting; cf. Wachter & Binder, Ray Tracing Gems ch. 6). With the convex mesh this leaves no
 // self-hit of the neighbouring triangles and no missed exit (measured in tests/raytrace).
 CastRay RayCaster::Impl::offset_from_leaving(const CastRay& ray) const {
-    const glm::dvec3& n = face_normals[static_cast<std::size_t>(ray.leaving)];
+    const Part& part = part_of(ray.leaving);
+    if (part.analytic) return ray;  // the sphere's callback excludes its own chord start exactly
+    const glm::dvec3& n = part.face_normals[static_cast<std::size_t>(ray.leaving - part.first)];
     CastRay r = ray;
-    r.origin += (glm::dot(ray.direction, n) < 0.0 ? -offset : offset) * n;
+    r.origin += (glm::dot(ray.direction, n) < 0.0 ? -part.offset : part.offset) * n;
     return r;
 }
 
-RayCaster::RayCaster(const SphereSettings& sphere, GeometryMode mode) : m_impl(std::make_unique<Impl>()) {
-    if (!(sphere.radius > 0.0)) throw InputError(fmt::format("sphere.radius: must be > 0, got {}", sphere.radius));
+void RayCaster::Impl::start() {
+    device = rtcNewDevice(nullptr);
+    if (!device) throw BackendError(fmt::format("embree: cannot create a device (error code {})", int(rtcGetDeviceError(nullptr))));
+    rtcSetDeviceErrorFunction(device, Impl::record_error, this);
+    scene = rtcNewScene(device);
+    check("creating the scene");
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);  // watertight traversal: no ray slips between triangles
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+}
+
+void RayCaster::Impl::finish() {
+    rtcCommitScene(scene);
+    check("building the scene");
+}
+
+namespace {
+
+double largest_abs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// The offset scale of a placed mesh: its box centre's largest coordinate plus its largest half-extent.
+double mesh_extent(const TriangleMesh& mesh) {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    return largest_abs(0.5 * (lo + hi)) + largest_abs(0.5 * (hi - lo));
+}
+
+Scene one_sphere_scene(const SphereSettings& sphere) {
+    Scene scene;
+    scene.sphere() = sphere;
+    return scene;
+}
+
+}  // namespace
+
+RayCaster::RayCaster(const SphereSettings& sphere, GeometryMode mode) : RayCaster(one_sphere_scene(sphere), nullptr, mode) {}
+
+RayCaster::RayCaster(const Scene& scene, const std::vector<TriangleMesh>* meshes, GeometryMode sphere_mode)
+    : m_impl(std::make_unique<Impl>()) {
     Impl& m = *m_impl;
-    m.mode = mode;
-    m.sphere = AnalyticSphere{sphere.center, sphere.radius};
-    m.device = rtcNewDevice(nullptr);
-    if (!m.device)
-        throw BackendError(fmt::format("embree: cannot create a device (error code {})", int(rtcGetDeviceError(nullptr))));
-    rtcSetDeviceErrorFunction(m.device, Impl::record_error, &m);
-    m.scene = rtcNewScene(m.device);
-    m.check("creating the scene");
-    rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);  // watertight traversal: no ray slips between triangles
-    rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
-    if (mode == GeometryMode::analytic) m.add_analytic();
-    else m.add_mesh(sphere);
-    rtcCommitScene(m.scene);
-    m.check("building the scene");
+    m.mode = sphere_mode;
+    m.start();
+    m.parts.reserve(scene.objects.size());  // the callbacks keep pointers to the parts
+    int first = 0;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectSettings& o = scene.objects[i];
+        if (o.shape == ShapeKind::sphere && !(o.sphere.radius > 0.0))
+            throw InputError(fmt::format("sphere.radius: must be > 0, got {}", o.sphere.radius));
+        if (o.shape == ShapeKind::mesh && (!meshes || meshes->size() <= i || (*meshes)[i].triangles.empty()))
+            throw Error(fmt::format("RayCaster: objects[{}] is a mesh and no triangles were given for it", i));
+        Part& part = m.parts.emplace_back();
+        part.object = static_cast<int>(i);
+        part.first = first;
+        part.analytic = o.shape == ShapeKind::sphere && sphere_mode == GeometryMode::analytic;
+        if (part.analytic) {
+            part.sphere = AnalyticSphere{o.sphere.center, o.sphere.radius, first};
+            m.add_analytic(part);
+        } else if (o.shape == ShapeKind::sphere) {
+            m.add_mesh(part, uv_sphere_mesh(o.sphere), largest_abs(o.sphere.center) + o.sphere.radius);
+        } else {
+            m.add_mesh(part, (*meshes)[i], mesh_extent((*meshes)[i]));
+        }
+        first += part.count();
+    }
+    m.single_sphere = m.parts.size() == 1 && m.parts.front().analytic;
+    m.finish();
 }
 
 RayCaster::~RayCaster() = default;
@@ -252,27 +336,39 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
 GeometryMode RayCaster::mode() const { return m_impl->mode; }
 
+bool RayCaster::single_sphere() const { return m_impl->single_sphere; }
+
 std::optional<SurfaceHit> RayCaster::cast(const CastRay& ray) const {
     std::optional<SurfaceHit> hit;
     cast(&ray, 1, &hit);
     return hit;
 }
 
+// A ray leaving an analytic sphere inward meets it again at its chord's end before anything else
+// (no object overlaps it); one leaving the only object outward meets nothing.
+bool RayCaster::Impl::closed_form(const CastRay& ray) const {
+    if (ray.leaving < 0) return false;
+    if (single_sphere) return true;
+    const Part& part = part_of(ray.leaving);
+    return part.analytic && chord_projection(part.sphere.center, ray.origin, ray.direction) < 0.0;
+}
+
 void RayCaster::Impl::closed_form_hit(const CastRay& ray, std::optional<SurfaceHit>& hit) const {
+    const Part& part = single_sphere ? parts.front() : part_of(ray.leaving);
     double t = 0.0;
-    if (sphere_distance(sphere, ray, t)) analytic_hit(ray, t, hit);
+    if (sphere_distance(part.sphere, ray, t)) analytic_hit(part, ray, t, hit);
     else hit.reset();
 }
 
 // Packets of up to 16 rays; the double-precision rays (offset off their triangle in mesh mode) go
 // to the callbacks through the context, and each lane's Embree id is its index in the packet.
 void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
-    const bool mesh = mode == GeometryMode::mesh;
+    const bool offsets = !single_sphere;
     for (std::size_t base = 0; base < n; base += kPacket) {
         const int count = static_cast<int>(std::min<std::size_t>(kPacket, n - base));
         CastRay offset[kPacket];
         const CastRay* packet = rays + base;
-        if (mesh) {
+        if (offsets) {
             for (int k = 0; k < count; ++k) offset[k] = packet[k].leaving >= 0 ? offset_from_leaving(packet[k]) : packet[k];
             packet = offset;
         }
@@ -300,9 +396,10 @@ void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optio
         rtcIntersect16(valid, scene, &ctx.embree, &rh);
         for (int k = 0; k < count; ++k) {
             std::optional<SurfaceHit>& out = hits[base + k];
-            if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) out.reset();
-            else if (mesh) out = mesh_hit(packet[k], RawHit{rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
-            else analytic_hit(packet[k], ctx.t[k], out);
+            const unsigned geom = rh.hit.geomID[k];
+            if (geom == RTC_INVALID_GEOMETRY_ID) out.reset();
+            else if (!parts[geom].analytic) out = mesh_hit(packet[k], RawHit{geom, rh.hit.primID[k], rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k]});
+            else analytic_hit(parts[geom], packet[k], ctx.t[k], out);
         }
     }
 }
@@ -314,19 +411,15 @@ void RayCaster::Impl::cast_embree(const CastRay* rays, std::size_t n, std::optio
 // traversed rays keep their packets full.
 void RayCaster::cast(const CastRay* rays, std::size_t n, std::optional<SurfaceHit>* hits) const {
     const Impl& m = *m_impl;
-    if (m.mode == GeometryMode::mesh) {
-        m.cast_embree(rays, n, hits);
-        return;
-    }
     std::size_t k = 0;
     while (k < n) {
-        if (rays[k].leaving == 0) {
+        if (m.closed_form(rays[k])) {
             m.closed_form_hit(rays[k], hits[k]);
             ++k;
             continue;
         }
         std::size_t end = k + 1;
-        while (end < n && rays[end].leaving != 0) ++end;
+        while (end < n && !m.closed_form(rays[end])) ++end;
         m.cast_embree(rays + k, end - k, hits + k);
         k = end;
     }
@@ -347,6 +440,7 @@ void RayCaster::cast(const RayColumns& r, std::size_t n, const HitColumns& h) co
         h.gx[k] = hit->geometric_normal.x, h.gy[k] = hit->geometric_normal.y, h.gz[k] = hit->geometric_normal.z;
         h.sx[k] = hit->shading_normal.x, h.sy[k] = hit->shading_normal.y, h.sz[k] = hit->shading_normal.z;
         h.primitive[k] = hit->primitive;
+        h.object[k] = hit->object;
     };
     std::size_t count = 0;
     const auto flush = [&] {
@@ -356,7 +450,7 @@ void RayCaster::cast(const RayColumns& r, std::size_t n, const HitColumns& h) co
     };
     for (std::size_t k = 0; k < n; ++k) {
         const CastRay ray(glm::dvec3(r.ox[k], r.oy[k], r.oz[k]), glm::dvec3(r.dx[k], r.dy[k], r.dz[k]), r.leaving[k]);
-        if (m.mode == GeometryMode::analytic && ray.leaving == 0) {
+        if (m.closed_form(ray)) {
             std::optional<SurfaceHit> hit;
             m.closed_form_hit(ray, hit);
             store(k, hit);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <array>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -26,6 +27,7 @@ namespace {
 
 constexpr int kTile = 16;      // tile edge, pixels
 constexpr int kOrderBase = 6;  // index of order0.R in reference_channels()
+constexpr int kObjectIdChannel = 18;  // index of object_id in reference_channels()
 
 const ReferenceSettings& validated(const Scene& scene, const RenderAssets& assets) {
     validate_scene(scene);
@@ -40,6 +42,7 @@ struct PixelSums {
     glm::dvec3 tail{0.0};
     long long segments = 0;
     long long hits = 0;
+    std::array<int, kMaxObjects> object_hits{};  // samples whose camera ray hit each object first
 };
 
 // Scratch space of one worker, reused between batches.
@@ -55,13 +58,19 @@ struct TileWorkspace {
                                        // rather than root / spp, an integer division per leaf
 };
 
+// The object most of the pixel's samples hit first (the lowest index of a tie), or -1 if none did.
+int pixel_object(const PixelSums& p) {
+    if (p.hits == 0) return -1;
+    return static_cast<int>(std::max_element(p.object_hits.begin(), p.object_hits.end()) - p.object_hits.begin());
+}
+
 }  // namespace
 
 const std::vector<std::string>& reference_channels() {
     static const std::vector<std::string> names = {
         "R", "G", "B", "coverage", "rays", "tail",
         "order0.R", "order0.G", "order0.B", "order1.R", "order1.G", "order1.B",
-        "order2.R", "order2.G", "order2.B", "order3plus.R", "order3plus.G", "order3plus.B"};
+        "order2.R", "order2.G", "order2.B", "order3plus.R", "order3plus.G", "order3plus.B", "object_id"};
     return names;
 }
 
@@ -73,7 +82,7 @@ std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample
 struct ReferenceRenderer::Impl {
     Impl(const Scene& scene, const RenderAssets& assets)
         : settings(validated(scene, assets)),
-          camera(scene.camera), environment(assets.environment), transport(scene, scene.reference, assets.normal_map),
+          camera(scene.camera), environment(assets.environment), transport(scene, scene.reference, assets.normal_map, assets.meshes),
           brightest(assets.environment.brightest(scene.reference.environment)), placement(scene.environment) {}
 
     void render_tile(int tile, int tiles_x, Image& image, TileWorkspace& work, long long& rays) const;
@@ -149,7 +158,8 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
         PixelSums& p = work.pixels[static_cast<std::size_t>(work.pixel_of_root[r])];
         p.segments += work.counters.segments[r];
         p.tail += work.counters.tail[r];
-        p.hits += work.counters.hit[r];
+        const int object = work.counters.object[r];
+        if (object >= 0) ++p.hits, ++p.object_hits[static_cast<std::size_t>(object)];
     }
     shade(work);
     const double inv = 1.0 / spp;
@@ -161,6 +171,7 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
         for (int k = 0; k < 6; ++k) image.at(x, y, k) = static_cast<float>(values[k]);
         for (int o = 0; o < 4; ++o)
             for (int k = 0; k < 3; ++k) image.at(x, y, kOrderBase + 3 * o + k) = static_cast<float>(p.orders[o][k] * inv);
+        image.at(x, y, kObjectIdChannel) = static_cast<float>(pixel_object(p));
         rays += p.segments;
     }
 }
@@ -190,7 +201,8 @@ RayTree ReferenceRenderer::trace(const Ray& ray, std::uint64_t path_key) const {
     for (const detail::Leaf& l : leaves) tree.leaves.push_back(l.path);
     tree.tail = c.tail[0];
     tree.segments = c.segments[0];
-    tree.hit = c.hit[0] != 0;
+    tree.object = c.object[0];
+    tree.hit = tree.object >= 0;
     return tree;
 }
 

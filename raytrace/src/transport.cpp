@@ -21,7 +21,7 @@ namespace {
 
 // Hit i of one set of columns into entry j of another.
 void copy_hit(const HitColumns& from, std::size_t i, const HitColumns& to, std::size_t j) {
-    to.hit[j] = from.hit[i], to.t[j] = from.t[i], to.primitive[j] = from.primitive[i];
+    to.hit[j] = from.hit[i], to.t[j] = from.t[i], to.primitive[j] = from.primitive[i], to.object[j] = from.object[i];
     to.px[j] = from.px[i], to.py[j] = from.py[i], to.pz[j] = from.pz[i];
     to.gx[j] = from.gx[i], to.gy[j] = from.gy[i], to.gz[j] = from.gz[i];
     to.sx[j] = from.sx[i], to.sy[j] = from.sy[i], to.sz[j] = from.sz[i];
@@ -63,25 +63,43 @@ void HitStore::reserve(std::size_t n) {
     hit.resize(n);
     for (auto* c : {&t, &px, &py, &pz, &gx, &gy, &gz, &sx, &sy, &sz}) c->resize(n);
     primitive.resize(n);
+    object.resize(n);
 }
 
 HitColumns HitStore::columns() {
     return HitColumns{hit.data(), t.data(), px.data(), py.data(), pz.data(), gx.data(), gy.data(), gz.data(),
-                      sx.data(), sy.data(), sz.data(), primitive.data()};
+                      sx.data(), sy.data(), sz.data(), primitive.data(), object.data()};
 }
 
-HitColumns Block::hits() { return HitColumns{hit, t, px, py, pz, gx, gy, gz, sx, sy, sz, primitive}; }
+HitColumns Block::hits() { return HitColumns{hit, t, px, py, pz, gx, gy, gz, sx, sy, sz, primitive, object}; }
 
-Optics::Optics(const Scene& scene, const NormalMap* normal_map)
-    : mirror(scene.material.kind == MaterialKind::mirror), absorption(scene.material.absorption),
-      normal_map(normal_map), normal_strength(scene.material.normal_map.strength) {
-    average = scene.material.polarization == Polarization::average || normal_map != nullptr;
-    const glm::dvec3 ior = scene.channel_ior();
+std::vector<glm::dvec3> channel_groups(const Scene& scene) {
+    const auto same = [&scene](int a, int b) {
+        return std::all_of(scene.objects.begin(), scene.objects.end(),
+                           [&](const ObjectSettings& o) { return o.material.channel_ior()[a] == o.material.channel_ior()[b]; });
+    };
+    std::vector<glm::dvec3> masks;
+    std::array<int, 3> first{};  // each group's first channel
     for (int c = 0; c < 3; ++c) {
-        auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.indices.sphere == ior[c]; });
-        if (it == groups.end())
-            it = groups.insert(groups.end(), Group{interface_indices(scene.material.ior_outside, ior[c]), glm::dvec3(0.0)});
-        it->mask[c] = 1.0;
+        std::size_t g = 0;
+        while (g < masks.size() && !same(first[g], c)) ++g;
+        if (g == masks.size()) masks.emplace_back(0.0), first[g] = c;
+        masks[g][c] = 1.0;
+    }
+    return masks;
+}
+
+Optics::Optics(const Scene& scene, std::size_t object, const NormalMap* normal_map) {
+    const MaterialSettings& m = scene.objects.at(object).material;
+    mirror = m.kind == MaterialKind::mirror;
+    absorption = m.absorption;
+    this->normal_map = normal_map;
+    normal_strength = m.normal_map.strength;
+    average = m.polarization == Polarization::average || normal_map != nullptr;
+    const glm::dvec3 ior = m.channel_ior();
+    for (const glm::dvec3& mask : channel_groups(scene)) {
+        const int c = mask.x != 0.0 ? 0 : mask.y != 0.0 ? 1 : 2;
+        groups.push_back(Group{interface_indices(m.ior_outside, ior[c]), mask});
     }
 }
 
@@ -109,9 +127,12 @@ ArrivedSplit interface_optics(const Optics& optics, std::size_t group, const Arr
     return out;
 }
 
-Transport::Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map)
-    : m_caster(scene.sphere, settings.geometry), m_settings(settings), m_optics(scene, normal_map),
-      m_analytic(settings.geometry == GeometryMode::analytic), m_center(scene.sphere.center), m_radius(scene.sphere.radius) {}
+Transport::Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map,
+                     const std::vector<TriangleMesh>* meshes)
+    : m_caster(scene, meshes, settings.geometry), m_settings(settings), m_analytic(m_caster.single_sphere()),
+      m_center(scene.sphere().center), m_radius(scene.sphere().radius) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) m_optics.emplace_back(scene, i, i == 0 ? normal_map : nullptr);
+}
 
 // Copies what the interfaces read from the lanes of the block's entries into the block.
 void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
@@ -135,19 +156,19 @@ void Transport::load(const Lanes& l, std::size_t n, Block& b) const {
 
 // The first steps of interface_optics for the block's entries, each only when the scene has it:
 // absorption along the segment just cast (inside the sphere), and the normal map's shading normals.
-void Transport::prepare(const Lanes& l, std::size_t n, Block& b) const {
-    if (m_optics.absorbing())
+void Transport::prepare(const Lanes& l, std::size_t n, Block& b, const Optics& optics) const {
+    if (optics.absorbing())
         for (std::size_t j = 0; j < n; ++j) {
             if (!l.inside[b.lane[j]]) continue;
-            const glm::dvec3 a = beer_lambert(m_optics.absorption, b.t[j]);
+            const glm::dvec3 a = beer_lambert(optics.absorption, b.t[j]);
             for (int c = 0; c < 3; ++c) {
                 b.ws[c][j] *= a[c];
                 b.wp[c][j] *= a[c];
             }
         }
-    if (m_optics.normal_map)
+    if (optics.normal_map)
         for (std::size_t j = 0; j < n; ++j) {
-            const glm::dvec3 ns = shading_normal(m_optics, glm::dvec3(b.sx[j], b.sy[j], b.sz[j]));
+            const glm::dvec3 ns = shading_normal(optics, glm::dvec3(b.sx[j], b.sy[j], b.sz[j]));
             b.sx[j] = ns.x, b.sy[j] = ns.y, b.sz[j] = ns.z;
         }
 }
@@ -214,21 +235,22 @@ GLASSBENCH_SIMD_CLONES_WIDE void scatter_mirror(const ScatterConstants k, std::s
 
 GLASSBENCH_SIMD_CLONES_WIDE double multiply_add_as_scatter(double a, double b, double c) { return a * b + c; }
 
-void Transport::scatter(std::size_t n, Block& b) const {
-    ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_center, m_radius, m_optics.groups[0].indices.outside, {}, {}, {}};
-    for (std::size_t g = 0; g < m_optics.groups.size(); ++g) {
-        const InterfaceIndices& i = m_optics.groups[g].indices;
+void Transport::scatter(std::size_t n, Block& b, const Optics& optics) const {
+    ScatterConstants k{m_settings.max_depth, m_settings.min_weight, m_center, m_radius, optics.groups[0].indices.outside, {}, {}, {}};
+    for (std::size_t g = 0; g < optics.groups.size(); ++g) {
+        const InterfaceIndices& i = optics.groups[g].indices;
         k.sphere[g] = i.sphere, k.eta_enter[g] = i.eta_enter, k.eta_leave[g] = i.eta_leave;
     }
-    if (m_optics.mirror) scatter_mirror(k, n, b);
-    else if (m_optics.average) scatter_average(k, n, b);
+    if (optics.mirror) scatter_mirror(k, n, b);
+    else if (optics.average) scatter_average(k, n, b);
     else scatter_glass(k, n, b);
 }
 
-void Transport::interfaces(const Lanes& l, std::size_t n, Block& b) const {
+void Transport::interfaces(const Lanes& l, std::size_t n, Block& b, std::size_t object) const {
+    const Optics& optics = m_optics[object];
     load(l, n, b);
-    prepare(l, n, b);
-    scatter(n, b);
+    prepare(l, n, b, optics);
+    scatter(n, b, optics);
 }
 
 // Raw pointers to the columns of a generation being filled, fetched once per block: the compiler
@@ -319,13 +341,31 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
     next.count = count;
 }
 
-// The interfaces of the block's n entries, whose hits are in b.
-void Transport::process(const Lanes& l, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
+// The interfaces of the block's n entries, whose hits (all on object `object`) are in b.
+void Transport::process(const Lanes& l, std::size_t n, Block& b, std::size_t object, Lanes& next, std::vector<Leaf>& leaves,
                         TraceCounters& counters) const {
-    interfaces(l, n, b);
+    interfaces(l, n, b, object);
     next.reserve(next.count + 2 * n);
     if (m_settings.mode == TransportMode::path) m_analytic ? emit<true, true>(l, n, b, next, leaves, counters) : emit<true, false>(l, n, b, next, leaves, counters);
     else m_analytic ? emit<false, true>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
+}
+
+void Transport::process_objects(const Lanes& l, std::size_t n, Block& b, Block& scratch, Lanes& next, std::vector<Leaf>& leaves,
+                                TraceCounters& counters) const {
+    if (m_optics.size() == 1) {
+        process(l, n, b, 0, next, leaves, counters);
+        return;
+    }
+    const HitColumns from = b.hits(), to = scratch.hits();
+    for (std::size_t object = 0; object < m_optics.size(); ++object) {
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            if (static_cast<std::size_t>(b.object[j]) != object) continue;
+            scratch.lane[m] = b.lane[j];
+            copy_hit(from, j, to, m++);
+        }
+        if (m > 0) process(l, m, scratch, object, next, leaves, counters);
+    }
 }
 
 // Casts lanes begin..begin+n-1 into b, each counted as a segment of its camera ray: the hits are
@@ -357,6 +397,7 @@ void Transport::load_hits(const Lanes& l, std::size_t begin, std::size_t n, Bloc
         b.lane[j] = begin + j;
         b.hit[j] = 1;
         b.primitive[j] = 0;
+        b.object[j] = 0;
         ++counters.segments[static_cast<std::size_t>(l.root[begin + j])];
     }
     std::copy_n(l.t.data() + begin, n, b.t);
@@ -383,18 +424,19 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     m_caster.cast(r.rays(0), n, hits.columns());
     Lanes& a = work.generations[0];
     a.count = 0;
-    a.reserve(n * m_optics.groups.size());
+    a.reserve(n * m_optics.front().groups.size());
     for (std::size_t k = 0; k < n; ++k) {
         const Ray& ray = roots[k].ray;
         if (!hits.hit[k]) {
             leaves.emplace_back(static_cast<int>(k), ray.origin, ray.direction, glm::dvec3(1.0), glm::dvec3(1.0), -1);
             continue;
         }
-        counters.hit[k] = 1;
-        for (std::size_t g = 0; g < m_optics.groups.size(); ++g) {
+        counters.object[k] = hits.object[k];
+        const std::vector<Optics::Group>& groups = m_optics.front().groups;  // every object's have the same masks
+        for (std::size_t g = 0; g < groups.size(); ++g) {
             const std::size_t i = a.count++;
             a.dx[i] = ray.direction.x, a.dy[i] = ray.direction.y, a.dz[i] = ray.direction.z;
-            for (int c = 0; c < 3; ++c) a.ws[c][i] = a.wp[c][i] = m_optics.groups[g].mask[c];
+            for (int c = 0; c < 3; ++c) a.ws[c][i] = a.wp[c][i] = groups[g].mask[c];
             a.probability[i] = 1.0;
             a.rng[i] = roots[k].rng.stream(g);
             a.root[i] = static_cast<int>(k);
@@ -411,7 +453,7 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
             b.lane[j] = begin + j;
             copy_hit(from, static_cast<std::size_t>(a.root[begin + j]), to, j);
         }
-        process(a, m, b, work.generations[1], leaves, counters);
+        process_objects(a, m, b, work.object_block, work.generations[1], leaves, counters);
     }
 }
 
@@ -419,7 +461,7 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
     const std::size_t n = roots.size();
     counters.segments.assign(n, 1);  // every camera ray is cast once
     counters.tail.assign(n, glm::dvec3(0.0));
-    counters.hit.assign(n, 0);
+    counters.object.assign(n, -1);
     work.generations[1].count = 0;
     start(roots, leaves, counters, work);
     for (int g = 1; work.generations[g].count > 0; g ^= 1) {
@@ -431,7 +473,7 @@ void Transport::trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
             std::size_t hits = m;
             if (m_analytic) load_hits(l, begin, m, work.block, counters);
             else hits = cast_block(l, begin, m, work.block, leaves, counters);
-            process(l, hits, work.block, next, leaves, counters);
+            process_objects(l, hits, work.block, work.object_block, next, leaves, counters);
         }
     }
 }

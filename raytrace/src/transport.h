@@ -20,6 +20,7 @@
 #include "glassbench/raytrace/ray_caster.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/triangle_mesh.h"
 
 namespace glassbench::detail {
 
@@ -43,7 +44,7 @@ private:
 // refraction share their paths; with dispersion each index gets its own ray tree.
 constexpr std::size_t kMaxGroups = 3;
 
-// The sphere's optics as the transport applies them, from the scene.
+// One object's optics as the transport applies them, from the scene.
 struct Optics {
     struct Group {
         InterfaceIndices indices;  // the sphere's index for these channels, and the outside's
@@ -57,9 +58,16 @@ struct Optics {
     double normal_strength;
     std::vector<Group> groups;              // at most kMaxGroups, in the order of the channels
 
-    Optics(const Scene& scene, const NormalMap* normal_map);
+    // Object `object`'s material, with the channel groups of the whole scene (channel_groups).
+    Optics(const Scene& scene, std::size_t object, const NormalMap* normal_map);
+    // The first object's (the one object of a one-sphere scene).
+    Optics(const Scene& scene, const NormalMap* normal_map) : Optics(scene, 0, normal_map) {}
     bool absorbing() const;                 // some channel absorbs
 };
+
+// The channel groups of a scene, as masks in the order of their first channel: channels share a
+// group (and their paths) when every object has one index of refraction for them.
+std::vector<glm::dvec3> channel_groups(const Scene& scene);
 
 // Transmittance exp(-sigma * length) per channel of a homogeneous absorbing medium (Beer-Lambert).
 glm::dvec3 beer_lambert(const glm::dvec3& sigma, double length);
@@ -141,7 +149,7 @@ constexpr std::size_t kBlock = 64;
 struct HitStore {
     std::vector<char> hit;
     std::vector<double> t, px, py, pz, gx, gy, gz, sx, sy, sz;
-    std::vector<int> primitive;
+    std::vector<int> primitive, object;
 
     void reserve(std::size_t n);  // every column holds at least n hits (never shrinks)
     HitColumns columns();
@@ -161,7 +169,7 @@ struct Block {
     char hit[kBlock];                          // the hit (HitColumns of these arrays)
     double t[kBlock], px[kBlock], py[kBlock], pz[kBlock], gx[kBlock], gy[kBlock], gz[kBlock];
     double sx[kBlock], sy[kBlock], sz[kBlock];
-    int primitive[kBlock];
+    int primitive[kBlock], object[kBlock];
     // Flags are 1.0 or 0.0: GCC vectorises a loop at SSE2 only if its flags are as wide as its values.
     double live[kBlock];                        // within max_depth and above the cut (else all tail)
     double tir[kBlock];                         // no transmitted child
@@ -190,7 +198,7 @@ struct Leaf {
 struct TraceCounters {
     std::vector<long long> segments;  // rays cast
     std::vector<glm::dvec3> tail;     // estimator throughput of the cut branches
-    std::vector<char> hit;            // the primary ray hit the sphere
+    std::vector<int> object;          // the object the primary ray hit first, or -1
 };
 
 // Scratch space reused between batches.
@@ -199,6 +207,7 @@ struct TraceWorkspace {
     Lanes generations[2];        // the generation being cast and the next, alternating
     HitStore root_hits;          // the camera rays' hits
     Block block;                 // the block of lanes being scattered
+    Block object_block;          // several objects: the entries of block that hit one of them
 };
 
 // A camera ray of a batch and its sample's generator (already advanced past the pixel jitter).
@@ -209,17 +218,20 @@ struct Root {
 
 class Transport {
 public:
-    Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map);
+    // `meshes`: the mesh objects' placed triangles (RenderAssets::meshes), null when there are none.
+    Transport(const Scene& scene, const ReferenceSettings& settings, const NormalMap* normal_map,
+              const std::vector<TriangleMesh>* meshes = nullptr);
 
     const RayCaster& caster() const { return m_caster; }
-    const Optics& optics() const { return m_optics; }
+    const Optics& optics(std::size_t object = 0) const { return m_optics[object]; }
     // Traces a batch of camera rays breadth first: every branch of one generation of the ray trees
     // is cast together. Leaves are appended in a fixed order (by generation, then by camera ray),
     // so results are independent of threads and timing.
     void trace(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
-    // The interfaces of the block's n entries (lanes b.lane[j] of l, hits in b): their arriving
-    // weights, both children and the cut flags, into b (interface_optics for many at once).
-    void interfaces(const Lanes& l, std::size_t n, Block& b) const;
+    // The interfaces of the block's n entries (lanes b.lane[j] of l, hits in b, all on object
+    // `object`): their arriving weights, both children and the cut flags, into b (interface_optics
+    // for many at once).
+    void interfaces(const Lanes& l, std::size_t n, Block& b, std::size_t object = 0) const;
 
 private:
     void start(const std::vector<Root>& roots, std::vector<Leaf>& leaves, TraceCounters& counters, TraceWorkspace& work) const;
@@ -227,21 +239,25 @@ private:
                            TraceCounters& counters) const;
     void load_hits(const Lanes& lanes, std::size_t begin, std::size_t n, Block& b, TraceCounters& counters) const;
     void load(const Lanes& lanes, std::size_t n, Block& b) const;
-    void prepare(const Lanes& lanes, std::size_t n, Block& b) const;
-    void scatter(std::size_t n, Block& b) const;
+    void prepare(const Lanes& lanes, std::size_t n, Block& b, const Optics& optics) const;
+    void scatter(std::size_t n, Block& b, const Optics& optics) const;
     // path and analytic are template parameters: compiled with them as run-time flags, the loop's
     // branches mispredict about six times as often (callgrind's branch simulation).
     template <bool path, bool analytic>
     void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
               TraceCounters& counters) const;
-    void process(const Lanes& lanes, std::size_t n, Block& b, Lanes& next, std::vector<Leaf>& leaves,
+    void process(const Lanes& lanes, std::size_t n, Block& b, std::size_t object, Lanes& next, std::vector<Leaf>& leaves,
                  TraceCounters& counters) const;
+    // process() for a block whose entries may hit different objects: each object's entries in turn,
+    // gathered into `scratch`.
+    void process_objects(const Lanes& lanes, std::size_t n, Block& b, Block& scratch, Lanes& next, std::vector<Leaf>& leaves,
+                         TraceCounters& counters) const;
 
     RayCaster m_caster;
     ReferenceSettings m_settings;
-    Optics m_optics;
-    bool m_analytic;   // the analytic sphere: an escaping child is a leaf at once, and the others' hits
-                       // are found in scatter (chord_projection, sphere_point)
+    std::vector<Optics> m_optics;  // per object
+    bool m_analytic;   // one analytic sphere alone: an escaping child is a leaf at once, and the others'
+                       // hits are found in scatter (chord_projection, sphere_point)
     glm::dvec3 m_center;
     double m_radius;
 };

@@ -52,8 +52,8 @@ glm::dvec2 Camera::project(const glm::dvec3& world, double near_plane, double fa
 
 std::vector<glm::dvec3> background_directions(const Scene& scene, int n) {
     const Camera camera(scene.camera);
-    const glm::dvec3 c = scene.sphere.center;
-    const double r2 = scene.sphere.radius * scene.sphere.radius;
+    const glm::dvec3 c = scene.sphere().center;
+    const double r2 = scene.sphere().radius * scene.sphere().radius;
     std::vector<glm::dvec3> out;
     for (int y = 0; y < camera.height(); ++y)
         for (int x = 0; x < camera.width(); ++x)

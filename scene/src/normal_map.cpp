@@ -159,7 +159,7 @@ glm::vec3 NormalMap::sample(double u, double v) const {
 }
 
 std::optional<NormalMap> load_normal_map(const Scene& scene) {
-    const NormalMapSettings& n = scene.material.normal_map;
+    const NormalMapSettings& n = scene.material().normal_map;
     if (!n.builtin.empty()) return NormalMap::builtin(n.builtin);
     if (!n.image.empty()) return NormalMap::from_image(resolve_path(scene, n.image));
     return std::nullopt;

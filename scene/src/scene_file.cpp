@@ -37,14 +37,38 @@ void parse_camera(const JsonReader& r, CameraSettings& c) {
     r.finish();
 }
 
-void parse_sphere(const JsonReader& r, SphereSettings& s) {
+void parse_sphere_fields(const JsonReader& r, SphereSettings& s) {
     s.center = r.vec3("center", s.center);
     s.radius = r.number("radius", s.radius, positive, "must be > 0");
     const JsonReader t = r.object("tessellation");
     s.segments = static_cast<int>(t.integer("segments", s.segments, kSegmentsRange.lo, kSegmentsRange.hi));
     s.rings = static_cast<int>(t.integer("rings", s.rings, kRingsRange.lo, kRingsRange.hi));
     t.finish();
+}
+
+void parse_sphere(const JsonReader& r, SphereSettings& s) {
+    parse_sphere_fields(r, s);
     r.finish();
+}
+
+// A number scales all three axes alike; an array scales each.
+glm::dvec3 parse_scale(const JsonReader& r) {
+    if (!r.has("scale")) return glm::dvec3(1.0);
+    const glm::dvec3 s = r.raw("scale").is_number() ? glm::dvec3(r.number("scale", 1.0)) : r.vec3("scale", glm::dvec3(1.0));
+    for (int k = 0; k < 3; ++k)
+        if (!(std::isfinite(s[k]) && s[k] > 0.0)) r.fail("scale", fmt::format("every factor must be finite and > 0, got {}", s[k]));
+    return s;
+}
+
+void parse_mesh_fields(const JsonReader& r, MeshSettings& m) {
+    m.file = r.string("file", "");
+    if (m.file.empty()) r.fail("file", "a mesh needs a file (OBJ, PLY or glTF 2.0)");
+    const JsonReader t = r.object("transform");
+    m.transform.translate = t.vec3("translate", m.transform.translate);
+    m.transform.rotate_deg = t.vec3("rotate_deg", m.transform.rotate_deg);
+    m.transform.scale = parse_scale(t);
+    t.finish();
+    m.normals = r.choice("normals", "smooth", {"smooth", "flat"}) == "smooth" ? MeshNormals::smooth : MeshNormals::flat;
 }
 
 void parse_faces(const JsonReader& r, EnvironmentSettings& e) {
@@ -144,6 +168,35 @@ void parse_material(const JsonReader& r, MaterialSettings& m) {
     r.finish();
 }
 
+void parse_object(const JsonReader& r, ObjectSettings& o) {
+    if (!r.has("shape")) r.fail("shape", "each object needs a shape: \"sphere\" or \"mesh\"");
+    o.shape = r.choice("shape", "", {"sphere", "mesh"}) == "sphere" ? ShapeKind::sphere : ShapeKind::mesh;
+    if (o.shape == ShapeKind::sphere) parse_sphere_fields(r, o.sphere);
+    else parse_mesh_fields(r, o.mesh);
+    parse_material(r.object("material"), o.material);
+    r.finish();
+}
+
+// "objects": a list of 1 ... kMaxObjects; or the top-level "sphere" and "material" of a one-sphere
+// scene (what scene_to_json writes for one).
+void parse_objects(const JsonReader& top, Scene& scene) {
+    if (!top.has("objects")) {
+        parse_sphere(top.object("sphere"), scene.sphere());
+        parse_material(top.object("material"), scene.material());
+        return;
+    }
+    if (top.has("sphere") || top.has("material"))
+        top.fail("objects", "give either objects or the one-object sphere and material, not both");
+    const auto& list = top.raw("objects");
+    if (!list.is_array()) top.fail("objects", "expected an array of objects, got " + describe_json(list));
+    if (list.empty() || list.size() > static_cast<std::size_t>(kMaxObjects))
+        top.fail("objects", fmt::format("must hold 1 to {} objects, got {}", kMaxObjects, list.size()));
+    scene.objects.assign(list.size(), ObjectSettings{});
+    scene.objects_listed = true;
+    for (std::size_t i = 0; i < list.size(); ++i)
+        parse_object(JsonReader(list[i], scene.source, fmt::format("objects[{}]", i)), scene.objects[i]);
+}
+
 GeometryMode parse_geometry(const JsonReader& r, GeometryMode fallback) {
     const std::string g = r.choice("geometry", fallback == GeometryMode::mesh ? "mesh" : "analytic", {"analytic", "mesh"});
     return g == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
@@ -183,9 +236,8 @@ Scene parse_scene(const nlohmann::json& document, const std::string& source, con
     scene.base_dir = base_dir;
     const JsonReader top(document, source, "");
     parse_camera(top.object("camera"), scene.camera);
-    parse_sphere(top.object("sphere"), scene.sphere);
+    parse_objects(top, scene);
     parse_environment(top.object("environment"), scene.environment);
-    parse_material(top.object("material"), scene.material);
     parse_reference(top.object("reference"), scene.reference);
     parse_raster(top.object("raster"), scene.raster);
     top.finish();
@@ -247,18 +299,32 @@ nlohmann::json material_json(const MaterialSettings& m) {
     return j;
 }
 
+nlohmann::json sphere_json(const SphereSettings& s) {
+    return {{"center", vec(s.center)}, {"radius", s.radius}, {"tessellation", {{"segments", s.segments}, {"rings", s.rings}}}};
+}
+
+nlohmann::json object_json(const ObjectSettings& o) {
+    nlohmann::json j = o.shape == ShapeKind::sphere ? sphere_json(o.sphere) : nlohmann::json::object();
+    j["shape"] = o.shape == ShapeKind::sphere ? "sphere" : "mesh";
+    if (o.shape == ShapeKind::mesh) {
+        const MeshTransform& t = o.mesh.transform;
+        j["file"] = o.mesh.file;
+        j["transform"] = {{"translate", vec(t.translate)}, {"rotate_deg", vec(t.rotate_deg)}, {"scale", vec(t.scale)}};
+        j["normals"] = o.mesh.normals == MeshNormals::smooth ? "smooth" : "flat";
+    }
+    j["material"] = material_json(o.material);
+    return j;
+}
+
 }  // namespace
 
 nlohmann::json scene_to_json(const Scene& s) {
     const auto& c = s.camera;
     const auto geometry = [](GeometryMode g) { return g == GeometryMode::mesh ? "mesh" : "analytic"; };
-    return {
+    nlohmann::json j = {
         {"camera", {{"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)}, {"fov_y", c.fov_y},
                     {"width", c.width}, {"height", c.height}, {"orbit_deg", c.orbit_deg}}},
-        {"sphere", {{"center", vec(s.sphere.center)}, {"radius", s.sphere.radius},
-                    {"tessellation", {{"segments", s.sphere.segments}, {"rings", s.sphere.rings}}}}},
         {"environment", environment_json(s.environment)},
-        {"material", material_json(s.material)},
         {"reference", {{"spp", s.reference.spp},
                        {"sampling", s.reference.sampling == PixelSampling::grid ? "grid" : "stratified"},
                        {"environment", s.reference.environment == EnvironmentLookup::cube ? "cube" : "source"},
@@ -270,6 +336,16 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"geometry", geometry(s.raster.geometry)},
                     {"guard_tir", s.raster.guard_tir}, {"bounces", s.raster.bounces}}},
     };
+    // One sphere is written as the top-level sphere and material, so its JSON (and hash) is what it
+    // was before scenes held several objects.
+    if (s.single_sphere()) {
+        j["sphere"] = sphere_json(s.sphere());
+        j["material"] = material_json(s.material());
+    } else {
+        j["objects"] = nlohmann::json::array();
+        for (const ObjectSettings& o : s.objects) j["objects"].push_back(object_json(o));
+    }
+    return j;
 }
 
 }  // namespace glassbench

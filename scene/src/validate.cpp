@@ -56,14 +56,63 @@ void check_camera(const Checker& c, const CameraSettings& cam) {
         c.fail("camera.up", "must not be parallel to the view direction (target - eye)");
 }
 
-void check_sphere(const Checker& c, const Scene& s) {
-    c.finite("sphere.center", s.sphere.center);
-    c.positive("sphere.radius", s.sphere.radius);
-    c.range("sphere.tessellation.segments", s.sphere.segments, kSegmentsRange);
-    c.range("sphere.tessellation.rings", s.sphere.rings, kRingsRange);
-    const double d = glm::length(orbited_eye(s.camera) - s.sphere.center);
-    if (d <= s.sphere.radius * (1.0 + 1e-9))
-        c.fail("camera.eye", fmt::format("is inside the sphere (distance {} <= radius {})", d, s.sphere.radius));
+// Where object i's fields are in the file: the top-level sphere and material of a one-object scene,
+// or objects[i] of a list (whose sphere fields sit in the object itself).
+std::string object_path(const Scene& s, std::size_t i, const std::string& section) {
+    if (!s.objects_listed) return section;
+    const std::string object = fmt::format("objects[{}]", i);
+    return section == "sphere" ? object : object + "." + section;
+}
+
+void check_sphere(const Checker& c, const Scene& s, std::size_t i) {
+    const SphereSettings& sphere = s.objects[i].sphere;
+    const std::string at = object_path(s, i, "sphere");
+    c.finite(at + ".center", sphere.center);
+    c.positive(at + ".radius", sphere.radius);
+    c.range(at + ".tessellation.segments", sphere.segments, kSegmentsRange);
+    c.range(at + ".tessellation.rings", sphere.rings, kRingsRange);
+    const double d = glm::length(orbited_eye(s.camera) - sphere.center);
+    if (d <= sphere.radius * (1.0 + 1e-9))
+        c.fail("camera.eye", fmt::format("is inside {} (distance {} <= radius {})", s.objects_listed ? at : "the sphere", d, sphere.radius));
+}
+
+void check_mesh(const Checker& c, const Scene& s, std::size_t i) {
+    const MeshTransform& t = s.objects[i].mesh.transform;
+    const std::string at = object_path(s, i, "transform");
+    if (s.objects[i].mesh.file.empty()) c.fail(object_path(s, i, "file"), "a mesh needs a file (OBJ, PLY or glTF 2.0)");
+    c.finite(at + ".translate", t.translate);
+    c.finite(at + ".rotate_deg", t.rotate_deg);
+    c.finite(at + ".scale", t.scale);
+    if (std::min({t.scale.x, t.scale.y, t.scale.z}) <= 0.0) c.fail(at + ".scale", "every factor must be > 0");
+}
+
+// Spheres must not touch: light passes from one object to another only through the outside medium.
+// Meshes are checked against everything once their files are loaded (check_scene_geometry).
+void check_sphere_overlaps(const Checker& c, const Scene& s) {
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+        for (std::size_t j = i + 1; j < s.objects.size(); ++j) {
+            const ObjectSettings &a = s.objects[i], &b = s.objects[j];
+            if (a.shape != ShapeKind::sphere || b.shape != ShapeKind::sphere) continue;
+            const double d = glm::length(a.sphere.center - b.sphere.center);
+            if (!(d > (a.sphere.radius + b.sphere.radius) * (1.0 + 1e-9)))
+                c.fail(fmt::format("objects[{}]", j), fmt::format("overlaps objects[{}] (centres {} apart, radii {} and {})", i, d,
+                                                                  a.sphere.radius, b.sphere.radius));
+        }
+}
+
+// Every object meets the same outside medium, and only the first object, a sphere, may carry a
+// normal map (it is indexed by the sphere's UV).
+void check_objects_together(const Checker& c, const Scene& s) {
+    for (std::size_t i = 1; i < s.objects.size(); ++i) {
+        if (s.objects[i].material.ior_outside != s.objects[0].material.ior_outside)
+            c.fail(object_path(s, i, "material.ior_outside"),
+                   fmt::format("must equal objects[0]'s ({}): every object sits in the same outside medium, got {}",
+                               s.objects[0].material.ior_outside, s.objects[i].material.ior_outside));
+        if (s.objects[i].material.normal_map.enabled())
+            c.fail(object_path(s, i, "material.normal_map"), "only the first object, a sphere, may carry a normal map");
+    }
+    if (s.objects[0].shape == ShapeKind::mesh && s.objects[0].material.normal_map.enabled())
+        c.fail(object_path(s, 0, "material.normal_map"), "a normal map needs a sphere (its UV parametrisation)");
 }
 
 // A finite environment is a sphere around the scene: the eye and the sphere must lie strictly inside
@@ -81,10 +130,14 @@ void check_environment_distance(const Checker& c, const Scene& s) {
     const double eye = glm::length(orbited_eye(s.camera) - e.center);
     if (!(eye < e.distance))
         c.fail("camera.eye", fmt::format("must be inside the environment's sphere (distance {} from its centre, radius {})", eye, e.distance));
-    const double far_side = glm::length(s.sphere.center - e.center) + s.sphere.radius;
-    if (!(far_side < e.distance))
-        c.fail("sphere", fmt::format("must lie inside the environment's sphere (reaches {} from its centre, radius {})", far_side,
-                                     e.distance));
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const SphereSettings& sphere = s.objects[i].sphere;
+        if (s.objects[i].shape != ShapeKind::sphere) continue;  // meshes: check_scene_geometry
+        const double far_side = glm::length(sphere.center - e.center) + sphere.radius;
+        if (!(far_side < e.distance))
+            c.fail(object_path(s, i, "sphere"), fmt::format("must lie inside the environment's sphere (reaches {} from its centre, radius {})",
+                                                            far_side, e.distance));
+    }
 }
 
 void check_environment(const Checker& c, const EnvironmentSettings& e) {
@@ -97,24 +150,24 @@ void check_environment(const Checker& c, const EnvironmentSettings& e) {
     }
 }
 
-void check_material(const Checker& c, const MaterialSettings& m) {
-    c.positive("material.ior", m.ior);
-    c.positive("material.ior_outside", m.ior_outside);
+void check_material(const Checker& c, const MaterialSettings& m, const std::string& at) {
+    c.positive(at + ".ior", m.ior);
+    c.positive(at + ".ior_outside", m.ior_outside);
     if (m.dispersion)
         for (int k = 0; k < 3; ++k)
             if (!(std::isfinite((*m.dispersion)[k]) && (*m.dispersion)[k] > 0.0))
-                c.fail("material.dispersion.ior", fmt::format("every index must be > 0, got {}", (*m.dispersion)[k]));
+                c.fail(at + ".dispersion.ior", fmt::format("every index must be > 0, got {}", (*m.dispersion)[k]));
     for (int k = 0; k < 3; ++k)
         if (!(std::isfinite(m.absorption[k]) && m.absorption[k] >= 0.0))
-            c.fail("material.absorption", fmt::format("every coefficient must be finite and >= 0, got {}", m.absorption[k]));
+            c.fail(at + ".absorption", fmt::format("every coefficient must be finite and >= 0, got {}", m.absorption[k]));
     const double strength = m.normal_map.strength;
     if (!(strength >= 0.0 && strength <= kMaxNormalStrength))
-        c.fail("material.normal_map.strength", fmt::format("must be in [0, {}], got {}", kMaxNormalStrength, strength));
+        c.fail(at + ".normal_map.strength", fmt::format("must be in [0, {}], got {}", kMaxNormalStrength, strength));
     const FresnelApprox& f = m.fresnel_approx;
-    c.finite("material.fresnel_approx.bias", f.bias);
-    c.finite("material.fresnel_approx.scale", f.scale);
+    c.finite(at + ".fresnel_approx.bias", f.bias);
+    c.finite(at + ".fresnel_approx.scale", f.scale);
     if (!(std::isfinite(f.power) && f.power >= 0.0))
-        c.fail("material.fresnel_approx.power", fmt::format("must be >= 0, got {}", f.power));
+        c.fail(at + ".fresnel_approx.power", fmt::format("must be >= 0, got {}", f.power));
 }
 
 void check_reference(const Checker& c, const ReferenceSettings& r) {
@@ -161,10 +214,17 @@ int spp_side(long long spp) {
 void validate_scene(const Scene& scene) {
     const Checker c(scene.source);
     check_camera(c, scene.camera);
-    check_sphere(c, scene);
+    if (scene.objects.empty() || scene.objects.size() > static_cast<std::size_t>(kMaxObjects))
+        c.fail("objects", fmt::format("must hold 1 to {} objects, got {}", kMaxObjects, scene.objects.size()));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (scene.objects[i].shape == ShapeKind::sphere) check_sphere(c, scene, i);
+        else check_mesh(c, scene, i);
+        check_material(c, scene.objects[i].material, object_path(scene, i, "material"));
+    }
+    check_sphere_overlaps(c, scene);
+    check_objects_together(c, scene);
     check_environment(c, scene.environment);
     check_environment_distance(c, scene);
-    check_material(c, scene.material);
     check_reference(c, scene.reference);
     check_raster(c, scene);
 }

@@ -49,9 +49,9 @@ TEST(ReferenceDeterminism, PathModeIsBitwiseIdenticalAcrossRunsAndThreads) {
 TEST(ReferenceDeterminism, MeshWithDispersionIsBitwiseIdenticalAcrossRunsAndThreads) {
     Scene s = reference_scene(24, 24);
     s.reference.geometry = GeometryMode::mesh;
-    s.sphere.segments = 32;
-    s.sphere.rings = 16;
-    s.material.dispersion = glm::dvec3(1.50, 1.52, 1.55);
+    s.sphere().segments = 32;
+    s.sphere().rings = 16;
+    s.material().dispersion = glm::dvec3(1.50, 1.52, 1.55);
     s.reference.spp = 4;
     expect_reference_deterministic(s);
 }
@@ -82,8 +82,8 @@ Scene raster_scene() {
     s.camera.height = 64;
     s.environment.face_size = 32;
     s.raster.method = "dispersion";
-    s.material.dispersion = glm::dvec3(1.50, 1.52, 1.55);
-    s.material.normal_map.builtin = "bumps";
+    s.material().dispersion = glm::dvec3(1.50, 1.52, 1.55);
+    s.material().normal_map.builtin = "bumps";
     s.raster.msaa = 4;
     return s;
 }

@@ -51,18 +51,18 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     EXPECT_EQ(plain[0].scene.raster.method, "fresnel");
     EXPECT_EQ(plain[0].scene.raster.geometry, GeometryMode::mesh);
     EXPECT_EQ(plain[4].scene.raster.bounces, options.bounces);
-    scene.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
+    scene.material().dispersion = glm::dvec3(1.51, 1.52, 1.53);
     const auto dispersed = budget_ladder(scene, options);
     ASSERT_EQ(dispersed.size(), 7u);
-    EXPECT_FALSE(dispersed[4].scene.material.dispersion.has_value());
-    EXPECT_DOUBLE_EQ(dispersed[4].scene.material.ior, 1.52);  // the middle channel's index
-    EXPECT_TRUE(dispersed[5].scene.material.dispersion.has_value());
-    EXPECT_TRUE(dispersed[0].truth.material.dispersion.has_value());  // the truth keeps dispersion
+    EXPECT_FALSE(dispersed[4].scene.material().dispersion.has_value());
+    EXPECT_DOUBLE_EQ(dispersed[4].scene.material().ior, 1.52);  // the middle channel's index
+    EXPECT_TRUE(dispersed[5].scene.material().dispersion.has_value());
+    EXPECT_TRUE(dispersed[0].truth.material().dispersion.has_value());  // the truth keeps dispersion
 }
 
 TEST(BudgetLadder, RefusesAMirrorBadBouncesAndBadSizes) {
     Scene mirror = test::tiny_glass_scene();
-    mirror.material.kind = MaterialKind::mirror;
+    mirror.material().kind = MaterialKind::mirror;
     EXPECT_THROW(budget_ladder(mirror, {}), InputError);
     BudgetOptions options;
     options.bounces = 0;
@@ -96,8 +96,8 @@ namespace {
 // (Embree reference at 4 spp, OSMesa raster).
 nlohmann::ordered_json dispersion_budget(const glm::dvec3& channel_ior) {
     Scene scene = test::tiny_glass_scene(48);
-    scene.material.ior = channel_ior.y;
-    scene.material.dispersion = channel_ior;
+    scene.material().ior = channel_ior.y;
+    scene.material().dispersion = channel_ior;
     const std::string dir = test::make_temp_dir("budget_dispersion");
     auto budget = run_budget(scene, cheap_budget(dir));
     fs::remove_all(dir);

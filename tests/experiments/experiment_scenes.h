@@ -16,8 +16,8 @@ inline Scene tiny_glass_scene(int size = 32) {
     scene.environment.kind = EnvironmentKind::procedural;
     scene.environment.procedural = ProceduralEnv::sky;
     scene.environment.face_size = 32;
-    scene.sphere.segments = 48;
-    scene.sphere.rings = 24;
+    scene.sphere().segments = 48;
+    scene.sphere().rings = 24;
     return scene;
 }
 

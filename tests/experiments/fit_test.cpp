@@ -26,7 +26,7 @@ TEST(FitFresnel, RecoversKnownParametersOnASyntheticTarget) {
     scene.raster.geometry = GeometryMode::analytic;
     const Environment env = Environment::load(scene);
     Scene truth = scene;
-    truth.material.fresnel_approx = {0.1, 0.6, 2.5};  // inside [0, 1] over the sphere: no clamping
+    truth.material().fresnel_approx = {0.1, 0.6, 2.5};  // inside [0, 1] over the sphere: no clamping
     const Image target = render_raster(truth, env);
     const FresnelFit fit = fit_fresnel_approx(scene, env, target, FresnelApprox{}, 300);
     // The target is the renderer's own output, so the optimum's error is 0; the simplex stops

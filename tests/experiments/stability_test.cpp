@@ -24,8 +24,8 @@ TEST(StabilityPoints, OneAxisAtATimePerMethod) {
     ASSERT_EQ(points.size(), 2u * (2 + 2 + 1 + 1 + 2));
     EXPECT_EQ(points[2].params["axis"], "view");
     EXPECT_NE(points[2].scene.camera.target, points[0].scene.camera.target);
-    EXPECT_EQ(points[4].scene.sphere.segments, 8);
-    EXPECT_EQ(points[4].scene.sphere.rings, 4);
+    EXPECT_EQ(points[4].scene.sphere().segments, 8);
+    EXPECT_EQ(points[4].scene.sphere().rings, 4);
     EXPECT_EQ(points[5].params["environment.distance"], "infinite");
     EXPECT_FALSE(points[5].scene.environment.finite());
     EXPECT_EQ(points[6].params["axis"], "distance");

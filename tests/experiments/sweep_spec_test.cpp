@@ -31,7 +31,7 @@ TEST(SweepSpec, PointsAreTheCartesianProductWithTheFirstAxisSlowest) {
     EXPECT_EQ(points[0].params["material.ior"], 0.8);
     EXPECT_EQ(points[1].params["material.ior"], 1.33);
     EXPECT_EQ(points[5].params["raster.method"], "fresnel");
-    EXPECT_EQ(points[5].scene.material.ior, 1.33);
+    EXPECT_EQ(points[5].scene.material().ior, 1.33);
     EXPECT_EQ(points[5].scene.raster.method, "fresnel");
     EXPECT_EQ(points[5].scene.camera.width, 16);  // the base scene is kept under the axes
     for (std::size_t k = 0; k < points.size(); ++k) EXPECT_EQ(points[k].index, k);
@@ -88,7 +88,7 @@ TEST(SweepSpec, ReferenceCacheKeyIgnoresWhatOnlyTheRasterUses) {
     EXPECT_EQ(reference_cache_key(points[0].scene), reference_cache_key(points[2].scene));
     EXPECT_NE(reference_cache_key(points[0].scene), reference_cache_key(points[1].scene));
     Scene a = points[0].scene, b = points[0].scene;
-    b.material.fresnel_approx.scale = 4.0;
+    b.material().fresnel_approx.scale = 4.0;
     EXPECT_EQ(reference_cache_key(a), reference_cache_key(b));
     b.reference.spp = 64;
     EXPECT_NE(reference_cache_key(a), reference_cache_key(b));

@@ -57,12 +57,12 @@ Differences object_differences(const Scene& scene) {
         for (int x = 0; x < ref.width; ++x) {
             if (ref.at(x, y, rc) < 1.0f || approx.at(x, y, ac) < 1.0f) continue;
             const Ray ray = camera.ray(x + 0.5, y + 0.5);
-            const double impact = glm::length(glm::cross(ray.direction, scene.sphere.center - ray.origin)) / scene.sphere.radius;
+            const double impact = glm::length(glm::cross(ray.direction, scene.sphere().center - ray.origin)) / scene.sphere().radius;
             double d = 0.0;
             for (int c = 0; c < 3; ++c) d = std::max(d, double(std::abs(ref.at(x, y, c) - approx.at(x, y, c))));
             // For a bubble (ior < ior_outside) the first interface turns to total internal
             // reflection at b = ior/ior_outside, where the Fresnel weight has infinite slope.
-            const double critical = scene.material.ior / scene.material.ior_outside;
+            const double critical = scene.material().ior / scene.material().ior_outside;
             const bool near_critical = critical < 1.0 && std::abs(impact - critical) < 0.01;
             (impact > 0.98 || near_critical ? diffs.rim : diffs.interior).push_back(d);
         }
@@ -85,7 +85,7 @@ double quantile(std::vector<double> v, double q) {
 // Colour = direction: a smooth environment in [0, 1], so absolute differences are display units.
 TEST(Agreement, AnalyticReflectOnTheMirrorSphereMatchesTheReference) {
     Scene s = base_scene(EnvironmentKind::procedural);
-    s.material.kind = MaterialKind::mirror;
+    s.material().kind = MaterialKind::mirror;
     s.raster.method = "reflect";
     const Differences d = object_differences(s);
     ASSERT_GT(d.interior.size(), 2000u);  // the sphere covers ~35% of the 96^2 image
@@ -99,7 +99,7 @@ TEST(Agreement, AnalyticReflectOnTheMirrorSphereMatchesTheReference) {
 TEST(Agreement, SphereExactWithBouncesMatchesTheReferenceTo1Over255) {
     for (double ior : {1.52, 1.2, 0.8}) {
         Scene s = base_scene(EnvironmentKind::procedural);
-        s.material.ior = ior;
+        s.material().ior = ior;
         s.raster.method = "sphere-exact";
         s.raster.bounces = 8;
         const Differences d = object_differences(s);
@@ -117,7 +117,7 @@ TEST(Agreement, SphereExactWithBouncesMatchesTheReferenceTo1Over255) {
 // path in both renderers.
 TEST(Agreement, SphereExactWithDispersionMatchesTheReferenceOnTheCourtyard) {
     Scene s = base_scene(EnvironmentKind::equirect);
-    s.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
+    s.material().dispersion = glm::dvec3(1.51, 1.52, 1.53);
     s.raster.method = "sphere-exact";
     s.raster.bounces = 8;
     const Differences d = object_differences(s);

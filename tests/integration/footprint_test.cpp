@@ -103,7 +103,7 @@ TEST(MatchedFootprint, SphereExactDropsNoMoreThan1e5OfTheWeightByDefault) {
     scene.raster.method = "sphere-exact";
     scene.raster.geometry = GeometryMode::analytic;
     for (const double ior : {1.2, 1.52, 2.5}) {
-        scene.material.ior = ior;
+        scene.material().ior = ior;
         const Image image = render_raster(scene, Environment::load(scene));
         double worst = 0.0;
         for (int y = 0; y < 64; ++y)

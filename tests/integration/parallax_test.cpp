@@ -27,7 +27,7 @@ Scene mirror_room(double distance) {
     s.environment.procedural = ProceduralEnv::direction;  // every direction its own colour
     s.environment.face_size = 256;
     s.environment.distance = distance;
-    s.material.kind = MaterialKind::mirror;
+    s.material().kind = MaterialKind::mirror;
     s.reference.spp = 1;
     s.reference.environment = EnvironmentLookup::cube;
     s.raster.msaa = 1;
@@ -81,7 +81,7 @@ TEST(Parallax, AsTheRoomRecedesItBecomesTheDirectionOnlyLookup) {
     // than 1e-6.
     for (const double distance : {std::numeric_limits<double>::infinity(), 1e7}) {
         Scene s = mirror_room(distance);
-        s.material.kind = MaterialKind::glass;
+        s.material().kind = MaterialKind::glass;
         const Environment env = Environment::load(s);
         s.raster.method = "parallax";
         const Image corrected = render_raster(s, env);

@@ -104,7 +104,7 @@ PageLoad load(const std::string& page, const std::string& query) {
 Scene page_scene(const std::string& method, double bias) {
     Scene s = live_scene(load_scene(kScene), test_options());
     s.raster.method = method;
-    s.material.fresnel_approx.bias = bias;
+    s.material().fresnel_approx.bias = bias;
     return s;
 }
 
@@ -236,7 +236,7 @@ TEST(LiveDispersion, FirstFrameMatchesTheRasterWithTheScenesIndices) {
     ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
     const Scene s = live_scene(load_scene(kDispersionScene), test_options());
     ASSERT_EQ(s.raster.method, "dispersion");
-    ASSERT_TRUE(s.material.dispersion.has_value());
+    ASSERT_TRUE(s.material().dispersion.has_value());
     expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), "dispersion");
 }
 
@@ -246,9 +246,9 @@ TEST(LiveDispersion, FirstFrameMatchesTheRasterWithTheScenesIndices) {
 // fallback (measured 99.93% and 91.5%: the fallback moves about a fifth of the sphere's pixels).
 TEST(LiveDispersion, ThePageTakesTheScenesOwnIndicesNotBk7s) {
     Scene scene = load_scene(kDispersionScene);
-    scene.material.dispersion_glass = "F2";
-    scene.material.dispersion = sellmeier_indices("F2", scene.material.wavelengths_nm);
-    scene.material.ior = scene.material.dispersion->g;
+    scene.material().dispersion_glass = "F2";
+    scene.material().dispersion = sellmeier_indices("F2", scene.material().wavelengths_nm);
+    scene.material().ior = scene.material().dispersion->g;
     LiveOptions o = test_options();
     o.environments.clear();
     o.ior_grid.clear();  // only the scene's ior: three references
@@ -259,8 +259,8 @@ TEST(LiveDispersion, ThePageTakesTheScenesOwnIndicesNotBk7s) {
     ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
     const Scene own = live_scene(scene, o);
     Scene fallback = own;
-    const glm::dvec3 bk7 = sellmeier_indices("BK7", scene.material.wavelengths_nm);
-    fallback.material.dispersion = glm::dvec3(scene.material.ior) + bk7 - glm::dvec3(bk7.g);
+    const glm::dvec3 bk7 = sellmeier_indices("BK7", scene.material().wavelengths_nm);
+    fallback.material().dispersion = glm::dvec3(scene.material().ior) + bk7 - glm::dvec3(bk7.g);
     const Environment env = live_environment(own, o);
     expect_agreement(p.captures[0], render_raster(own, env), "dispersion, F2");
     const double with_fallback = agreement(p.captures[0], to_srgb8(render_raster(fallback, env)));

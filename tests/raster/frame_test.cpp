@@ -26,7 +26,7 @@ double coverage_sum(const Image& image) {
 // Area in pixels of the unit sphere's silhouette seen from distance 4 on the optical axis: a disc
 // of radius tan(asin(1/4)) / tan(fov/2) * height/2.
 double silhouette_area(const Scene& s) {
-    const double tan_alpha = std::tan(std::asin(s.sphere.radius / 4.0));
+    const double tan_alpha = std::tan(std::asin(s.sphere().radius / 4.0));
     const double rho = tan_alpha / std::tan(glm::radians(s.camera.fov_y) / 2.0) * s.camera.height / 2.0;
     return glm::pi<double>() * rho * rho;
 }
@@ -55,9 +55,9 @@ TEST(RasterFrame, FlagsPackedInAlphaDecodeToWholeSamplesPerFlag) {
     // must decode to whole samples, none above coverage; the rings' edges must show fractions
     // distinct from coverage in both flags, or the fields would not be kept apart.
     Scene s = small_scene(96, "fresnel");
-    s.material.ior = 1.0;
-    s.material.ior_outside = 1.33;
-    s.material.fresnel_approx = {0.1, 4.0, 5.0};
+    s.material().ior = 1.0;
+    s.material().ior_outside = 1.33;
+    s.material().fresnel_approx = {0.1, 4.0, 5.0};
     s.raster.geometry = GeometryMode::analytic;
     s.raster.msaa = 4;
     const Image image = render_raster(s, Environment::load(s));
@@ -85,8 +85,8 @@ TEST(RasterFrame, MeshSilhouetteLiesInsideTheSphere) {
     // by about (2 pi / segments)^2 / 6 of the disc for the equator-facing outline.
     Scene s = small_scene(128, "reflect");
     s.raster.msaa = 4;
-    s.sphere.segments = 12;
-    s.sphere.rings = 6;
+    s.sphere().segments = 12;
+    s.sphere().rings = 6;
     const double mesh = coverage_sum(render_raster(s, Environment::load(s)));
     EXPECT_LT(mesh, 0.99 * silhouette_area(s));
     EXPECT_GT(mesh, 0.90 * silhouette_area(s));

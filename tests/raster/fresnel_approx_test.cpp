@@ -20,7 +20,7 @@ TEST(SetFresnelApprox, MatchesAFreshRendererBitForBit) {
     const FresnelApprox changed{0.04, 0.96, 3.0};
     raster.set_fresnel_approx(changed);
     const Image after = raster.render();
-    scene.material.fresnel_approx = changed;
+    scene.material().fresnel_approx = changed;
     const Image fresh = render_raster(scene, env);
     EXPECT_EQ(after.pixels, fresh.pixels);
     // The parameters must reach the shader: a different bias changes the sphere's pixels.

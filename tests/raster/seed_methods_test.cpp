@@ -24,8 +24,8 @@ using glm::dvec3;
 // reflection where sin(incidence) > ior / ior_outside.
 Scene bubble_scene(bool guard) {
     Scene s = small_scene(96, "refract");
-    s.material.ior = 1.0;
-    s.material.ior_outside = 1.33;
+    s.material().ior = 1.0;
+    s.material().ior_outside = 1.33;
     s.raster.geometry = GeometryMode::analytic;
     s.raster.guard_tir = guard;
     return s;
@@ -38,15 +38,15 @@ long count_object_pixels(const Scene& s, const std::function<bool(double i_dot_n
     for (int j = 0; j < s.camera.height; ++j)
         for (int i = 0; i < s.camera.width; ++i) {
             const Ray ray = camera.ray(i + 0.5, j + 0.5);
-            const double t = hit_sphere(ray, s.sphere);
-            if (t > 0.0) n += counts(glm::dot(ray.direction, glm::normalize(ray.origin + t * ray.direction - s.sphere.center)));
+            const double t = hit_sphere(ray, s.sphere());
+            if (t > 0.0) n += counts(glm::dot(ray.direction, glm::normalize(ray.origin + t * ray.direction - s.sphere().center)));
         }
     return n;
 }
 
 // Object pixels whose centre ray meets total internal reflection at the entry.
 long expected_tir_pixels(const Scene& s) {
-    const double eta = s.material.ior_outside / s.material.ior;
+    const double eta = s.material().ior_outside / s.material().ior;
     return count_object_pixels(s, [&](double d) { return 1.0 - eta * eta * (1.0 - d * d) < 0.0; });
 }
 
@@ -85,7 +85,7 @@ TEST(SeedRefract, TheGuardReflectsAtTotalInternalReflectionAndLeavesNothingUndef
         for (int i = 0; i < image.width; ++i) {
             if (image.at(i, j, tir) == 0.0f) continue;
             const Ray ray = camera.ray(i + 0.5, j + 0.5);
-            const dvec3 n = glm::normalize(ray.origin + hit_sphere(ray, s.sphere) * ray.direction);
+            const dvec3 n = glm::normalize(ray.origin + hit_sphere(ray, s.sphere()) * ray.direction);
             const glm::vec3 mirror = env.radiance(glm::vec3(ray.direction - 2.0 * glm::dot(ray.direction, n) * n));
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(image.at(i, j, c), mirror[c], 1e-3) << i << "," << j;
         }
@@ -93,8 +93,8 @@ TEST(SeedRefract, TheGuardReflectsAtTotalInternalReflectionAndLeavesNothingUndef
 
 TEST(SeedRefract, OrdinaryGlassNeverMeetsTotalInternalReflection) {
     Scene s = bubble_scene(false);
-    s.material.ior = 1.52;
-    s.material.ior_outside = 1.0003;
+    s.material().ior = 1.52;
+    s.material().ior_outside = 1.0003;
     const RasterStats st = raster_stats(render_raster(s, Environment::load(s)));
     EXPECT_GT(st.object_pixels, 1000u);
     EXPECT_EQ(st.tir_pixels, 0u);
@@ -103,7 +103,7 @@ TEST(SeedRefract, OrdinaryGlassNeverMeetsTotalInternalReflection) {
 
 // Object pixels where bias + scale (1 + I.N)^power leaves [0, 1].
 long expected_clamped_pixels(const Scene& s) {
-    const auto& f = s.material.fresnel_approx;
+    const auto& f = s.material().fresnel_approx;
     return count_object_pixels(s, [&](double d) {
         const double k = f.bias + f.scale * std::pow(1.0 + d, f.power);
         return k > 1.0 || k < 0.0;
@@ -114,7 +114,7 @@ TEST(SeedFresnel, TheSeedsScaleFourSaturatesTheCoefficientOnTheRim) {
     // Seed figure 11: bias 0.1, scale 4, power 5. k > 1 once (1 + I.N)^5 > 0.225, i.e. I.N > -0.26.
     Scene s = small_scene(96, "fresnel");
     s.raster.geometry = GeometryMode::analytic;
-    s.material.fresnel_approx = {0.1, 4.0, 5.0};
+    s.material().fresnel_approx = {0.1, 4.0, 5.0};
     const RasterStats st = raster_stats(render_raster(s, Environment::load(s)));
     const long expected = expected_clamped_pixels(s);
     ASSERT_GT(expected, 100);
@@ -133,7 +133,7 @@ TEST(SeedFresnel, TheDefaultCoefficientNeverClamps) {
 
 TEST(SeedDispersion, EqualChannelIndicesGiveTheFresnelImageBitForBit) {
     Scene s = small_scene(64, "fresnel");
-    s.material.dispersion = dvec3(s.material.ior);
+    s.material().dispersion = dvec3(s.material().ior);
     const Environment env = Environment::load(s);
     const Image fresnel = render_raster(s, env);
     s.raster.method = "dispersion";
@@ -146,10 +146,10 @@ TEST(SeedDispersion, DistinctIndicesSeparateTheChannels) {
     // With the R index below the B index the red refraction bends less: the channels come from
     // different directions, so some object pixels differ from the single-index image per channel.
     Scene s = small_scene(64, "dispersion");
-    s.material.dispersion = dvec3(1.50, 1.52, 1.56);
+    s.material().dispersion = dvec3(1.50, 1.52, 1.56);
     const Environment env = Environment::load(s);
     const Image disp = render_raster(s, env);
-    s.material.dispersion = dvec3(1.52);
+    s.material().dispersion = dvec3(1.52);
     const Image plain = render_raster(s, env);
     double red = 0.0, green = 0.0;
     for (int j = 0; j < 64; ++j)
@@ -168,8 +168,8 @@ TEST(NormalMap, BumpedReflectionMatchesTheCpuFrameAndSampler) {
     // while llvmpipe's coarse acos() (not used, normal_map.glsl) gave 2e-3.
     Scene s = small_scene(128, "reflect");
     s.raster.geometry = GeometryMode::analytic;
-    s.material.normal_map.builtin = "waves";
-    s.material.normal_map.strength = 2.0;
+    s.material().normal_map.builtin = "waves";
+    s.material().normal_map.strength = 2.0;
     const Environment env = Environment::load(s);
     const NormalMap map = NormalMap::builtin("waves");
     const Image image = render_raster(s, RenderAssets(env, &map));
@@ -178,11 +178,11 @@ TEST(NormalMap, BumpedReflectionMatchesTheCpuFrameAndSampler) {
         image,
         [&](int i, int j) {
             const Ray ray = camera.ray(i + 0.5, j + 0.5);
-            const SurfaceFrame f = sphere_frame(ray.origin + hit_sphere(ray, s.sphere) * ray.direction);
+            const SurfaceFrame f = sphere_frame(ray.origin + hit_sphere(ray, s.sphere()) * ray.direction);
             const dvec3 n = perturb_normal(f, dvec3(map.sample(f.u, f.v)), 2.0);
             return env.radiance(glm::vec3(ray.direction - 2.0 * glm::dot(ray.direction, n) * n));
         },
-        [&](int i, int j) { return image.at(i, j, 3) == 1.0f && hit_sphere(camera.ray(i + 0.5, j + 0.5), s.sphere) > 0.0; });
+        [&](int i, int j) { return image.at(i, j, 3) == 1.0f && hit_sphere(camera.ray(i + 0.5, j + 0.5), s.sphere()) > 0.0; });
     ASSERT_GT(d.pixels, 3000);
     EXPECT_LE(d.mean_abs, 2e-4);
     ::testing::Test::RecordProperty("normal_map_reflect", fmt::format("mean {:.3g} max {:.3g}", d.mean_abs, d.max_abs));
@@ -195,12 +195,12 @@ TEST(FresnelExact, MatchesTheExactSingleInterfaceMix) {
     const Environment env = Environment::load(s);
     const Image image = render_raster(s, env);
     const Camera camera(s.camera);
-    const double n1 = s.material.ior_outside, n2 = s.material.ior;
+    const double n1 = s.material().ior_outside, n2 = s.material().ior;
     const DiffStats d = compare_to(
         image,
         [&](int i, int j) {
             const Ray ray = camera.ray(i + 0.5, j + 0.5);
-            const dvec3 n = glm::normalize(ray.origin + hit_sphere(ray, s.sphere) * ray.direction);
+            const dvec3 n = glm::normalize(ray.origin + hit_sphere(ray, s.sphere()) * ray.direction);
             const double c = -glm::dot(ray.direction, n), eta = n1 / n2;
             const double ct = std::sqrt(1.0 - eta * eta * (1.0 - c * c));
             const double rs = (n1 * c - n2 * ct) / (n1 * c + n2 * ct), rp = (n1 * ct - n2 * c) / (n1 * ct + n2 * c);
@@ -209,7 +209,7 @@ TEST(FresnelExact, MatchesTheExactSingleInterfaceMix) {
             const glm::vec3 refr = env.radiance(glm::vec3(eta * ray.direction + (eta * c - ct) * n));
             return glm::vec3(f) * refl + glm::vec3(1.0 - f) * refr;
         },
-        [&](int i, int j) { return image.at(i, j, 3) == 1.0f && hit_sphere(camera.ray(i + 0.5, j + 0.5), s.sphere) > 0.0; });
+        [&](int i, int j) { return image.at(i, j, 3) == 1.0f && hit_sphere(camera.ray(i + 0.5, j + 0.5), s.sphere()) > 0.0; });
     ASSERT_GT(d.pixels, 1500);
     EXPECT_LE(d.mean_abs, 1e-4);  // float shader arithmetic only
 }

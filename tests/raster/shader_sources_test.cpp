@@ -21,11 +21,11 @@ TEST(ShaderSources, EveryProgramBuildsForGl45AndGlslEs300) {
             if (method == "background") continue;
             for (int switches = 0; switches < 32; switches += 7) {  // a spread of define combinations
                 Scene s = test::small_scene(8, method);
-                if (switches & 1) s.material.normal_map.builtin = "waves";
+                if (switches & 1) s.material().normal_map.builtin = "waves";
                 if (switches & 2) s.raster.geometry = GeometryMode::analytic;
                 if (switches & 4) s.raster.guard_tir = true;
-                if (switches & 8) s.material.dispersion = glm::dvec3(1.5, 1.52, 1.54);
-                if (switches & 16) s.material.polarization = Polarization::average;
+                if (switches & 8) s.material().dispersion = glm::dvec3(1.5, 1.52, 1.54);
+                if (switches & 16) s.material().polarization = Polarization::average;
                 EXPECT_NO_THROW(GlProgram(method, sphere_vertex(target), sphere_fragment(s, target)))
                     << method << " switches " << switches << (target == ShaderTarget::es300 ? " es300" : " gl45");
             }

@@ -42,19 +42,19 @@ glm::vec3 radiance(const Environment& env, const dvec3& d) { return env.radiance
 // The glass sphere along one eye ray, s and p carried separately (the path stays in one plane of
 // incidence), `bounces` internal reflections.
 glm::vec3 glass_path(const Scene& s, const Environment& env, const Ray& ray, double t, int bounces) {
-    const double n_out = s.material.ior_outside, n_in = s.material.ior;
+    const double n_out = s.material().ior_outside, n_in = s.material().ior;
     dvec3 p = ray.origin + t * ray.direction;
-    dvec3 n = (p - s.sphere.center) / s.sphere.radius;
+    dvec3 n = (p - s.sphere().center) / s.sphere().radius;
     const glm::dvec2 r0 = fresnel(-glm::dot(ray.direction, n), n_out, n_in);
     glm::dvec3 colour = 0.5 * (r0.x + r0.y) * glm::dvec3(radiance(env, reflect_dir(ray.direction, n)));
     glm::dvec2 w = glm::dvec2(1.0) - r0;
     dvec3 d = refract_dir(ray.direction, n, n_out / n_in);
     for (int k = 0; k <= bounces; ++k) {
-        const dvec3 f = p - s.sphere.center;
+        const dvec3 f = p - s.sphere().center;
         const double b = glm::dot(f, d);
         // Projected back onto the sphere: otherwise the rounding error in |n| grows at every bounce.
-        n = glm::normalize(p + (-b + std::sqrt(std::max(b * b - (glm::dot(f, f) - s.sphere.radius * s.sphere.radius), 0.0))) * d - s.sphere.center);
-        p = s.sphere.center + s.sphere.radius * n;
+        n = glm::normalize(p + (-b + std::sqrt(std::max(b * b - (glm::dot(f, f) - s.sphere().radius * s.sphere().radius), 0.0))) * d - s.sphere().center);
+        p = s.sphere().center + s.sphere().radius * n;
         const glm::dvec2 r = fresnel(glm::dot(d, n), n_in, n_out);
         if (r.x < 1.0)
             colour += 0.5 * (w.x * (1.0 - r.x) + w.y * (1.0 - r.y)) * glm::dvec3(radiance(env, refract_dir(d, -n, n_in / n_out)));
@@ -75,7 +75,7 @@ Agreement agree(const Scene& scene, const std::function<glm::vec3(const Environm
     const Image image = render_raster(scene, env);
     const Camera camera(scene.camera);
     const int cov = image.channel_index("coverage");
-    const auto hit = [&](int i, int j) { return hit_sphere(camera.ray(i + 0.5, j + 0.5), scene.sphere); };
+    const auto hit = [&](int i, int j) { return hit_sphere(camera.ray(i + 0.5, j + 0.5), scene.sphere()); };
     const DiffStats d = compare_to(
         image, [&](int i, int j) { return truth(env, camera.ray(i + 0.5, j + 0.5), hit(i, j)); },
         [&](int i, int j) { return image.at(i, j, cov) == 1.0f && hit(i, j) > 0.0; });
@@ -93,7 +93,7 @@ Scene courtyard_scene(int size, const std::string& method) {
 TEST(SphereOptics, AnalyticReflectMatchesMirrorSphereWithinOneThousandth) {
     // Issue bound: with the exact silhouette only float arithmetic is left, <= 1/1000 mean.
     Scene s = courtyard_scene(128, "reflect");
-    s.material.kind = MaterialKind::mirror;
+    s.material().kind = MaterialKind::mirror;
     s.raster.geometry = GeometryMode::analytic;
     const Agreement a = agree(s, [](const Environment& env, const Ray& ray, double t) {
         const dvec3 n = ray.origin + t * ray.direction;  // unit sphere at the origin
@@ -109,18 +109,18 @@ TEST(SphereOptics, MeshReflectKeepsATessellationErrorAboveTheAnalyticOne) {
     // its mean error must exceed the analytic silhouette's by a wide margin (an accidental switch
     // of geometry shows), while the finer default tessellation stays close.
     Scene s = courtyard_scene(128, "reflect");
-    s.material.kind = MaterialKind::mirror;
+    s.material().kind = MaterialKind::mirror;
     const auto mirror = [](const Environment& env, const Ray& ray, double t) {
         return radiance(env, reflect_dir(ray.direction, glm::normalize(ray.origin + t * ray.direction)));
     };
     s.raster.geometry = GeometryMode::analytic;
     const double analytic = agree(s, mirror).diff.mean_abs;
     s.raster.geometry = GeometryMode::mesh;
-    s.sphere.segments = 16;
-    s.sphere.rings = 8;
+    s.sphere().segments = 16;
+    s.sphere().rings = 8;
     const double coarse = agree(s, mirror).diff.mean_abs;
-    s.sphere.segments = 256;
-    s.sphere.rings = 128;
+    s.sphere().segments = 256;
+    s.sphere().rings = 128;
     const double fine = agree(s, mirror).diff.mean_abs;
     EXPECT_GT(coarse, 10.0 * analytic);
     EXPECT_LT(fine, coarse / 4.0);
@@ -168,7 +168,7 @@ TEST(SphereOptics, TheSeedsMethodsKeepTheirHonestErrorAgainstTheGlassPath) {
     const double exact = sphere_exact_agreement(64, 16, 64).diff.mean_abs;
     for (const auto& [method, measured] : seed) {
         Scene s = courtyard_scene(64, method);
-        s.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
+        s.material().dispersion = glm::dvec3(1.51, 1.52, 1.53);
         s.raster.geometry = GeometryMode::analytic;
         const double mean = agree(s, [&](const Environment& env, const Ray& ray, double t) {
                                 return glass_path(s, env, ray, t, 64);

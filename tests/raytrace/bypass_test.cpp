@@ -102,7 +102,7 @@ void expect_columns_match_rays(GeometryMode mode, unsigned seed) {
     }
     const std::size_t n = rays.size();
     std::vector<double> ox(n), oy(n), oz(n), dx(n), dy(n), dz(n), t(n), px(n), py(n), pz(n), gx(n), gy(n), gz(n), sx(n), sy(n), sz(n);
-    std::vector<int> leaving(n), primitive(n);
+    std::vector<int> leaving(n), primitive(n), object(n);
     std::vector<char> hit(n);
     for (std::size_t k = 0; k < n; ++k) {
         ox[k] = rays[k].origin.x, oy[k] = rays[k].origin.y, oz[k] = rays[k].origin.z;
@@ -111,7 +111,7 @@ void expect_columns_match_rays(GeometryMode mode, unsigned seed) {
     }
     caster.cast(RayColumns{ox.data(), oy.data(), oz.data(), dx.data(), dy.data(), dz.data(), leaving.data()}, n,
                 HitColumns{hit.data(), t.data(), px.data(), py.data(), pz.data(), gx.data(), gy.data(), gz.data(), sx.data(),
-                           sy.data(), sz.data(), primitive.data()});
+                           sy.data(), sz.data(), primitive.data(), object.data()});
     std::vector<std::optional<SurfaceHit>> expected(n);
     caster.cast(rays.data(), n, expected.data());
     int differ = 0, hits = 0;

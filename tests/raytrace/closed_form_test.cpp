@@ -105,11 +105,11 @@ struct Case {
 
 Scene case_scene(const Case& c) {
     Scene s = test::small_scene(40, 40);
-    s.material.ior_outside = c.ior_outside;
-    s.material.ior = c.ior.x;
-    if (c.ior.x != c.ior.y || c.ior.y != c.ior.z) s.material.dispersion = c.ior;
-    s.material.absorption = glm::dvec3(c.sigma);
-    s.material.polarization = c.polarization;
+    s.material().ior_outside = c.ior_outside;
+    s.material().ior = c.ior.x;
+    if (c.ior.x != c.ior.y || c.ior.y != c.ior.z) s.material().dispersion = c.ior;
+    s.material().absorption = glm::dvec3(c.sigma);
+    s.material().polarization = c.polarization;
     s.reference.min_weight = 1e-9;
     s.reference.max_depth = 200;
     return s;
@@ -134,7 +134,7 @@ TEST_P(ClosedFormSphere, EveryOutgoingRayMatchesDirectionAndWeights) {
     const Scene scene = case_scene(c);
     const Environment env = Environment::load(scene);
     const ReferenceRenderer renderer(scene, env);
-    const glm::dvec3 ior = scene.channel_ior();
+    const glm::dvec3 ior = scene.material().channel_ior();
     // Impact parameters from the centre to within 1e-6 of the rim (grazing incidence).
     for (double x : {0.0, 0.1, 0.37, 0.62, 0.8, 0.93, 0.99, 0.9999, 0.999999}) {
         // From distance 4 at angle asin(x / 4) off the centre: impact parameter x, plane tilted 0.3 rad.
@@ -167,7 +167,7 @@ TEST_P(ClosedFormSphere, EveryPixelAgreesToOnePartIn1e5) {
     const ReferenceRenderer renderer(scene, env);
     const ReferenceImage ref = renderer.render();
     const Camera& cam = renderer.camera();
-    const glm::dvec3 ior = scene.channel_ior();
+    const glm::dvec3 ior = scene.material().channel_ior();
     int sphere_pixels = 0;
     for (int y = 0; y < cam.height(); ++y)
         for (int x = 0; x < cam.width(); ++x) {
@@ -197,7 +197,7 @@ INSTANTIATE_TEST_SUITE_P(Ior, ClosedFormSphere, ::testing::ValuesIn(kCases), [](
 
 TEST(ClosedFormMirror, ChromeSphereReflectsEveryRayOnceWithWeightOne) {
     Scene scene = test::small_scene(24, 24);
-    scene.material.kind = MaterialKind::mirror;
+    scene.material().kind = MaterialKind::mirror;
     const Environment env = Environment::load(scene);
     const ReferenceRenderer renderer(scene, env);
     for (double x : {0.0, 0.5, 0.97, 0.99999}) {

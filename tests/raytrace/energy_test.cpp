@@ -41,29 +41,29 @@ TEST(Energy, BranchWeightsPlusTailSumToOne) {
 
 TEST(Energy, ConservedForBubbleDispersionAveragedAndMirror) {
     Scene bubble = test::white_scene(24, 24);
-    bubble.material.ior = 1.0;
-    bubble.material.ior_outside = 1.33;
+    bubble.material().ior = 1.0;
+    bubble.material().ior_outside = 1.33;
     expect_conserved(bubble, "bubble");
     Scene disp = test::white_scene(24, 24);
-    disp.material.dispersion = glm::dvec3(1.5, 1.6, 1.7);
+    disp.material().dispersion = glm::dvec3(1.5, 1.6, 1.7);
     expect_conserved(disp, "dispersion");
     Scene avg = test::white_scene(24, 24);
-    avg.material.polarization = Polarization::average;
+    avg.material().polarization = Polarization::average;
     expect_conserved(avg, "average");
     Scene mirror = test::white_scene(24, 24);
-    mirror.material.kind = MaterialKind::mirror;
+    mirror.material().kind = MaterialKind::mirror;
     expect_conserved(mirror, "mirror");
 }
 
 TEST(Energy, ConservedWithNormalMapAndMesh) {
     Scene bumps = test::white_scene(24, 24);
-    bumps.material.normal_map.builtin = "bumps";
-    bumps.material.normal_map.strength = 4.0;
+    bumps.material().normal_map.builtin = "bumps";
+    bumps.material().normal_map.strength = 4.0;
     expect_conserved(bumps, "normal map");
     Scene mesh = test::white_scene(24, 24);
     mesh.reference.geometry = GeometryMode::mesh;
-    mesh.sphere.segments = 24;
-    mesh.sphere.rings = 12;
+    mesh.sphere().segments = 24;
+    mesh.sphere().rings = 12;
     expect_conserved(mesh, "mesh");
 }
 
@@ -109,7 +109,7 @@ TEST(Energy, WhiteEnvironmentRendersOneMinusTheReportedTail) {
 
 TEST(Energy, AbsorptionOnlyRemovesLight) {
     Scene scene = test::white_scene(16, 16);
-    scene.material.absorption = glm::dvec3(0.0, 0.5, 3.0);
+    scene.material().absorption = glm::dvec3(0.0, 0.5, 3.0);
     const Environment env = Environment::load(scene);
     const ReferenceRenderer renderer(scene, env);
     const RayTree tree = renderer.trace(Ray{glm::dvec3(0.0, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
@@ -138,8 +138,8 @@ TEST_P(WhiteFurnace, EveryPixelWithinOnePartIn1e5AtTheDefaults) {
     scene.camera.width = scene.camera.height = 64;
     scene.environment.kind = EnvironmentKind::constant;
     scene.environment.constant = glm::dvec3(1.0);
-    scene.material.ior = GetParam().ior;
-    scene.material.ior_outside = GetParam().outside;
+    scene.material().ior = GetParam().ior;
+    scene.material().ior_outside = GetParam().outside;
     const Environment env = Environment::load(scene);
     const ReferenceImage out = ReferenceRenderer(scene, env).render();
     double worst = 0.0;

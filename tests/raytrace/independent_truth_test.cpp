@@ -106,8 +106,8 @@ TEST_P(IndependentTruth, ReferenceWithSourceEnvironmentAgreesWithAnIndependentTr
     scene.environment.kind = EnvironmentKind::equirect;
     scene.environment.equirect = std::string("env/") + k.file;
     scene.environment.rotation_deg = k.rotation_deg;
-    scene.material.ior = k.ior;
-    scene.material.ior_outside = k.ior_outside;
+    scene.material().ior = k.ior;
+    scene.material().ior_outside = k.ior_outside;
     scene.reference.spp = 4;
     scene.reference.sampling = PixelSampling::grid;
     const Environment env = Environment::load(scene);

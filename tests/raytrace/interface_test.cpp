@@ -171,8 +171,8 @@ constexpr int kRandomCases = 20000;  // ~300 blocks per material; a few ms each
 
 Scene material_scene(double ior, double outside) {
     Scene s = test::small_scene();
-    s.material.ior = ior;
-    s.material.ior_outside = outside;
+    s.material().ior = ior;
+    s.material().ior_outside = outside;
     return s;
 }
 
@@ -193,29 +193,29 @@ TEST(InterfaceLoop, BubbleGivesTheScalarInterfaceBits) {
 
 TEST(InterfaceLoop, DispersionWithAbsorptionGivesTheScalarInterfaceBits) {
     Scene s = material_scene(1.52, 1.0003);
-    s.material.dispersion = glm::dvec3(1.51, 1.52, 1.53);
-    s.material.absorption = glm::dvec3(0.4, 0.15, 0.0);
+    s.material().dispersion = glm::dvec3(1.51, 1.52, 1.53);
+    s.material().absorption = glm::dvec3(0.4, 0.15, 0.0);
     ASSERT_EQ(SceneOptics(s).optics.groups.size(), 3u);
     EXPECT_EQ(mismatches(s, all_cases(s, kRandomCases)), 0);
 }
 
 TEST(InterfaceLoop, MirrorGivesTheScalarInterfaceBits) {
     Scene s = material_scene(1.5, 1.0);
-    s.material.kind = MaterialKind::mirror;
+    s.material().kind = MaterialKind::mirror;
     EXPECT_EQ(mismatches(s, all_cases(s, kRandomCases)), 0);
 }
 
 TEST(InterfaceLoop, PolarisationAverageGivesTheScalarInterfaceBits) {
     Scene s = material_scene(2.42, 1.0);
-    s.material.polarization = Polarization::average;
+    s.material().polarization = Polarization::average;
     EXPECT_EQ(mismatches(s, all_cases(s, kRandomCases)), 0);
 }
 
 TEST(InterfaceLoop, NormalMapGivesTheScalarInterfaceBits) {
     Scene s = material_scene(1.52, 1.0);
-    s.material.normal_map.builtin = "bumps";
-    s.material.normal_map.strength = 4.0;  // steep enough that mapped normals face away from some rays
-    s.material.absorption = glm::dvec3(0.1);
+    s.material().normal_map.builtin = "bumps";
+    s.material().normal_map.strength = 4.0;  // steep enough that mapped normals face away from some rays
+    s.material().absorption = glm::dvec3(0.1);
     EXPECT_EQ(mismatches(s, all_cases(s, kRandomCases)), 0);
 }
 

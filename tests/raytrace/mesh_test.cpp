@@ -25,8 +25,8 @@ TEST(MeshMode, ConvergesToTheAnalyticSphere) {
     scene.reference.geometry = GeometryMode::mesh;
     double previous = 1e9;
     for (int segs : {16, 64, 256}) {
-        scene.sphere.segments = segs;
-        scene.sphere.rings = segs / 2;
+        scene.sphere().segments = segs;
+        scene.sphere().rings = segs / 2;
         const double e = rms_rgb(ReferenceRenderer(scene, env).render().image, analytic);
         // Faceting error shrinks with the facet size: at least 2x per 4x refinement.
         EXPECT_LT(e, previous / 2.0) << segs;

@@ -78,8 +78,8 @@ TEST(NearbyEnvironment, AMillionRadiiAwayItIsTheInfiniteEnvironment) {
 
 TEST(NearbyEnvironment, OffCentreMirrorReflectsWhatTheSphereAroundItShows) {
     Scene s = test::small_scene(48, 48);
-    s.material.kind = MaterialKind::mirror;
-    s.sphere.center = glm::dvec3(0.6, 0.2, 0.0);
+    s.material().kind = MaterialKind::mirror;
+    s.sphere().center = glm::dvec3(0.6, 0.2, 0.0);
     s.environment.distance = 5.0;
     s.environment.center = glm::dvec3(-0.5, 0.3, 0.2);
     const Environment env = Environment::load(s);
@@ -90,13 +90,13 @@ TEST(NearbyEnvironment, OffCentreMirrorReflectsWhatTheSphereAroundItShows) {
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             const Ray ray = camera.ray(x + 0.5, y + 0.5);
-            const glm::dvec3 f = ray.origin - s.sphere.center;
+            const glm::dvec3 f = ray.origin - s.sphere().center;
             const double b = glm::dot(f, ray.direction), disc = b * b - (glm::dot(f, f) - 1.0);
             if (std::abs(disc) < 1e-6) continue;  // tangent rays: hit or miss is a rounding decision
             glm::dvec3 origin = ray.origin, direction = ray.direction;
             if (disc > 0.0) {  // an ideal mirror: the whole path is the one reflection
                 origin = ray.origin + (-b - std::sqrt(disc)) * ray.direction;
-                const glm::dvec3 n = glm::normalize(origin - s.sphere.center);
+                const glm::dvec3 n = glm::normalize(origin - s.sphere().center);
                 direction = ray.direction - 2.0 * glm::dot(ray.direction, n) * n;
                 ++mirrored;
             }
@@ -125,7 +125,7 @@ TEST(NearbyEnvironment, MovingCameraAndSphereTogetherChangesTheImageOnlyWhenTheE
     Scene moved = s;
     moved.camera.eye += offset;
     moved.camera.target += offset;
-    moved.sphere.center += offset;
+    moved.sphere().center += offset;
     const Environment env = Environment::load(s);
     const auto render = [&](const Scene& scene) { return ReferenceRenderer(scene, env).render().image; };
     EXPECT_LT(mean_abs_difference(render(s), render(moved)), 1e-7);  // float rounding of a few pixels

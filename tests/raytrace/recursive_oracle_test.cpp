@@ -49,7 +49,7 @@ struct OracleTree {
 class RecursiveTracer {
 public:
     RecursiveTracer(const Scene& scene, const NormalMap* normal_map)
-        : m_settings(scene.reference), m_caster(scene.sphere, scene.reference.geometry), m_optics(scene, normal_map) {}
+        : m_settings(scene.reference), m_caster(scene.sphere(), scene.reference.geometry), m_optics(scene, normal_map) {}
 
     OracleTree trace(const Ray& ray, const CounterRng& rng) const {
         OracleTree tree;
@@ -146,6 +146,7 @@ Image oracle_image(const Scene& scene, const Environment& env, const NormalMap* 
             for (int k = 0; k < 6; ++k) image.at(x, y, k) = static_cast<float>(values[k]);
             for (int o = 0; o < 4; ++o)
                 for (int k = 0; k < 3; ++k) image.at(x, y, image.channel_index("order0.R") + 3 * o + k) = static_cast<float>(orders[o][k]);
+            image.at(x, y, image.channel_index("object_id")) = tree.hit ? 0.0f : -1.0f;  // the one sphere, or none
         }
     return image;
 }
@@ -191,28 +192,28 @@ const RegressionScene kRegressionScenes[] = {
     {"CourtyardGlass", [](Scene&) {}},
     {"DispersionWithAbsorption",
      [](Scene& s) {
-         s.material.dispersion = glm::dvec3(1.5143, 1.5187, 1.5224);  // BK7 at 656, 546, 486 nm
-         s.material.absorption = glm::dvec3(0.4, 0.15, 0.05);
+         s.material().dispersion = glm::dvec3(1.5143, 1.5187, 1.5224);  // BK7 at 656, 546, 486 nm
+         s.material().absorption = glm::dvec3(0.4, 0.15, 0.05);
      }},
     {"BubbleWithTotalInternalReflection",
      [](Scene& s) {
-         s.material.ior = 1.0;
-         s.material.ior_outside = 1.33;
+         s.material().ior = 1.0;
+         s.material().ior_outside = 1.33;
          s.reference.max_depth = 7;
      }},
-    {"Mirror", [](Scene& s) { s.material.kind = MaterialKind::mirror; }},
-    {"NormalMap", [](Scene& s) { s.material.normal_map.builtin = "bumps"; }},
+    {"Mirror", [](Scene& s) { s.material().kind = MaterialKind::mirror; }},
+    {"NormalMap", [](Scene& s) { s.material().normal_map.builtin = "bumps"; }},
     {"PathModeWithAbsorption",
      [](Scene& s) {
          s.reference.mode = TransportMode::path;
-         s.material.absorption = glm::dvec3(0.2, 0.1, 0.0);
+         s.material().absorption = glm::dvec3(0.2, 0.1, 0.0);
      }},
     {"MeshGeometry", [](Scene& s) { s.reference.geometry = GeometryMode::mesh; }},
     {"MeshWithNormalMapInPathMode",
      [](Scene& s) {
          s.reference.geometry = GeometryMode::mesh;
          s.reference.mode = TransportMode::path;
-         s.material.normal_map.builtin = "bumps";
+         s.material().normal_map.builtin = "bumps";
      }},
     {"NearbyEnvironmentOffCentre",
      [](Scene& s) {  // the courtyard on a sphere of radius 6 about a point beside the glass
@@ -222,7 +223,7 @@ const RegressionScene kRegressionScenes[] = {
     {"NearbyEnvironmentMesh",
      [](Scene& s) {
          s.environment.distance = 8.0;
-         s.sphere.center = glm::dvec3(0.5, 0.0, 0.0);
+         s.sphere().center = glm::dvec3(0.5, 0.0, 0.0);
          s.reference.geometry = GeometryMode::mesh;
      }},
 };

@@ -143,17 +143,17 @@ TEST(RobustRays, ImpossibleSettingsAreInputErrors) {
     scene.reference.spp = 0;
     EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
     scene = test::small_scene(4, 4);
-    scene.material.ior_outside = -1.0;
+    scene.material().ior_outside = -1.0;
     EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
     scene = test::small_scene(4, 4);
-    scene.material.dispersion = glm::dvec3(1.5, 0.0, 1.5);
+    scene.material().dispersion = glm::dvec3(1.5, 0.0, 1.5);
     EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
 }
 
 // Eye 1e-4 above the surface, looking along it: nearly every hit is grazing.
 Scene grazing_view(double ior) {
     Scene s = test::small_scene(16, 16);
-    s.material.ior = ior;
+    s.material().ior = ior;
     s.camera.eye = glm::dvec3(0.0, 0.0, 1.0001);
     s.camera.target = glm::dvec3(0.0, -1.0, 1.0001);
     s.camera.up = glm::dvec3(0.0, 0.0, 1.0);
@@ -168,21 +168,21 @@ TEST(RobustRays, NoNaNOrInfOverIorSweepAndGrazingViews) {
     };
     for (double ior = 0.5; ior <= 3.0 + 1e-9; ior += 0.25) {
         Scene far = test::small_scene(16, 16);
-        far.material.ior = ior;
+        far.material().ior = ior;
         ASSERT_EQ(nonfinite_in_render(far), 0u) << "ior " << ior;
         Scene grazing = grazing_view(ior);
-        grazing.material.absorption = glm::dvec3(0.1);
+        grazing.material().absorption = glm::dvec3(0.1);
         ASSERT_EQ(nonfinite_in_render(grazing), 0u) << "grazing, ior " << ior;
     }
     Scene opaque = test::small_scene(16, 16);  // absorption underflows every internal path to 0
-    opaque.material.absorption = glm::dvec3(1e6);
+    opaque.material().absorption = glm::dvec3(1e6);
     opaque.reference.mode = TransportMode::path;
     ASSERT_EQ(nonfinite_in_render(opaque), 0u) << "opaque, path mode";
     const NormalMap noise = NormalMap::builtin("noise");
     for (double ior : {0.5, 1.0, 1.5, 3.0}) {
         Scene grazing = grazing_view(ior);
-        grazing.material.normal_map.builtin = "noise";
-        grazing.material.normal_map.strength = 16.0;
+        grazing.material().normal_map.builtin = "noise";
+        grazing.material().normal_map.strength = 16.0;
         ASSERT_EQ(count_nonfinite(ReferenceRenderer(grazing, RenderAssets(env, &noise)).render().image), 0u)
             << "grazing with a strong normal map, ior " << ior;
     }

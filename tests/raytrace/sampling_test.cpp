@@ -117,12 +117,12 @@ void expect_path_matches_split(Scene scene, const char* what) {
 TEST(PathMode, ExpectationEqualsTheSplitRayTree) {
     expect_path_matches_split(test::small_scene(), "glass");
     Scene mixed = test::small_scene();
-    mixed.material.dispersion = glm::dvec3(1.45, 1.6, 1.9);
-    mixed.material.absorption = glm::dvec3(0.2, 0.6, 1.0);
+    mixed.material().dispersion = glm::dvec3(1.45, 1.6, 1.9);
+    mixed.material().absorption = glm::dvec3(0.2, 0.6, 1.0);
     expect_path_matches_split(mixed, "dispersion and absorption");
     Scene bubble = test::small_scene();
-    bubble.material.ior = 1.0;
-    bubble.material.ior_outside = 1.33;
+    bubble.material().ior = 1.0;
+    bubble.material().ior_outside = 1.33;
     expect_path_matches_split(bubble, "bubble");
 }
 

@@ -18,7 +18,7 @@ Scene small_scene() {
 TEST(SceneAssets, LoadsTheNormalMapExactlyWhenTheMaterialNamesOne) {
     Scene s = small_scene();
     EXPECT_FALSE(SceneAssets::load(s).normal_map.has_value());
-    s.material.normal_map.builtin = "tiles";
+    s.material().normal_map.builtin = "tiles";
     const SceneAssets assets = SceneAssets::load(s);
     ASSERT_TRUE(assets.normal_map.has_value());
     // The same texels the built-in generator gives: the assets hold the material's map, not another.
@@ -34,7 +34,7 @@ TEST(SceneAssets, AMissingOrUnnamedNormalMapIsRefused) {
     EXPECT_NO_THROW(check_render_assets(s, plain));
     const NormalMap map = NormalMap::builtin("waves", 16, 8);
     EXPECT_THROW(check_render_assets(s, RenderAssets(plain.environment, &map)), Error);
-    s.material.normal_map.builtin = "waves";
+    s.material().normal_map.builtin = "waves";
     EXPECT_THROW(check_render_assets(s, plain), Error);
     EXPECT_NO_THROW(check_render_assets(s, RenderAssets(plain.environment, &map)));
 }

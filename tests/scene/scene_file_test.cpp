@@ -32,14 +32,14 @@ TEST(SceneFile, EmptyObjectGivesTheDocumentedDefaults) {
     EXPECT_EQ(s.camera.eye, glm::dvec3(0, 0, 4));
     EXPECT_EQ(s.camera.fov_y, 40.0);
     EXPECT_EQ(s.camera.width, 512);
-    EXPECT_EQ(s.sphere.radius, 1.0);
-    EXPECT_EQ(s.material.kind, MaterialKind::glass);
-    EXPECT_EQ(s.material.ior, 1.52);
-    EXPECT_EQ(s.material.ior_outside, 1.0003);
-    EXPECT_EQ(s.material.fresnel_approx.bias, 0.0);
-    EXPECT_EQ(s.material.fresnel_approx.scale, 1.0);
-    EXPECT_EQ(s.material.fresnel_approx.power, 5.0);
-    EXPECT_FALSE(s.material.dispersion.has_value());
+    EXPECT_EQ(s.sphere().radius, 1.0);
+    EXPECT_EQ(s.material().kind, MaterialKind::glass);
+    EXPECT_EQ(s.material().ior, 1.52);
+    EXPECT_EQ(s.material().ior_outside, 1.0003);
+    EXPECT_EQ(s.material().fresnel_approx.bias, 0.0);
+    EXPECT_EQ(s.material().fresnel_approx.scale, 1.0);
+    EXPECT_EQ(s.material().fresnel_approx.power, 5.0);
+    EXPECT_FALSE(s.material().dispersion.has_value());
     EXPECT_EQ(s.environment.kind, EnvironmentKind::procedural);
 }
 
@@ -77,10 +77,10 @@ TEST(SceneFile, ErrorsNameTheJsonPathAndTheProblem) {
 
 TEST(SceneFile, NamedGlassDispersionUsesSellmeierAtTheDocumentedWavelengths) {
     const Scene s = parse(R"({"material": {"dispersion": {"glass": "BK7"}}})");
-    ASSERT_TRUE(s.material.dispersion.has_value());
-    EXPECT_DOUBLE_EQ(s.material.dispersion->x, sellmeier_index("BK7", 700.0));
-    EXPECT_DOUBLE_EQ(s.material.dispersion->z, sellmeier_index("BK7", 435.8));
-    EXPECT_EQ(s.channel_ior(), *s.material.dispersion);
+    ASSERT_TRUE(s.material().dispersion.has_value());
+    EXPECT_DOUBLE_EQ(s.material().dispersion->x, sellmeier_index("BK7", 700.0));
+    EXPECT_DOUBLE_EQ(s.material().dispersion->z, sellmeier_index("BK7", 435.8));
+    EXPECT_EQ(s.material().channel_ior(), *s.material().dispersion);
 }
 
 TEST(SceneFile, OrbitIsAppliedBeforeTheInsideTheSphereCheck) {

@@ -70,8 +70,8 @@ const std::vector<std::string> kRefractive = {"refract", "fresnel", "dispersion"
 const std::vector<std::string> kSeedFaithful = {"refract", "fresnel", "dispersion"};
 
 void set_ior(Scene& s, double ior) {
-    s.material.ior = ior;
-    s.material.dispersion = glm::dvec3(0.98 * ior, ior, 1.02 * ior);
+    s.material().ior = ior;
+    s.material().dispersion = glm::dvec3(0.98 * ior, ior, 1.02 * ior);
 }
 
 Image raster(Scene s, const std::string& method, const Environment& env) {
@@ -103,7 +103,7 @@ std::vector<View> extreme_views() {
     views.push_back({"sphere filling the view", fill, kSize * kSize - 0.5, kSize * kSize});
     // Radius 4 tan(1.25 deg) = 0.0873: a disc of 2 pixels in diameter (1.25 deg per pixel), pi px^2.
     Scene tiny = base_scene();
-    tiny.sphere.radius = 0.0873;
+    tiny.sphere().radius = 0.0873;
     views.push_back({"sphere of two pixels", tiny, 1.0, 8.0});
     // Eye 1e5 away with the fov narrowed so the sphere spans ~half the image (float positions and
     // directions lose ~1e-2 of the eye distance's precision).
@@ -233,7 +233,7 @@ TEST(ReferenceStability, IsFiniteInExtremeViews) {
         for (const GeometryMode geometry : {GeometryMode::analytic, GeometryMode::mesh})
             for (double ior : {0.7, 1.5, 3.0}) {
                 Scene s = v.scene;
-                s.material.ior = ior;
+                s.material().ior = ior;
                 s.reference.geometry = geometry;
                 const Image image = reference(s, env).image;
                 const std::string what = fmt::format("{}, ior {}, {}", v.name, ior, geometry == GeometryMode::mesh ? "mesh" : "analytic");
@@ -251,7 +251,7 @@ TEST(ReferenceStability, IsFiniteUnderHugeRadiance) {
     for (double ior : {0.7, 1.5, 3.0})
         for (const TransportMode mode : {TransportMode::split, TransportMode::path}) {
             Scene s = base_scene();
-            s.material.ior = ior;
+            s.material().ior = ior;
             s.reference.mode = mode;
             const std::string what = fmt::format("ior {}, {}", ior, mode == TransportMode::path ? "path" : "split");
             const ReferenceImage lit = reference(s, sun);

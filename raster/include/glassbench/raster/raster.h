@@ -1,5 +1,6 @@
-// Raster approximation: the scene's sphere and background drawn by OpenGL 4.5 core through OSMesa
-// (llvmpipe) with the seed's environment-mapping programs and exact variants (docs/raster.md).
+// Raster approximation: the scene's objects and background drawn by OpenGL 4.5 core through OSMesa
+// (llvmpipe) with the seed's environment-mapping programs and exact variants (docs/raster.md); each
+// object looks the environment up by direction alone, as the seed's programs do.
 // GL and OSMesa types stay behind a pimpl. Depends on the scene library (scene, environment,
 // normal maps, camera, image).
 #pragma once
@@ -20,7 +21,7 @@
 
 namespace glassbench {
 
-// Channels of a raster image, in order: linear colour, the sphere's covered fraction of the pixel,
+// Channels of a raster image, in order: linear colour, the objects' covered fraction of the pixel,
 // and three per-pixel fractions (of MSAA samples) flagging the methods' failure points:
 // undefined = the program did what GLSL leaves undefined (cube lookup with refract()'s zero vector
 // at total internal reflection, or pow() of a negative base); tir = refract() met total internal
@@ -46,7 +47,8 @@ struct CameraUniforms {
     glm::mat4 fragcoord_to_ray{1.0f};
     glm::vec3 eye{0.0f};
 };
-CameraUniforms raster_camera_uniforms(const Scene& scene);
+// `meshes` as RenderAssets::meshes: the depth range spans every object (null without mesh objects).
+CameraUniforms raster_camera_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes = nullptr);
 
 // A program's two stages as GLSL ES 3.00 text for WebGL2 (the live page): the same embedded files
 // and #define switches the OSMesa renderer compiles, headed by the ES prelude instead of GL 4.5's.
@@ -83,7 +85,7 @@ public:
     // The same frame written into `image`, reusing its storage when it already has the frame's
     // size and channels (for repeated frames, as in benchmarks).
     void render_into(Image& image);
-    // Changes the empirical Fresnel parameters used from the next frame on (the fit evaluates many
+    // Changes every object's empirical Fresnel parameters from the next frame on (the fit evaluates many
     // without a new context and shader compile). Throws InputError if power is negative or any
     // value is not finite.
     void set_fresnel_approx(const FresnelApprox& approx);

@@ -1,7 +1,8 @@
-// Reference renderer, the ground truth: one glass or mirror sphere under an environment infinitely
-// distant or painted on a sphere around it. Every interface splits with exact s and p Fresnel
-// weights (TIR, dispersion, absorption, normal maps), or one path per channel is sampled with the
-// same expectation; the leaving rays read the environment as given (or the raster's cube map).
+// Reference renderer, the ground truth: the scene's glass and mirror objects (spheres, closed
+// meshes) under an environment infinitely distant or painted on a sphere around them. Every
+// interface splits with exact s and p Fresnel weights (TIR, dispersion, absorption, normal maps),
+// or one path per channel is sampled with the same expectation; light passes from object to object;
+// the leaving rays read the environment as given (or the raster's cube map).
 // Depends on ray_caster.h, fresnel.h and the scene library.
 #pragma once
 
@@ -38,7 +39,8 @@ struct RayTree {
     std::vector<PathLeaf> leaves;  // every path that reached the environment
     glm::dvec3 tail{0.0};          // throughput of the branches cut by min_weight or max_depth, per channel
     long long segments = 0;        // rays cast (primary and secondary)
-    bool hit = false;              // the primary ray hit the sphere
+    bool hit = false;              // the primary ray hit an object
+    int object = -1;               // the object it hit first, or -1
 };
 
 struct RenderOptions {
@@ -62,9 +64,10 @@ struct ReferenceImage {
 };
 
 // Channels of a reference image: R, G, B (linear total, background included), coverage (fraction
-// of the pixel's samples that hit the sphere), rays (rays cast for the pixel), tail (mean cut
+// of the pixel's samples that hit an object), rays (rays cast for the pixel), tail (mean cut
 // throughput, the largest channel), then order0.R/G/B (external reflection), order1.* (TT),
-// order2.* (TRT) and order3plus.* (three or more internal segments).
+// order2.* (TRT), order3plus.* (three or more internal segments, counted over every object a path
+// passes through), and object_id (the object most of the pixel's samples hit first, -1 for none).
 const std::vector<std::string>& reference_channels();
 
 // The counter-based RNG key of sample `sample` of pixel (x, y): a pure function of its arguments,
@@ -74,7 +77,7 @@ std::uint64_t sample_key(std::uint64_t seed, int x, int y, int width, int sample
 class ReferenceRenderer {
 public:
     // Uses scene.reference for the settings. Keeps pointers to the assets (the environment, the
-    // material's normal map), which must outlive the renderer. Throws InputError (validate_scene)
+    // first object's normal map, the mesh objects' triangles), which must outlive the renderer. Throws InputError (validate_scene)
     // for values the physics cannot take, Error if the assets do not match the scene
     // (check_render_assets), BackendError if Embree fails.
     ReferenceRenderer(const Scene& scene, const RenderAssets& assets);

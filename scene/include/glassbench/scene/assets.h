@@ -1,12 +1,16 @@
-// The files a scene names, loaded once by the caller and handed to both renderers: its environment
-// and its material's normal map. A sweep keeps them across its points (experiments/), so no
-// renderer reads a file itself. Depends on environment.h, normal_map.h.
+// The files a scene names, loaded once by the caller and handed to both renderers: its environment,
+// its first object's normal map and its mesh objects' triangles. A sweep keeps them across its
+// points (experiments/), so no renderer reads a file itself. Depends on environment.h,
+// normal_map.h, triangle_mesh.h.
 #pragma once
 
 #include <optional>
 
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/normal_map.h"
+#include "glassbench/scene/triangle_mesh.h"
+
+#include <vector>
 
 namespace glassbench {
 
@@ -15,25 +19,36 @@ struct Scene;
 // What a renderer reads besides the scene: views of assets the caller keeps alive for the
 // renderer's lifetime. An environment alone converts to it, for a scene without a normal map.
 struct RenderAssets {
-    RenderAssets(const Environment& environment, const NormalMap* normal_map = nullptr)  // implicit on purpose
-        : environment(environment), normal_map(normal_map) {}
+    RenderAssets(const Environment& environment, const NormalMap* normal_map = nullptr,  // implicit on purpose
+                 const std::vector<TriangleMesh>* meshes = nullptr)
+        : environment(environment), normal_map(normal_map), meshes(meshes) {}
     const Environment& environment;
-    const NormalMap* normal_map;  // the material's normal map; null when it has none
+    const NormalMap* normal_map;               // the first object's normal map; null when it has none
+    const std::vector<TriangleMesh>* meshes;   // object i's placed mesh at [i] (empty for a sphere); null
+                                               // when the scene has no mesh object
 };
 
 // The assets of one scene, owned.
 struct SceneAssets {
     Environment environment;
-    std::optional<NormalMap> normal_map;  // present when the material names one
+    std::optional<NormalMap> normal_map;  // present when the first object's material names one
+    std::vector<TriangleMesh> meshes;     // per object (load_object_mesh), empty for a sphere; none at
+                                          // all when the scene has no mesh object
 
-    // Loads the scene's environment (Environment::load) and normal map (load_normal_map); throws
-    // InputError naming the file.
+    // Loads the scene's environment (Environment::load), normal map (load_normal_map) and meshes
+    // (load_object_mesh, then check_scene_geometry); throws InputError naming the file.
     static SceneAssets load(const Scene& scene);
-    operator RenderAssets() const { return {environment, normal_map ? &*normal_map : nullptr}; }
+    // The meshes alone (empty when the scene has none), checked against each other and the scene.
+    static std::vector<TriangleMesh> load_meshes(const Scene& scene);
+    operator RenderAssets() const { return {environment, normal_map ? &*normal_map : nullptr, meshes.empty() ? nullptr : &meshes}; }
 };
 
+// True when some object of the scene is a mesh.
+bool has_mesh_objects(const Scene& scene);
+
 // Throws Error when `assets` hold no normal map and the scene's material names one, or hold one it
-// does not name: a caller's mistake, which would otherwise render another scene than the file's.
+// does not name, or hold no mesh for a mesh object: a caller's mistake, which would otherwise render
+// another scene than the file's.
 void check_render_assets(const Scene& scene, const RenderAssets& assets);
 
 }  // namespace glassbench

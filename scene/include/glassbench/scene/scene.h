@@ -1,6 +1,7 @@
-// Scene model: the one sphere, one distant environment and one pinhole camera that both renderers
-// see, plus the per-renderer settings a scene file may carry. Plain data with documented defaults;
-// the limits and the one validation every consumer calls live in validate.h. Depends on GLM.
+// Scene model: the objects (spheres and closed meshes, each with its material), the environment
+// (infinitely distant or on a sphere) and the one pinhole camera that both renderers see, plus the
+// per-renderer settings a scene file may carry. Plain data with documented defaults; the limits and
+// the one validation every consumer calls live in validate.h. Depends on GLM.
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -80,6 +82,35 @@ struct MaterialSettings {
     NormalMapSettings normal_map;
     FresnelApprox fresnel_approx;
     Polarization polarization = Polarization::exact;  // reference: exact s/p or per-interface average
+
+    // Index of refraction of each channel: the dispersion indices if set, otherwise ior thrice.
+    glm::dvec3 channel_ior() const { return dispersion ? *dispersion : glm::dvec3(ior); }
+};
+
+enum class ShapeKind { sphere, mesh };
+enum class MeshNormals { smooth, flat };
+
+// Object to world: scale (per axis, about the mesh's own origin), then rotate about X, then Y,
+// then Z (degrees, right-handed), then translate.
+struct MeshTransform {
+    glm::dvec3 translate{0.0};   // scene units
+    glm::dvec3 rotate_deg{0.0};  // degrees about X, Y, Z, applied in that order
+    glm::dvec3 scale{1.0};       // per axis, > 0 (a number in the file scales all three)
+};
+
+struct MeshSettings {
+    std::string file;            // OBJ, PLY or glTF 2.0 (.gltf/.glb) path, relative to the scene file
+    MeshTransform transform;
+    MeshNormals normals = MeshNormals::smooth;  // smooth: the file's normals (derived by angle-weighted
+                                                // averaging if it has none); flat: each triangle's plane
+};
+
+// One object of the scene: a sphere or a closed triangle mesh, and what it is made of.
+struct ObjectSettings {
+    ShapeKind shape = ShapeKind::sphere;
+    SphereSettings sphere;       // shape sphere (the raster's tessellation too)
+    MeshSettings mesh;           // shape mesh
+    MaterialSettings material;
 };
 
 enum class GeometryMode { analytic, mesh };
@@ -118,14 +149,22 @@ struct Scene {
     std::string source;      // the file it was read from (for messages), or "<json>"
     std::string base_dir;    // relative paths in the file are resolved against this directory
     CameraSettings camera;
-    SphereSettings sphere;
+    std::vector<ObjectSettings> objects{1};  // 1 ... kMaxObjects, none overlapping
+    bool objects_listed = false;             // the file gave an "objects" list: messages name objects[i]
     EnvironmentSettings environment;
-    MaterialSettings material;
     ReferenceSettings reference;
     RasterSettings raster;
 
-    // Index of refraction of each channel: the dispersion indices if set, otherwise ior thrice.
-    glm::dvec3 channel_ior() const { return material.dispersion ? *material.dispersion : glm::dvec3(material.ior); }
+    // The subject, objects.front(): the one object of a one-object scene (the top-level "sphere" and
+    // "material" of a file), and the object whose fields the one-object tools vary (sweep and
+    // stability axes, budget, fit, live).
+    SphereSettings& sphere() { return objects.front().sphere; }
+    const SphereSettings& sphere() const { return objects.front().sphere; }
+    MaterialSettings& material() { return objects.front().material; }
+    const MaterialSettings& material() const { return objects.front().material; }
+    // One sphere and nothing else: the case the reference's analytic fast path and the raster's
+    // one-sphere programs (sphere-exact) are built for.
+    bool single_sphere() const { return objects.size() == 1 && objects.front().shape == ShapeKind::sphere; }
 };
 
 }  // namespace glassbench

@@ -25,6 +25,7 @@ inline constexpr IntRange kSeedRange{0, 1LL << 53};    // reference.seed (exact 
 inline constexpr IntRange kMsaaRange{1, 4};            // raster.msaa: 1, 2 or 4
 inline constexpr IntRange kSsaaRange{1, 16};           // raster.ssaa, per side
 inline constexpr IntRange kBouncesRange{0, 4096};      // raster.bounces
+inline constexpr int kMaxObjects = 64;                 // objects in a scene
 inline constexpr double kMaxEnvironmentDistance = 1e12;  // environment.distance, scene units
 inline constexpr double kMaxNormalStrength = 16.0;     // material.normal_map.strength, [0, 16]
 inline constexpr double kMinWavelengthNm = 300.0;      // material.dispersion.wavelengths_nm
