@@ -37,3 +37,7 @@ target_link_libraries(glassbench PRIVATE glassbench_front_commands glassbench::c
 target_link_options(glassbench PRIVATE -Wl,--as-needed)
 # Building glassbench builds the program it hands commands to.
 add_dependencies(glassbench glassbench-full)
+
+# Writes assets/meshes from the generators in scene/triangle_mesh.h (docs/scene-format.md).
+add_executable(make_meshes make_meshes.cpp)
+target_link_libraries(make_meshes PRIVATE glassbench::scene glassbench_warnings)

@@ -27,6 +27,9 @@ Environment load_environment_noted(const Scene& scene) {
     return env;
 }
 
-SceneAssets load_assets_noted(const Scene& scene) { return SceneAssets{load_environment_noted(scene), load_normal_map(scene)}; }
+SceneAssets load_assets_noted(const Scene& scene) {
+    std::vector<TriangleMesh> meshes = SceneAssets::load_meshes(scene);  // a bad mesh fails before the environment loads
+    return SceneAssets{load_environment_noted(scene), load_normal_map(scene), std::move(meshes)};
+}
 
 }  // namespace glassbench::app

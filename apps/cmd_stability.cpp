@@ -1,5 +1,6 @@
-// `glassbench stability`: where each raster method breaks, over the IOR (bubbles included),
-// grazing views, the tessellation and the environment's distance; failure maps and a summary table.
+// `glassbench stability`: where each raster method breaks, over the IOR (bubbles included), grazing
+// views, the tessellation, the environment's distance, the glass moved off its centre, a chrome
+// neighbour and a non-convex shape; failure maps and a summary table.
 #include <memory>
 #include <string>
 
@@ -40,6 +41,13 @@ void add_stability_command(CLI::App& root) {
     cmd->add_option("--segments", s.segments, "Mesh tessellations, segments (rings = segments / 2)")->delimiter(',');
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
     cmd->add_option("--distance", s.distances, "Environment distances in sphere radii, each > 1 (the parallax axis)")->delimiter(',');
+    cmd->add_option("--offset", s.offsets, "Moves of the glass and camera off the environment's centre, sphere radii (the moved-object axis)")
+        ->delimiter(',');
+    cmd->add_option("--offset-distance", s.offset_distance, "Environment distance of the offset axis, sphere radii")
+        ->capture_default_str()
+        ->check(finite_number());
+    cmd->add_option("--gap", s.gaps, "Gaps to a chrome neighbour sphere, sphere radii (the inter-object axis)")->delimiter(',');
+    cmd->add_flag("!--no-shapes", s.shapes, "Leave out the torus and trefoil (the self-reflection axis)");
     cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
     cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
     cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")

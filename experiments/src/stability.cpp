@@ -17,6 +17,7 @@
 #include "glassbench/scene/camera.h"
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_charts.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "sweep_detail.h"
 
 namespace glassbench {
@@ -29,7 +30,29 @@ using ojson = nlohmann::ordered_json;
 // The built-in axes and the parameter each varies (its key in a point's params).
 const std::pair<const char*, const char*> kAxes[] = {
     {"ior", "material.ior"}, {"view", "camera.view"}, {"tessellation", "sphere.tessellation.segments"},
-    {"distance", "environment.distance"}};
+    {"distance", "environment.distance"}, {"offset", "object.offset_radii"}, {"neighbour", "neighbour.gap_radii"},
+    {"shape", "object.shape"}};
+
+// The axes that isolate one of environment mapping's failures: everything but the axis's value is
+// the baseline's, so what a method's error gains over its baseline point is that failure's.
+struct GrowthAxis {
+    const char* axis;
+    const char* baseline;  // the baseline point's value (a number written as text, or a word)
+    const char* cause;     // the reason a point fails with when its growth exceeds the threshold
+};
+const GrowthAxis kGrowthAxes[] = {{"distance", "infinite", "parallax"},
+                                  {"offset", "0", "moved object"},
+                                  {"neighbour", "none", "inter-object"},
+                                  {"shape", "sphere", "self-reflection"}};
+
+const GrowthAxis* growth_axis(const std::string& axis) {
+    for (const GrowthAxis& g : kGrowthAxes)
+        if (axis == g.axis) return &g;
+    return nullptr;
+}
+
+// An axis value as text, to match it against a baseline.
+std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{}", v.get<double>()); }
 
 const char* axis_key(const std::string& axis) {
     for (const auto& [name, key] : kAxes)
@@ -37,11 +60,8 @@ const char* axis_key(const std::string& axis) {
     throw Error("stability: no axis named " + axis);
 }
 
-// The distance axis's first point: the environment infinitely distant, the baseline its growth is
-// measured from.
-constexpr const char* kInfinite = "infinite";
-
-// An axis value's place in its axis's order: a number itself, "infinite" beyond every number.
+// An axis value's place in its axis's order: a number itself, a word ("infinite", "none") beyond
+// every number.
 double axis_order(const ojson& value) { return value.is_number() ? value.get<double>() : INFINITY; }
 
 // The camera aimed at the silhouette point above the sphere's centre (the tangent point in the
@@ -57,6 +77,9 @@ Scene rim_view(Scene s, double fov_deg) {
     return s;
 }
 
+Scene moved_object(const Scene& base, const StabilityOptions& o, double radii);
+Scene with_neighbour(const Scene& base, double gap);
+
 void check_options(const Scene& scene, const StabilityOptions& o) {
     if (scene.material().kind != MaterialKind::glass)
         throw InputError(scene.source + ": material.kind: the stability sweep needs glass");
@@ -68,6 +91,21 @@ void check_options(const Scene& scene, const StabilityOptions& o) {
     for (double k : o.distances) {
         if (!(k > 1.0 && k <= 1e6)) throw InputError(fmt::format("stability: --distance: {} must be in (1, 1e6] sphere radii", k));
         nearby_environment_placement(scene, k);  // throws if the eye and the sphere cannot both fit
+    }
+    if (!o.offsets.empty() && !(o.offset_distance > 1.0 && o.offset_distance <= 1e6))
+        throw InputError(fmt::format("stability: --offset-distance: {} must be in (1, 1e6] sphere radii", o.offset_distance));
+    for (double k : o.offsets) {
+        if (!(k > 0.0 && std::isfinite(k))) throw InputError(fmt::format("stability: --offset: {} must be > 0 sphere radii", k));
+        try {
+            validate_scene(moved_object(scene, o, k));
+        } catch (const InputError&) {
+            throw InputError(fmt::format("{}: stability: --offset: {} radii takes the eye or the sphere out of the environment "
+                                         "of {} radii", scene.source, k, o.offset_distance));
+        }
+    }
+    for (double g : o.gaps) {
+        if (!(g > 0.0 && std::isfinite(g))) throw InputError(fmt::format("stability: --gap: {} must be > 0 sphere radii", g));
+        validate_scene(with_neighbour(scene, g));  // a finite environment must hold the neighbour too
     }
     sweep_detail::check_truth_spp(o.truth_spp, "stability: --truth-spp");
     if (o.size < 0 || o.size > 4096) throw InputError(fmt::format("stability: --size: {} must be in [0, 4096]", o.size));
@@ -109,8 +147,8 @@ void write_failure_map(const std::string& dir, const ojson& row, double threshol
 }
 
 // Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method;
-// infinite_error: its error with the environment infinitely distant (the distance axis's baseline).
-std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double infinite_error) {
+// baseline_error: its method's error at its growth axis's baseline (growth_axis).
+std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double baseline_error) {
     std::vector<std::string> out;
     const auto count = [&](const char* key) { return row["counts"].value(key, 0.0); };
     if (count("nan") + count("inf") > 0) out.push_back("NaN/Inf");
@@ -121,14 +159,12 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     const double error = row.contains(e) && row[e].is_number() ? row[e].get<double>() : NAN;
     if (error > o.error_threshold) out.push_back("error over threshold");
     if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
-    // Along the distance axis nothing but the environment's distance changes, so what the error
-    // gains over the infinitely distant baseline is the lookup's parallax; it fails the point when
-    // that growth alone exceeds the threshold.
-    if (row["params"]["axis"] == "distance" && error - infinite_error > o.error_threshold) out.push_back("parallax");
+    // Along a growth axis nothing but the axis's value changes, so what the error gains over the
+    // baseline is that failure's alone; it fails the point when the growth exceeds the threshold.
+    if (const GrowthAxis* g = growth_axis(row["params"]["axis"]); g && error - baseline_error > o.error_threshold)
+        out.push_back(g->cause);
     return out;
 }
-
-std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{}", v.get<double>()); }
 
 }  // namespace
 
@@ -146,6 +182,60 @@ Scene nearby_environment_placement(Scene s, double radii) {
     s.environment.center = o + (d - r) / 2.0 * (eye - o) / d;
     return s;
 }
+
+namespace {
+
+// The camera's right: where a neighbour or a move stays in view.
+glm::dvec3 camera_right(const Scene& s) {
+    return glm::normalize(glm::cross(s.camera.target - orbited_eye(s.camera), s.camera.up));
+}
+
+// The glass and the camera moved together `radii` sphere radii to the camera's right, inside an
+// environment of offset_distance radii placed about the unmoved glass: the image a cube map gives
+// does not change, the world's does.
+Scene moved_object(const Scene& base, const StabilityOptions& o, double radii) {
+    Scene s = nearby_environment_placement(base, o.offset_distance);
+    const glm::dvec3 shift = radii * s.sphere().radius * camera_right(s);
+    s.sphere().center += shift;
+    s.camera.eye += shift;
+    s.camera.target += shift;
+    return s;
+}
+
+// A chrome sphere of the glass's radius, `gap` radii from it to the camera's right.
+Scene with_neighbour(const Scene& base, double gap) {
+    Scene s = base;
+    ObjectSettings chrome = s.objects.front();
+    chrome.shape = ShapeKind::sphere;
+    chrome.material = MaterialSettings{};
+    chrome.material.kind = MaterialKind::mirror;
+    chrome.material.ior_outside = s.material().ior_outside;
+    chrome.sphere.center += (2.0 + gap) * s.sphere().radius * camera_right(s);
+    s.objects.push_back(chrome);
+    s.objects_listed = true;
+    return s;
+}
+
+// The glass as a shipped mesh at the sphere's place and size (both meshes are about 2 units
+// across); the torus tilted 70 degrees about X so that the default camera sees through its hole.
+Scene as_mesh(const Scene& base, const std::string& name, const std::string& out_dir) {
+    Scene s = base;
+    ObjectSettings& o = s.objects.front();
+    o.shape = ShapeKind::mesh;
+    o.mesh.file = fs::absolute(fs::path(out_dir) / "meshes" / (name + ".obj")).lexically_normal().string();
+    o.mesh.transform.translate = o.sphere.center;
+    o.mesh.transform.scale = glm::dvec3(o.sphere.radius);
+    o.mesh.transform.rotate_deg = name == "torus" ? glm::dvec3(70.0, 0.0, 0.0) : glm::dvec3(0.0);
+    s.objects_listed = true;
+    return s;
+}
+
+// The shape axis needs a program that draws meshes and a material without a (sphere-UV) normal map.
+bool shapes_apply(const Scene& base, const std::string& method) {
+    return method != "sphere-exact" && !base.material().normal_map.enabled();
+}
+
+}  // namespace
 
 std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options) {
     check_options(scene, options);
@@ -188,9 +278,17 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
             Scene infinite = base;
             infinite.environment.distance = std::numeric_limits<double>::infinity();
             infinite.environment.center = glm::dvec3(0.0);
-            add(m, "distance", kInfinite, infinite);
+            add(m, "distance", "infinite", infinite);
         }
         for (double k : options.distances) add(m, "distance", k, nearby_environment_placement(base, k));
+        if (!options.offsets.empty()) add(m, "offset", 0.0, moved_object(base, options, 0.0));
+        for (double k : options.offsets) add(m, "offset", k, moved_object(base, options, k));
+        if (!options.gaps.empty()) add(m, "neighbour", "none", base);
+        for (double g : options.gaps) add(m, "neighbour", g, with_neighbour(base, g));
+        if (options.shapes && shapes_apply(base, m)) {
+            add(m, "shape", "sphere", base);
+            for (const auto& [name, mesh] : shipped_meshes()) add(m, "shape", name, as_mesh(base, name, options.out_dir));
+        }
     }
     return points;
 }
@@ -214,11 +312,13 @@ ojson failing_ranges(const std::vector<const ojson*>& points) {
     return ranges;
 }
 
-// The method's error on the distance axis's infinitely distant baseline (infinity if it has none).
-double infinite_error(const ojson& rows, const std::string& method) {
+// The method's error at the baseline of the growth axis `axis` (infinity if it has none).
+double baseline_error(const ojson& rows, const std::string& method, const std::string& axis) {
+    const GrowthAxis* g = growth_axis(axis);
     const ojson::json_pointer e(sweep_error_pointer());
+    if (!g) return INFINITY;
     for (const auto& row : rows)
-        if (row["method"] == method && row["params"]["axis"] == "distance" && row["params"][axis_key("distance")] == kInfinite &&
+        if (row["method"] == method && row["params"]["axis"] == axis && value_text(row["params"][axis_key(axis)]) == g->baseline &&
             row.contains(e) && row[e].is_number())
             return row[e].get<double>();
     return INFINITY;
@@ -240,6 +340,10 @@ double finest_error(const ojson& rows, const std::string& method) {
 ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     if (!fs::is_directory(options.out_dir)) throw OutputError(options.out_dir + ": output directory does not exist");
     const std::vector<SweepPoint> points = stability_points(scene, options);
+    if (options.shapes) {  // the shape axis's meshes, as the generator writes them
+        fs::create_directories(options.out_dir + "/meshes");
+        for (const auto& [name, mesh] : shipped_meshes()) write_text_file(options.out_dir + "/meshes/" + name + ".obj", obj_text(mesh));
+    }
     EvaluationSettings settings;
     settings.raster_frames = 1;  // stability, not speed: one timed frame after the first
     settings.thresholds = {options.error_threshold};
@@ -247,17 +351,17 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     write_text_file(options.out_dir + "/results.json", ojson{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}}.dump(2) + "\n");
     fs::create_directories(options.out_dir + "/failures");
     ojson table = ojson::array();
-    std::map<std::string, double> finest, infinite;
+    std::map<std::string, double> finest;
     for (const auto& row : rows) {
         const std::string method = row["method"], axis = row["params"]["axis"];
-        if (!finest.count(method)) finest[method] = finest_error(rows, method), infinite[method] = infinite_error(rows, method);
+        if (!finest.count(method)) finest[method] = finest_error(rows, method);
         const std::string key = axis_key(axis);
         const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
         write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
         const ojson::json_pointer e(sweep_error_pointer());
         table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
                          {"counts", row["counts"]}, {"error", row.contains(e) ? row[e] : ojson(nullptr)},
-                         {"fails", reasons(row, options, finest[method], infinite[method])}, {"failure_map", map}});
+                         {"fails", reasons(row, options, finest[method], baseline_error(rows, method, axis))}, {"failure_map", map}});
     }
     ojson summary = ojson::object();
     for (const auto& point : table) {

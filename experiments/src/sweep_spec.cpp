@@ -26,6 +26,18 @@ std::uint64_t fnv1a64(const std::string& text) {
 
 std::string hex64(std::uint64_t value) { return fmt::format("{:016x}", value); }
 
+namespace {
+
+// Component `key` of an array: an index that exists ("objects.1.center" picks the second object).
+nlohmann::json& array_element(nlohmann::json& array, const std::string& path, const std::string& key) {
+    const bool digits = key.find_first_not_of("0123456789") == std::string::npos && key.size() < 10;
+    if (!digits || std::stoul(key) >= array.size())
+        throw InputError(fmt::format("axis path \"{}\": \"{}\" is not an index of an array of {}", path, key, array.size()));
+    return array[std::stoul(key)];
+}
+
+}  // namespace
+
 void set_json_path(nlohmann::json& document, const std::string& path, const nlohmann::json& value) {
     nlohmann::json* node = &document;
     std::size_t start = 0;
@@ -33,6 +45,16 @@ void set_json_path(nlohmann::json& document, const std::string& path, const nloh
         const std::size_t dot = path.find('.', start);
         const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
         if (key.empty()) throw InputError(fmt::format("axis path \"{}\": empty component", path));
+        if (node->is_array()) {
+            nlohmann::json& element = array_element(*node, path, key);
+            if (dot == std::string::npos) {
+                element = value;
+                return;
+            }
+            node = &element;
+            start = dot + 1;
+            continue;
+        }
         if (!node->is_object()) throw InputError(fmt::format("axis path \"{}\": \"{}\" is not inside an object", path, key));
         if (dot == std::string::npos) {
             (*node)[key] = value;
@@ -187,7 +209,10 @@ std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int 
 std::string reference_cache_key(const Scene& scene) {
     nlohmann::json j = scene_to_json(scene);
     j.erase("raster");
-    j["material"].erase("fresnel_approx");
+    // The raster's empirical Fresnel is not the truth's.
+    if (j.contains("material")) j["material"].erase("fresnel_approx");
+    if (j.contains("objects"))
+        for (auto& o : j["objects"]) o["material"].erase("fresnel_approx");
     j["base_dir"] = fs::absolute(scene.base_dir).lexically_normal().string();
     // The files the truth reads are keyed by their bytes: a replaced env.exr renders a new truth.
     nlohmann::json contents = nlohmann::json::object();
@@ -195,6 +220,8 @@ std::string reference_cache_key(const Scene& scene) {
     files.insert(files.end(), scene.environment.faces.begin(), scene.environment.faces.end());
     for (const auto& f : files)
         if (!f.empty()) contents[f] = hex64(hash_input_file(resolve_path(scene, f), "an image"));
+    for (const ObjectSettings& o : scene.objects)
+        if (o.shape == ShapeKind::mesh) contents[o.mesh.file] = hex64(hash_input_file(resolve_path(scene, o.mesh.file), "a mesh file"));
     j["file_contents"] = contents;
     return hex64(fnv1a64(j.dump()));
 }

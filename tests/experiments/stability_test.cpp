@@ -1,8 +1,13 @@
 // The stability sweep: TIR is counted for a bubble (ior < ior_outside) and not for glass, the
-// seed's unguarded refract is reported broken there, failure maps and the summary are written.
+// seed's unguarded refract is reported broken there, failure maps and the summary are written, and
+// the failure axes (distance, offset, neighbour, shape) measure growth over their baselines.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "experiment_scenes.h"
 #include "glassbench/core/error.h"
@@ -15,6 +20,9 @@ namespace fs = std::filesystem;
 
 TEST(StabilityPoints, OneAxisAtATimePerMethod) {
     StabilityOptions options;
+    options.offsets = {};  // the failure axes of the seed's 1.2 are tested on their own below
+    options.gaps = {};
+    options.shapes = false;
     options.methods = {"refract", "fresnel"};
     options.iors = {0.8, 1.5};
     options.segments = {8};
@@ -50,6 +58,9 @@ TEST(StabilityPoints, NearbyEnvironmentHoldsTheEyeAndTheSphere) {
 TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
     const std::string dir = test::make_temp_dir("stability_distance");
     StabilityOptions options;
+    options.offsets = {};  // the failure axes of the seed's 1.2 are tested on their own below
+    options.gaps = {};
+    options.shapes = false;
     options.out_dir = dir;
     options.methods = {"fresnel-exact", "parallax"};
     options.iors = {};
@@ -72,9 +83,59 @@ TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
     fs::remove_all(dir);
 }
 
+// Each failure axis of the seed's 1.2 against its baseline: a chrome neighbour shows in the glass
+// (inter-object), moving the glass inside a nearby room changes what it sees (moved object), the
+// non-convex shapes are measured; a point fails with its cause exactly when its growth over the
+// baseline exceeds the threshold.
+TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
+    const std::string dir = test::make_temp_dir("stability_failures");
+    StabilityOptions options;
+    options.out_dir = dir;
+    options.methods = {"fresnel-exact"};
+    options.iors = {};
+    options.grazing = false;
+    options.segments = {};
+    options.distances = {};
+    options.offsets = {3};
+    options.gaps = {0.25};
+    options.size = 64;  // the trefoil's tube is ~5 px wide: at 32 px every pixel of it is silhouette
+    options.truth_spp = 1;
+    options.error_threshold = 0.02;
+    const auto doc = run_stability(test::tiny_glass_scene(), options);
+    std::map<std::string, std::map<std::string, const nlohmann::ordered_json*>> by;
+    for (const auto& p : doc["points"]) {
+        const std::string value = p["value"].is_string() ? p["value"].get<std::string>() : fmt::format("{}", p["value"].get<double>());
+        by[p["axis"]][value] = &p;
+    }
+    ASSERT_EQ(doc["points"].size(), 7u);  // offset 0 and 3, neighbour none and 0.25, sphere, torus, trefoil
+    const auto error = [&](const char* axis, const char* value) { return (*by.at(axis).at(value))["error"].get<double>(); };
+    const auto fails_with = [&](const char* axis, const char* value, const char* cause) {
+        for (const auto& r : (*by.at(axis).at(value))["fails"])
+            if (r == cause) return true;
+        return false;
+    };
+    EXPECT_GT(error("neighbour", "0.25"), error("neighbour", "none"));
+    // The shapes' errors are their own (a torus's mean error over its pixels can be below the
+    // sphere's): only the attribution rule is asserted for them.
+    EXPECT_GT(error("shape", "torus"), 0.0);
+    EXPECT_GT(error("shape", "trefoil"), 0.0);
+    EXPECT_NE(error("offset", "3"), error("offset", "0"));
+    const double threshold = options.error_threshold;
+    EXPECT_EQ(fails_with("neighbour", "0.25", "inter-object"), error("neighbour", "0.25") - error("neighbour", "none") > threshold);
+    EXPECT_EQ(fails_with("shape", "torus", "self-reflection"), error("shape", "torus") - error("shape", "sphere") > threshold);
+    EXPECT_EQ(fails_with("shape", "trefoil", "self-reflection"), error("shape", "trefoil") - error("shape", "sphere") > threshold);
+    EXPECT_EQ(fails_with("offset", "3", "moved object"), error("offset", "3") - error("offset", "0") > threshold);
+    EXPECT_FALSE(fails_with("neighbour", "none", "inter-object"));  // a baseline never fails with its own cause
+    EXPECT_TRUE(fs::exists(dir + "/meshes/torus.obj"));
+    fs::remove_all(dir);
+}
+
 TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
     const std::string dir = test::make_temp_dir("stability");
     StabilityOptions options;
+    options.offsets = {};  // the failure axes of the seed's 1.2 are tested on their own below
+    options.gaps = {};
+    options.shapes = false;
     options.out_dir = dir;
     options.methods = {"refract"};
     options.iors = {0.8, 1.5};

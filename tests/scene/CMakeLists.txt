@@ -7,6 +7,7 @@ glassbench_add_test(scene_tests
   glass_test.cpp
   image_test.cpp
   image_readers_test.cpp
+  mesh_file_test.cpp
   normal_map_test.cpp
   scene_file_test.cpp
   triangle_mesh_test.cpp

@@ -52,7 +52,8 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
 std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n);
 void parse_shard(const std::string& text, int& i, int& n);
 
-// Sets a dotted path in a JSON object, creating intermediate objects.
+// Sets a dotted path in a JSON document, creating intermediate objects; a component that is a
+// number indexes an array element that exists ("objects.1.center").
 void set_json_path(nlohmann::json& document, const std::string& path, const nlohmann::json& value);
 
 // 64-bit FNV-1a of a string; stable across runs and machines (cache keys, spec identity).

@@ -127,7 +127,7 @@ struct ReferenceSettings {
     int spp = 16;                  // samples per pixel, a perfect square n*n; 1 = pixel centre
     PixelSampling sampling = PixelSampling::stratified;        // placement of the n*n samples
     EnvironmentLookup environment = EnvironmentLookup::source;  // what the leaving rays look up
-    int max_depth = 4096;          // safety net on interfaces along a path, [1, kMaxDepth]; min_weight cuts first
+    int max_depth = 65536;         // safety net on interfaces along a path, [1, 65536]; min_weight cuts first
     double min_weight = 1e-7;      // split branches below this throughput are cut, (0, 1)
     GeometryMode geometry = GeometryMode::analytic;  // exact sphere, or the raster's triangle mesh
     TransportMode mode = TransportMode::split;       // deterministic ray tree, or stochastic paths

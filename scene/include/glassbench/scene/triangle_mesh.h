@@ -1,9 +1,12 @@
-// Triangle meshes in the scene's world units, and the one UV-sphere generator every renderer draws
-// (the reference's mesh geometry mode, the raster, the live page through the data it is given).
+// Triangle meshes in the scene's world units; the one UV-sphere generator every renderer draws
+// (the reference's mesh geometry mode, the raster, the live page through the data it is given);
+// and the generated non-convex solids of assets/meshes (a torus, a trefoil-knot tube).
 // Depends on GLM and scene.h.
 #pragma once
 
 #include <array>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -27,5 +30,25 @@ glm::dvec3 uv_sphere_normal(double u, double v);
 // needs). Each quad (i, j)-(i+1, j+1) becomes (v00, v10, v01) and (v10, v11, v01), dropping the
 // triangle that degenerates at a pole: 2 segments (rings - 1) triangles.
 TriangleMesh uv_sphere_mesh(const SphereSettings& sphere);
+
+// A closed torus about +Y through the origin: the tube's centre circle of radius `major` in the XZ
+// plane, its cross-section a circle of radius `minor` < major; `segments` around the axis and
+// `sides` around the tube (each >= 3), vertices shared across both seams, normals exact.
+TriangleMesh torus_mesh(double major, double minor, int segments, int sides);
+
+// A closed tube of radius `tube` around the trefoil knot c(t) = (sin t + 2 sin 2t, cos t - 2 cos 2t,
+// -sin 3t) / 3, t in [0, 2 pi): points more than 1 apart in t lie more than 0.40 apart and the
+// radius of curvature is at least 0.43, so a tube up to 0.2 does not touch itself; `segments` along
+// the knot, `sides` around the tube, each cross-section in the curve's Frenet frame (the knot's
+// curvature never vanishes, and the frame closes after one loop). Normals exact for the tube.
+TriangleMesh trefoil_mesh(double tube, int segments, int sides);
+
+// The meshes shipped in assets/meshes, by file stem: "torus" (major 0.7, minor 0.3, 64 x 32) and
+// "trefoil" (tube 0.12, 256 x 24), both about 2 units across like the unit sphere.
+std::vector<std::pair<std::string, TriangleMesh>> shipped_meshes();
+
+// Triangles of a mesh written as Wavefront OBJ text: "v x y z" with 9 significant digits (float
+// round-trips), "vn" likewise, "f a//a b//b c//c" (1-based).
+std::string obj_text(const TriangleMesh& mesh);
 
 }  // namespace glassbench

@@ -1,0 +1,168 @@
+// Scenes of several objects and of meshes: light passes from one object to another (a glass sphere
+// seen in a mirror sphere against the hand-traced closed form), a mesh object that is the UV sphere
+// renders as the reference's mesh mode does, closed non-convex meshes keep the white furnace at any
+// environment distance, the object_id channel names the first object hit, and images do not depend
+// on the thread count.
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/environment.h"
+#include "glassbench/scene/mesh_file.h"
+#include "glassbench/scene/triangle_mesh.h"
+#include "transport.h"
+
+namespace glassbench {
+namespace {
+
+ObjectSettings sphere_object(const glm::dvec3& center, double radius, MaterialKind kind, double ior) {
+    ObjectSettings o;
+    o.sphere.center = center;
+    o.sphere.radius = radius;
+    o.material.kind = kind;
+    o.material.ior = ior;
+    o.material.ior_outside = 1.0;
+    return o;
+}
+
+ObjectSettings mesh_object(const char* file) {
+    ObjectSettings o;
+    o.shape = ShapeKind::mesh;
+    o.mesh.file = file;
+    o.material.ior = 1.5;
+    o.material.ior_outside = 1.0;
+    return o;
+}
+
+// A mirror sphere at the origin and a glass sphere (n = 1.5) centred on the ray the mirror reflects
+// from P = (sin 45, 0, cos 45): a camera ray straight down onto P leaves along +x (r = d - 2 (d.n) n),
+// meets the glass at normal incidence and passes along its axis. Every branch stays on that axis:
+// what leaves the glass forward goes on along +x, what comes back meets the mirror at P again and
+// leaves along +z. At normal incidence R = ((n - 1)/(n + 1))^2 = 0.04 for s and p alike, so forward
+// is T^2 (1 + R^2 + R^4 ...) = T^2 / (1 - R^2) and back is the rest.
+TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
+    Scene scene;
+    scene.source = "<test>";
+    const double s = std::sqrt(0.5);
+    scene.objects = {sphere_object(glm::dvec3(0.0), 1.0, MaterialKind::mirror, 1.5),
+                     sphere_object(glm::dvec3(3.0, 0.0, s), 0.5, MaterialKind::glass, 1.5)};
+    scene.camera.eye = glm::dvec3(s, 0.0, 4.0);
+    scene.camera.target = glm::dvec3(s, 0.0, 0.0);
+    const Environment env = Environment::load(scene);
+    const ReferenceRenderer renderer(scene, env);
+    const RayTree tree = renderer.trace(Ray{glm::dvec3(s, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
+    EXPECT_EQ(tree.object, 0);
+    const double r = 0.04, t = 1.0 - r;
+    const double forward = t * t / (1.0 - r * r);
+    glm::dvec3 along_x(0.0), along_z(0.0);
+    int other = 0;
+    for (const PathLeaf& l : tree.leaves) {
+        if (glm::dot(l.direction, glm::dvec3(1, 0, 0)) > 1.0 - 1e-12) along_x += l.weight();
+        else if (glm::dot(l.direction, glm::dvec3(0, 0, 1)) > 1.0 - 1e-12) along_z += l.weight();
+        else ++other;
+    }
+    EXPECT_EQ(other, 0);
+    // The cut (min_weight 1e-7) drops at most the tail, which the tree reports; double rounding
+    // along a dozen interfaces is ~1e-15.
+    const double tail = detail::max_component(tree.tail);
+    EXPECT_LE(tail, 1e-6);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(along_x[c], forward, tail + 1e-12);
+        EXPECT_NEAR(along_z[c], 1.0 - forward, tail + 1e-12);
+    }
+}
+
+// The same UV sphere drawn as a mesh object and by the reference's mesh mode: both hold it as
+// float triangles with interpolated normals, so the images agree to float rounding of the offsets
+// (the mesh object's offset scale comes from its box, the mesh mode's from the sphere).
+TEST(Objects, UvSphereAsAMeshObjectRendersAsMeshMode) {
+    Scene scene;
+    scene.source = "<test>";
+    scene.camera.width = scene.camera.height = 32;
+    scene.reference.spp = 1;
+    scene.sphere().segments = 48;
+    scene.sphere().rings = 24;
+    const Environment env = Environment::load(scene);
+    Scene mesh_mode = scene;
+    mesh_mode.reference.geometry = GeometryMode::mesh;
+    const Image want = ReferenceRenderer(mesh_mode, env).render().image;
+    Scene as_object = scene;
+    as_object.objects.front().shape = ShapeKind::mesh;
+    as_object.objects.front().mesh.file = "uv_sphere.obj";
+    const std::vector<TriangleMesh> meshes{uv_sphere_mesh(scene.sphere())};
+    const Image got = ReferenceRenderer(as_object, RenderAssets(env, nullptr, &meshes)).render().image;
+    double worst = 0.0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(got.at(x, y, c)) - want.at(x, y, c)));
+    EXPECT_LE(worst, 1e-4);
+}
+
+// Closed meshes conserve energy like the sphere: under a constant environment every pixel is 1
+// up to the tail the cut reports, for the non-convex torus (light re-enters it) and the trefoil,
+// beside a glass sphere, with the environment infinitely far or on a sphere of radius 4.
+TEST(Objects, WhiteFurnaceHoldsForNonConvexMeshesBesideASphere) {
+    for (const double distance : {std::numeric_limits<double>::infinity(), 4.0}) {
+        Scene scene;
+        scene.source = "<test>";
+        scene.camera.width = scene.camera.height = 48;
+        scene.camera.eye = glm::dvec3(0.0, 1.5, 3.5);
+        scene.reference.spp = 4;
+        scene.environment.kind = EnvironmentKind::constant;
+        scene.environment.constant = glm::dvec3(1.0);
+        scene.environment.distance = distance;
+        scene.objects = {mesh_object("torus.obj"), mesh_object("trefoil.obj"),
+                         sphere_object(glm::dvec3(0.0, 0.0, 1.2), 0.3, MaterialKind::glass, 1.33)};
+        scene.objects[0].mesh.transform.translate = glm::dvec3(-1.1, 0.0, 0.0);
+        scene.objects[1].mesh.transform.translate = glm::dvec3(1.2, 0.0, 0.0);
+        scene.objects[1].mesh.transform.scale = glm::dvec3(0.7);
+        std::vector<TriangleMesh> meshes(3);
+        meshes[0] = place_mesh(torus_mesh(0.7, 0.3, 64, 32), scene.objects[0].mesh);
+        meshes[1] = place_mesh(trefoil_mesh(0.12, 256, 24), scene.objects[1].mesh);
+        check_scene_geometry(scene, meshes);
+        const Environment env = Environment::load(scene);
+        const ReferenceImage out = ReferenceRenderer(scene, RenderAssets(env, nullptr, &meshes)).render();
+        double worst = 0.0;
+        int covered = 0;
+        for (int y = 0; y < 48; ++y)
+            for (int x = 0; x < 48; ++x) {
+                covered += out.image.at(x, y, 3) > 0.0f;
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(out.image.at(x, y, c)) - 1.0));
+            }
+        EXPECT_GT(covered, 300) << distance;  // the objects are in view
+        // float image values round at 6e-8; the cut loses at most the reported tail (<= 1e-5 here).
+        EXPECT_LE(worst, out.stats.max_tail + 1e-6) << distance;
+        EXPECT_LE(out.stats.max_tail, 1e-5) << distance;
+    }
+}
+
+TEST(Objects, ObjectIdNamesTheFirstObjectHitAndImagesIgnoreThreads) {
+    Scene scene;
+    scene.source = "<test>";
+    scene.camera.width = scene.camera.height = 32;
+    scene.camera.eye = glm::dvec3(0.0, 0.0, 6.0);
+    scene.objects = {sphere_object(glm::dvec3(-1.2, 0.0, 0.0), 1.0, MaterialKind::glass, 1.5),
+                     sphere_object(glm::dvec3(1.2, 0.0, 0.0), 1.0, MaterialKind::mirror, 1.5)};
+    const Environment env = Environment::load(scene);
+    const ReferenceRenderer renderer(scene, env);
+    RenderOptions one;
+    one.threads = 1;
+    const Image a = renderer.render(one).image, b = renderer.render().image;
+    EXPECT_EQ(a.pixels, b.pixels);
+    const int id = a.channel_index("object_id");
+    ASSERT_GE(id, 0);
+    EXPECT_EQ(a.at(8, 16, id), 0.0f);    // left of centre: the glass
+    EXPECT_EQ(a.at(23, 16, id), 1.0f);   // right: the mirror
+    EXPECT_EQ(a.at(16, 1, id), -1.0f);   // above both, between them: the environment
+    // The mirror shows the glass: its pixels facing the glass carry light that went through it
+    // (order >= 1) though the mirror alone has none.
+    double through_glass = 0.0;
+    for (int y = 12; y < 20; ++y) through_glass += a.at(19, y, a.channel_index("order1.G")) + a.at(19, y, a.channel_index("order2.G"));
+    EXPECT_GT(through_glass, 0.0);
+}
+
+}  // namespace
+}  // namespace glassbench
