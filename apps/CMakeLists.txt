@@ -7,6 +7,7 @@ add_library(glassbench_front_commands OBJECT
   cmd_check.cpp
   cmd_compare.cpp
   compare_options.cpp
+  output_options.cpp
   progress.cpp
 )
 target_link_libraries(glassbench_front_commands PUBLIC glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)

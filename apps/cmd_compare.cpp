@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
 #include "compare_options.h"
+#include "output_options.h"
 #include "progress.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/comparison.h"
@@ -31,6 +33,7 @@ struct CompareArgs {
     std::string reference, test;
     std::string out_dir, json, csv, maps, heatmap, sheet;
     std::string metric = "flip", exposure = "auto";
+    std::optional<std::string> tonemap;
     HeatmapCli heat;
     CompareCli common;
 };
@@ -62,6 +65,7 @@ void run_compare(CompareArgs a) {
     map_index(a.metric);
     heatmap_options(a.heat, a.metric, false);
     const double exposure = a.exposure == "auto" ? 0 : parse_number("--exposure", a.exposure);
+    const ToneMap curve = a.tonemap ? tone_map_by_name("--tonemap", *a.tonemap) : ToneMap::clip;
     const bool create_out_dir = apply_out_dir(a);
     for (const auto* path : {&a.json, &a.csv, &a.maps, &a.heatmap, &a.sheet})
         if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0))
@@ -88,7 +92,7 @@ void run_compare(CompareArgs a) {
         [&] { if (!a.json.empty()) batch.add_text(a.json, comparison_json(c).dump(2) + "\n"); },
         [&] { if (!a.maps.empty()) stage_exr(batch, a.maps, maps_image(c.maps)); },
         [&] { if (!a.heatmap.empty()) stage_image(batch, a.heatmap, heat); },
-        [&] { if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho)); },
+        [&] { if (!a.sheet.empty()) stage_image(batch, a.sheet, render_sheet(c.reference_colour, c.test_colour, heat, ev, ho, curve)); },
         [&] { if (!a.csv.empty()) append_csv(batch, a.csv, c); }};
     for (std::size_t k = 0; k < stages.size(); ++k) {
         stages[k]();
@@ -113,6 +117,7 @@ void add_compare_command(CLI::App& root) {
     cmd->add_option("--sheet", a->sheet, "Write reference | test | heatmap side by side (.png or .exr)");
     cmd->add_option("--metric", a->metric, "Map for the heatmap and the table (flip, abs, abs.Y, rel, ssim, ...)");
     cmd->add_option("--exposure", a->exposure, "Sheet exposure in stops, or auto (0 for LDR, p99 to 1 for HDR)");
+    add_tone_map_option(cmd, a->tonemap);
     add_heatmap_options(cmd, a->heat);
     add_compare_options(cmd, a->common);
     cmd->callback([a] { run_compare(*a); });

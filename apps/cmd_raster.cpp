@@ -1,5 +1,6 @@
 // `glassbench raster`: draws the scene with one of the raster programs through OSMesa and writes
-// the float image with its coverage and failure-flag channels (docs/raster.md).
+// the float image with its coverage and failure-flag channels, or a tone-mapped PNG/JPEG
+// (docs/raster.md, docs/cli.md "Image outputs").
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
+#include "output_options.h"
 
 namespace glassbench::app {
 
@@ -29,6 +31,7 @@ struct RasterOptions {
     std::optional<std::string> geometry;
     bool guard_tir = false;
     std::optional<int> bounces;
+    ImageOutputCli out;
 };
 
 void apply_overrides(const RasterOptions& o, RasterSettings& s) {
@@ -41,6 +44,7 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 }
 
 void run_raster(const RasterOptions& o) {
+    const ImageWriteOptions write = image_write_options(o.out, o.output);
     check_output_path(o.output);
     check_outputs_are_not_inputs({o.output}, {o.scene});
     Scene scene = load_scene(o.scene);
@@ -51,7 +55,7 @@ void run_raster(const RasterOptions& o) {
     Image image = renderer.render();
     image.attributes = raster_provenance(scene, assets.environment.face_size());
     require_finite(image, "raster " + scene.raster.method);
-    write_image(o.output, image);
+    write_image(o.output, image, write.display, write.exr);
     const RasterStats s = raster_stats(image);
     note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",
                      scene.raster.method, s.object_pixels, s.undefined_pixels, s.tir_pixels, s.fresnel_clamped_pixels));
@@ -64,7 +68,7 @@ void add_raster_command(CLI::App& root) {
     auto o = std::make_shared<RasterOptions>();
     CLI::App* cmd = root.add_subcommand("raster", command_description("raster"));
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
-    cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
+    cmd->add_option("-o,--output", o->output, "Output image: .exr keeps every channel; .png/.jpg are tone-mapped RGB")->required();
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")
         ->check(CLI::IsMember(raster_method_names()));
     cmd->add_option("--msaa", o->msaa, "Samples per pixel: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}));
@@ -73,6 +77,7 @@ void add_raster_command(CLI::App& root) {
         ->check(CLI::IsMember({"mesh", "analytic"}));
     cmd->add_flag("--guard-tir", o->guard_tir, "Replace refract()'s zero vector at total internal reflection");
     cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed at most");
+    add_image_output_options(cmd, o->out);
     cmd->callback([o] { run_raster(*o); });
 }
 

@@ -1,5 +1,6 @@
-// `glassbench reference`: renders a scene's ground truth (raytrace/) into a multi-layer OpenEXR:
-// total RGB, coverage, rays, cut tail and the per-order layers (docs/reference.md).
+// `glassbench reference`: renders a scene's ground truth (raytrace/) into a multi-layer OpenEXR
+// (total RGB, coverage, rays, cut tail and the per-order layers; docs/reference.md) or a
+// tone-mapped PNG/JPEG of its RGB (docs/cli.md, "Image outputs").
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "glassbench/scene/provenance.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
+#include "output_options.h"
 
 namespace glassbench::app {
 
@@ -34,6 +36,7 @@ struct ReferenceOptions {
     std::optional<std::string> geometry, mode, sampling, environment;
     int threads = 0;
     bool stats = false;
+    ImageOutputCli out;
 };
 
 // The range scene files allow for reference.seed (2^53: every seed is exact in a JSON number);
@@ -58,8 +61,7 @@ void apply_overrides(const ReferenceOptions& o, ReferenceSettings& s) {
 }
 
 void run_reference(const ReferenceOptions& o) {
-    const auto ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : std::string();
-    if (ext != ".exr") throw InputError("-o " + o.output + ": the reference writes multi-layer OpenEXR, use a .exr path");
+    const ImageWriteOptions write = image_write_options(o.out, o.output);
     check_output_path(o.output);
     check_outputs_are_not_inputs({o.output}, {o.scene});
     const auto t_load = std::chrono::steady_clock::now();
@@ -80,7 +82,7 @@ void run_reference(const ReferenceOptions& o) {
     result.image.attributes = reference_provenance(scene, assets.environment.face_size());
     require_finite(result.image, "reference");
     const auto t_write = std::chrono::steady_clock::now();
-    write_exr(o.output, result.image);
+    write_image(o.output, result.image, write.display, write.exr);
     const double write_s = seconds_since(t_write);
     fmt::print("{}\n", o.output);
     if (!o.stats) return;
@@ -100,7 +102,7 @@ void add_reference_command(CLI::App& root) {
     auto o = std::make_shared<ReferenceOptions>();
     CLI::App* cmd = root.add_subcommand("reference", command_description("reference"));
     cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
-    cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
+    cmd->add_option("-o,--output", o->output, "Output: .exr (every layer), .png/.jpg (tone-mapped RGB) or .hdr")->required();
     cmd->add_option("--spp", o->spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
     cmd->add_option("--max-depth", o->max_depth, "Safety net on interfaces along a path (min-weight cuts first)");
     cmd->add_option("--min-weight", o->min_weight, "Cut branches below this throughput, (0, 1)");
@@ -116,6 +118,7 @@ void add_reference_command(CLI::App& root) {
         ->check(CLI::IsMember({"source", "cube"}));
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
+    add_image_output_options(cmd, o->out);
     cmd->callback([o] { run_reference(*o); });
 }
 

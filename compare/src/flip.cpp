@@ -9,6 +9,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "glassbench/core/aces_fit.h"
 #include "glassbench/core/simd_clones.h"
 #include "separable_filter.h"
 
@@ -109,16 +110,8 @@ float unit(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 // cannot overflow, in a form that vectorises (std::hypot does not).
 float length(float a, float b) { return std::sqrt(a * a + b * b); }
 
-// Narkowicz's ACES fit (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) of 0.6 x, as in HDR-FLIP,
-// clamped to [0, 1]. x is capped at 1e6 so that x^2 cannot overflow: the fit exceeds 1 from
-// x = 12.1 on, so after clamping the cap changes nothing. NaN and x <= 0 give 0. Branch-free, so
-// that loops over it vectorise.
-float aces(float x) {
-    constexpr float k0 = 0.6f * 0.6f * 2.51f, k1 = 0.6f * 0.03f, k3 = 0.6f * 0.6f * 2.43f, k4 = 0.6f * 0.59f,
-                    k5 = 0.14f;
-    const float d = x > 0 ? std::min(x, 1e6f) : 0.0f;
-    return unit((k0 * d * d + k1 * d) / (k3 * d * d + k4 * d + k5));
-}
+// HDR-FLIP's tone mapper: Narkowicz's ACES fit of 0.6 x (core/aces_fit.h).
+float aces(float x) { return aces_fit(x, 0.6f); }
 
 // x^y for x >= 0 as 2^(y log2 x), branch-free so that the error loop vectorises (libm's powf, a
 // call per pixel, was a seventh of HDR-FLIP). log2 x = e + ln(m)/ln 2 with the mantissa m in

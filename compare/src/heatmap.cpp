@@ -138,23 +138,24 @@ double automatic_exposure(const ColourPlanes& reference) {
 }
 
 Image render_sheet(const ColourPlanes& reference, const ColourPlanes& test, const Image& heatmap, double exposure,
-                   const HeatmapOptions& o) {
+                   const HeatmapOptions& o, ToneMap curve) {
     const int w = reference.width, h = reference.height, label_h = o.font_size + 8;
     // The heatmap brings its own title row of label_h, so all three panels start at the same height.
     Image sheet = rgb_canvas(2 * (w + margin) + heatmap.width, std::max(label_h + h, heatmap.height));
-    const float gain = static_cast<float>(std::exp2(exposure));
+    const auto stops = static_cast<float>(exposure);
     const std::pair<const ColourPlanes*, const char*> panels[2] = {{&reference, "reference"}, {&test, "test"}};
     for (int p = 0; p < 2; ++p) {
         const ColourPlanes& c = *panels[p].first;
         Image img(w, h, {"R", "G", "B"});
         for (std::size_t i = 0; i < c.size(); ++i) {
-            img.pixels[3 * i] = std::clamp(gain * c.r[i], 0.0f, 1.0f);
-            img.pixels[3 * i + 1] = std::clamp(gain * c.g[i], 0.0f, 1.0f);
-            img.pixels[3 * i + 2] = std::clamp(gain * c.b[i], 0.0f, 1.0f);
+            img.pixels[3 * i] = tone_map(c.r[i], stops, curve);
+            img.pixels[3 * i + 1] = tone_map(c.g[i], stops, curve);
+            img.pixels[3 * i + 2] = tone_map(c.b[i], stops, curve);
         }
         paste(sheet, p * (w + margin), label_h, img);
-        const std::string ev = exposure != 0 ? fmt::format(" {:+.1f} EV", exposure) : "";
-        draw_text(sheet, p * (w + margin), o.font_size + 2, panels[p].second + ev, o);
+        const std::string label = std::string(panels[p].second) + (exposure != 0 ? fmt::format(" {:+.1f} EV", exposure) : "") +
+                                  (curve == ToneMap::aces ? " ACES" : "");
+        draw_text(sheet, p * (w + margin), o.font_size + 2, label, o);
     }
     paste(sheet, 2 * (w + margin), 0, heatmap);
     return sheet;

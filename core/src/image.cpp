@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "glassbench/core/aces_fit.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/input_file.h"
@@ -150,12 +151,55 @@ void check_image(const std::string& path, const Image& image) {
 
 }  // namespace
 
-void stage_exr(OutputBatch& batch, const std::string& path, const Image& image) {
+const std::vector<std::string>& exr_compression_names() {
+    static const std::vector<std::string> names{"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"};
+    return names;
+}
+
+const std::vector<std::string>& tone_map_names() {
+    static const std::vector<std::string> names{"clip", "aces"};
+    return names;
+}
+
+ToneMap tone_map_by_name(const std::string& what, const std::string& name) {
+    if (name == "clip") return ToneMap::clip;
+    if (name == "aces") return ToneMap::aces;
+    throw InputError(what + ": unknown tone map '" + name + "' (one of: clip, aces)");
+}
+
+float tone_map(float v, float exposure, ToneMap curve) {
+    if (!std::isfinite(v)) return 0.0f;
+    const float x = std::max(v * std::exp2(exposure), 0.0f);
+    // Per channel, as Narkowicz applies it.
+    return curve == ToneMap::clip ? std::min(x, 1.0f) : aces_fit(x);
+}
+
+namespace {
+
+// The channels of the image's main (unnamed) layer: every channel whose name holds no '.'.
+Image main_layer(const Image& image) {
+    std::vector<std::string> names;
+    for (const auto& n : image.channels)
+        if (n.find('.') == std::string::npos) names.push_back(n);
+    if (names.empty()) throw Error("image to write has no channel outside a named layer");
+    Image out = image.select(names);
+    out.attributes = image.attributes;
+    return out;
+}
+
+}  // namespace
+
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options) {
     check_image(path, image);
+    const auto& names = exr_compression_names();
+    if (std::find(names.begin(), names.end(), options.compression) == names.end())
+        throw Error(path + ": unknown OpenEXR compression '" + options.compression + "'");
+    if (options.main_layer_only) return stage_exr(batch, path, main_layer(image), ExrOptions{options.half, options.compression, false});
     oiio_module::Encoding e = encoding(image.width, image.height, image.num_channels(), false, image.pixels.data());
     e.channels = image.channels;
     e.alpha_channel = image.channel_index("A");
-    e.compression = "zip";
+    e.compression = options.compression;
+    e.half = options.half;
     e.format = "exr";
     e.attributes = image.attributes;
     oiio_module::functions().write(path, batch.add(path), e);
@@ -163,19 +207,21 @@ void stage_exr(OutputBatch& batch, const std::string& path, const Image& image) 
 
 namespace {
 
-void stage_png(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& options) {
+// An 8-bit PNG or JPEG (`format`, whatever the path's extension: temporaries have their own names);
+// JPEG has no alpha channel.
+void stage_display(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& options,
+                   const std::string& format) {
     check_image(path, image);
-    if (image.num_channels() < 3) throw Error(path + ": PNG output needs at least three channels");
-    const int alpha = image.channel_index("A");
+    if (image.num_channels() < 3) throw Error(path + ": " + format + " output needs at least three channels");
+    const int alpha = format == "png" ? image.channel_index("A") : -1;
     const int nc = alpha >= 0 ? 4 : 3;
-    const float gain = std::exp2(options.exposure);
     std::vector<unsigned char> bytes(static_cast<std::size_t>(image.width) * image.height * nc);
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
             for (int c = 0; c < nc; ++c) {
                 float v = image.at(x, y, c == 3 ? alpha : c);
                 if (c < 3) {
-                    v = std::isfinite(v) ? std::clamp(v * gain, 0.0f, 1.0f) : 0.0f;
+                    v = tone_map(v, options.exposure, options.tonemap);
                     if (options.srgb) v = linear_to_srgb(v);
                 }
                 v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
@@ -185,52 +231,53 @@ void stage_png(OutputBatch& batch, const std::string& path, const Image& image, 
     oiio_module::Encoding e = encoding(image.width, image.height, nc, true, bytes.data());
     if (alpha >= 0) e.alpha_channel = 3;
     e.colour_space = options.srgb ? "sRGB" : "Linear";
-    e.format = "png";  // write_png writes PNG into any name, a temporary's included
+    e.format = format;
     oiio_module::functions().write(path, batch.add(path), e);
-}
-
-// The lower-case extension of an image output path; throws OutputError if stage_image cannot write it.
-std::string output_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext != ".exr" && ext != ".png" && ext != ".hdr")
-        throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png or .hdr)");
-    return ext;
 }
 
 }  // namespace
 
-void write_exr(const std::string& path, const Image& image) {
+std::string image_output_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const char* known : {".exr", ".png", ".jpg", ".jpeg", ".hdr"})
+        if (ext == known) return ext;
+    throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png, .jpg, .jpeg or .hdr)");
+}
+
+void write_exr(const std::string& path, const Image& image, const ExrOptions& options) {
     OutputBatch batch;
-    stage_exr(batch, path, image);
+    stage_exr(batch, path, image, options);
     batch.commit();
 }
 
 void write_png(const std::string& path, const Image& image, const PngOptions& options) {
     OutputBatch batch;
-    stage_png(batch, path, image, options);
+    stage_display(batch, path, image, options, "png");
     batch.commit();
 }
 
 void check_image_output_path(const std::string& path) {
-    output_extension(path);
+    image_output_extension(path);
     check_output_path(path);
 }
 
-void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png) {
-    const std::string ext = output_extension(path);
-    if (ext == ".exr") return stage_exr(batch, path, image);
-    if (ext == ".png") return stage_png(batch, path, image, png);
-    // .hdr, the only other extension output_extension accepts.
+void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png,
+                 const ExrOptions& exr) {
+    const std::string ext = image_output_extension(path);
+    if (ext == ".exr") return stage_exr(batch, path, image, exr);
+    if (ext == ".png") return stage_display(batch, path, image, png, "png");
+    if (ext == ".jpg" || ext == ".jpeg") return stage_display(batch, path, image, png, "jpg");
+    // .hdr, the only other extension image_output_extension accepts.
     if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
     const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
     const oiio_module::Encoding e = encoding(rgb.width, rgb.height, 3, false, rgb.pixels.data());
     oiio_module::functions().write(path, batch.add(path), e);
 }
 
-void write_image(const std::string& path, const Image& image, const PngOptions& png) {
+void write_image(const std::string& path, const Image& image, const PngOptions& png, const ExrOptions& exr) {
     OutputBatch batch;
-    stage_image(batch, path, image, png);
+    stage_image(batch, path, image, png, exr);
     batch.commit();
 }
 

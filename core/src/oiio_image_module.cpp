@@ -128,7 +128,7 @@ std::string format_name(const std::string& path) {
 
 void write(const std::string& path, const std::string& tmp, const Encoding& image) {
     const OIIO::TypeDesc format = image.uint8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
-    OIIO::ImageSpec spec(image.width, image.height, image.nchannels, format);
+    OIIO::ImageSpec spec(image.width, image.height, image.nchannels, image.half ? OIIO::TypeDesc::HALF : format);
     if (!image.channels.empty()) spec.channelnames = image.channels;
     spec.alpha_channel = image.alpha_channel;
     if (!image.compression.empty()) spec.attribute("compression", image.compression);

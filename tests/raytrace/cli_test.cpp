@@ -56,5 +56,43 @@ TEST_F(ReferenceCli, OverridesAndStatsOnStderr) {
         for (int x = 0; x < 16; ++x) EXPECT_LE(img.at(x, y, rays), 4.0f);
 }
 
+
+// The PNG is the EXR's RGB through the documented display chain (2^EV, the curve, sRGB, 8 bits):
+// the reference is deterministic (split mode, counter-based jitter), so the two runs render the
+// same floats and every byte is within the half level of rounding plus a float ulp or two.
+TEST_F(ReferenceCli, TonemappedPngIsTheExrThroughTheDisplayChain) {
+    const std::string png = m_dir + "/ref.png";
+    ASSERT_EQ(run_glassbench({"reference", "--scene", scene(), "-o", out(), "--spp", "4"}).exit_code, 0);
+    const auto r = run_glassbench({"reference", "--scene", scene(), "-o", png, "--spp", "4", "--tonemap", "aces", "--exposure", "1.5"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Image exr = read_image(out());
+    ReadOptions raw;
+    raw.decode = Decode::raw;
+    const Image bytes = read_image(png, raw);
+    ASSERT_EQ(bytes.channels, (std::vector<std::string>{"R", "G", "B"}));
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(bytes.at(x, y, c), linear_to_srgb(tone_map(exr.at(x, y, c), 1.5f, ToneMap::aces)), 0.51f / 255.0f);
+}
+
+// --layers main keeps the channels outside the order layers; --half stores 16-bit floats, which
+// keep 11 significant bits (relative error <= 2^-11).
+TEST_F(ReferenceCli, MainLayerHalfExrDropsTheOrderLayers) {
+    const std::string small = m_dir + "/main.exr";
+    ASSERT_EQ(run_glassbench({"reference", "--scene", scene(), "-o", out(), "--spp", "4"}).exit_code, 0);
+    const auto r = run_glassbench({"reference", "--scene", scene(), "-o", small, "--spp", "4", "--layers", "main", "--half", "--compression", "piz"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Image full = read_image(out()), main = read_image(small);
+    EXPECT_EQ(main.channels, (std::vector<std::string>{"R", "G", "B", "coverage", "rays", "tail"}));
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (const std::string c : {"R", "G", "B", "coverage"}) {
+                const float v = full.at(x, y, full.channel_index(c));
+                EXPECT_NEAR(main.at(x, y, main.channel_index(c)), v, std::abs(v) / 2048.0f) << c;
+            }
+    EXPECT_LT(fs::file_size(small), fs::file_size(out()) / 2);
+}
+
 }  // namespace
 }  // namespace glassbench

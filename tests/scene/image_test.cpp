@@ -109,3 +109,61 @@ TEST(Image, AFailedWriteLeavesAnExistingFileUntouched) {
     for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
         EXPECT_EQ(entry.path().filename().string().rfind(".glassbench_keep.tmp", 0), std::string::npos);
 }
+
+// The curves at points worked out by hand from their formulas (core/image.h): clip is the identity
+// on [0, 1]; Narkowicz's fit maps 0 to 0, mid grey 0.18 to 0.18 (2.51 * 0.18 + 0.03) /
+// (0.18 (2.43 * 0.18 + 0.59) + 0.14) = 0.26690, and reaches 1 at x = 7.24 (0.08x^2 - 0.56x - 0.14 = 0).
+TEST(ToneMap, CurvesTakeTheirDocumentedValues) {
+    EXPECT_EQ(tone_map(0.5f, 0.0f, ToneMap::clip), 0.5f);
+    EXPECT_EQ(tone_map(0.25f, 2.0f, ToneMap::clip), 1.0f);  // 2^2 is exact in binary
+    EXPECT_EQ(tone_map(7.0f, 0.0f, ToneMap::clip), 1.0f);
+    EXPECT_EQ(tone_map(-1.0f, 0.0f, ToneMap::aces), 0.0f);
+    EXPECT_EQ(tone_map(0.0f, 0.0f, ToneMap::aces), 0.0f);
+    EXPECT_EQ(tone_map(std::nanf(""), 0.0f, ToneMap::aces), 0.0f);
+    // float evaluation of a rational function of a few operations: a few ulps of 0.27
+    EXPECT_NEAR(tone_map(0.18f, 0.0f, ToneMap::aces), 0.26690f, 1e-5f);
+    EXPECT_LT(tone_map(7.0f, 0.0f, ToneMap::aces), 1.0f);
+    EXPECT_EQ(tone_map(100.0f, 0.0f, ToneMap::aces), 1.0f);
+    // Monotone over 16 stops: the curve never darkens a brighter value.
+    float previous = 0.0f;
+    for (float ev = -8.0f; ev <= 8.0f; ev += 0.125f) {
+        const float v = tone_map(1.0f, ev, ToneMap::aces);
+        EXPECT_GE(v, previous) << ev;
+        previous = v;
+    }
+    EXPECT_EQ(tone_map_by_name("--tonemap", "aces"), ToneMap::aces);
+    EXPECT_THROW(tone_map_by_name("--tonemap", "reinhard"), InputError);
+}
+
+TEST(ToneMap, PngAndJpegCarryTheCurve) {
+    Image img(8, 8, {"R", "G", "B"});
+    std::fill(img.pixels.begin(), img.pixels.end(), 0.18f);
+    PngOptions aces;
+    aces.tonemap = ToneMap::aces;
+    const std::string png = temp_path("glassbench_aces.png"), jpg = temp_path("glassbench_aces.jpg");
+    write_png(png, img, aces);
+    write_image(jpg, img, aces);
+    const float expected = tone_map(0.18f, 0.0f, ToneMap::aces);
+    // PNG: one 8-bit sRGB level; JPEG of a flat image: its DC quantisation adds at most about one more.
+    EXPECT_NEAR(read_image(png).at(3, 3, 1), expected, 2.4f / 510.0f);
+    EXPECT_NEAR(read_image(jpg).at(3, 3, 1), expected, 2 * 2.4f / 255.0f);
+}
+
+// Half floats keep 11 significant bits (relative error <= 2^-11 after rounding); "none" stores every
+// float of a smooth gradient, which ZIP compresses, so the uncompressed file is the larger.
+TEST(ExrOptions, HalfCompressionAndMainLayer) {
+    const Image img = gradient(32, 32, {"R", "G", "B", "coverage", "order0.R", "order0.G"});
+    const std::string zip = temp_path("glassbench_zip.exr"), none = temp_path("glassbench_none.exr"),
+                      half = temp_path("glassbench_half.exr");
+    write_exr(zip, img);
+    write_exr(none, img, ExrOptions{false, "none", false});
+    write_exr(half, img, ExrOptions{true, "zip", true});
+    EXPECT_GT(fs::file_size(none), fs::file_size(zip));
+    const Image back = read_image(half);
+    EXPECT_EQ(back.channels, (std::vector<std::string>{"R", "G", "B", "coverage"}));
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 4; ++c) EXPECT_NEAR(back.at(x, y, c), img.at(x, y, c), std::abs(img.at(x, y, c)) / 2048.0f);
+    EXPECT_LT(fs::file_size(half), fs::file_size(zip));
+    EXPECT_THROW(write_exr(zip, img, ExrOptions{false, "lzma", false}), Error);
+}

@@ -53,9 +53,9 @@ Image render_heatmap(FloatView values, int width, int height, const std::vector<
 // exceeds 1, else -log2 of its 99th-percentile luminance, so bright HDR content is not all white.
 double automatic_exposure(const ColourPlanes& reference);
 
-// reference | test | heatmap side by side, each under a label; reference and test multiplied by
-// 2^exposure and clamped to [0, 1] (linear), the heatmap as rendered.
+// reference | test | heatmap side by side, each under a label; reference and test through
+// tone_map(v, exposure, curve) (core/image.h: linear values in [0, 1]), the heatmap as rendered.
 Image render_sheet(const ColourPlanes& reference, const ColourPlanes& test, const Image& heatmap, double exposure,
-                   const HeatmapOptions& options);
+                   const HeatmapOptions& options, ToneMap curve = ToneMap::clip);
 
 }  // namespace glassbench

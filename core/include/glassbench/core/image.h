@@ -1,4 +1,4 @@
-// Image: a float image with named channels, and reading/writing it.
+// Image: a float image with named channels, and reading/writing it (EXR, PNG, JPEG, HDR).
 // Files are read as linear float (8/16-bit PNG/JPEG decoded from sRGB unless asked for raw values);
 // every write goes through an OutputBatch (atomic_file.h). EXR and plain PNG files are read with
 // OpenEXR and libpng; everything else, and every write, goes through OIIO, loaded on first use
@@ -65,26 +65,61 @@ Image read_image(const std::string& path, const ReadOptions& options = {});
 // Counts NaN and infinite values in the image.
 std::size_t count_nonfinite(const Image& image);
 
-// Writes a linear float OpenEXR with the image's channel names (ZIP compression).
-void write_exr(const std::string& path, const Image& image);
+// How an OpenEXR output is encoded (docs/cli.md, "Image outputs").
+struct ExrOptions {
+    bool half = false;                // 16-bit half floats instead of 32-bit floats (3 significant digits)
+    std::string compression = "zip";  // one of exr_compression_names()
+    bool main_layer_only = false;     // drop every channel in a named layer ("order0.R"), keep R, G, B, coverage, ...
+};
 
+// The OpenEXR compressions an output may use: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa,
+// dwab (pxr24, b44, b44a, dwaa and dwab are lossy).
+const std::vector<std::string>& exr_compression_names();
+
+// Writes a linear OpenEXR with the image's channel names.
+void write_exr(const std::string& path, const Image& image, const ExrOptions& options = {});
+
+// The display curves of 8-bit outputs, applied after the exposure gain (docs/cli.md, "Image outputs").
+enum class ToneMap {
+    clip,  // min(max(v, 0), 1)
+    aces,  // the ACES filmic fit of Narkowicz (2015): v(2.51v + 0.03) / (v(2.43v + 0.59) + 0.14), clipped to [0, 1]
+};
+
+// "clip", "aces", in ToneMap order.
+const std::vector<std::string>& tone_map_names();
+// The curve named `name`; throws InputError naming `what` and the valid names otherwise.
+ToneMap tone_map_by_name(const std::string& what, const std::string& name);
+
+// The display value in [0, 1] (still linear, before the sRGB encoding) of linear value v times
+// 2^exposure through `curve`; NaN and infinities give 0. The one tone map of every 8-bit output
+// (PNG, JPEG, compare's sheet).
+float tone_map(float v, float exposure, ToneMap curve);
+
+// How 8-bit outputs (PNG, JPEG) turn linear values into bytes.
 struct PngOptions {
-    float exposure = 0.0f;  // stops: pixel values are multiplied by 2^exposure before encoding
-    bool srgb = true;       // encode with the sRGB transfer curve (false: linear values are clamped as is)
+    float exposure = 0.0f;          // stops: pixel values are multiplied by 2^exposure before the curve
+    bool srgb = true;               // encode with the sRGB transfer curve (false: linear values are clamped as is)
+    ToneMap tonemap = ToneMap::clip;  // the display curve
 };
 
 // Writes an 8-bit RGB(A) PNG of the first three channels (plus "A" if present), tone-mapped by
-// exposure and encoded to sRGB.
+// exposure and curve and encoded to sRGB.
 void write_png(const std::string& path, const Image& image, const PngOptions& options = {});
 
-// Chooses write_exr or write_png by extension (.exr, .png); the .hdr writer takes RGB only.
-void write_image(const std::string& path, const Image& image, const PngOptions& png = {});
+// Chooses the writer by extension: .exr (exr options), .png and .jpg/.jpeg (png options; JPEG
+// drops "A"), .hdr (RGB only).
+void write_image(const std::string& path, const Image& image, const PngOptions& png = {}, const ExrOptions& exr = {});
 
 // As write_exr, but encoded into a temporary of `batch`: the file appears at batch.commit().
-void stage_exr(OutputBatch& batch, const std::string& path, const Image& image);
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options = {});
 
 // As write_image, but encoded into a temporary of `batch`: the file appears at batch.commit().
-void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png = {});
+void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png = {},
+                 const ExrOptions& exr = {});
+
+// The lower-case extension write_image chooses the writer by: .exr, .png, .jpg, .jpeg or .hdr;
+// throws OutputError naming the path for any other.
+std::string image_output_extension(const std::string& path);
 
 // Throws OutputError unless write_image could write `path`: a supported extension and
 // check_output_path(). Call for every output before any work, so no run writes some outputs and fails.

@@ -29,11 +29,12 @@ struct Encoding {
     int width = 0, height = 0, nchannels = 0;
     std::vector<std::string> channels;  // empty: the format's default names
     bool uint8 = false;                 // data holds unsigned char, else float
+    bool half = false;                  // float data stored as 16-bit half floats in the file
     const void* data = nullptr;
     int alpha_channel = -1;
     std::string compression;  // "" for the format's default
     std::string colour_space; // "" for none
-    std::string format;       // "png", "exr": the file format whatever the path's extension; "" by extension
+    std::string format;       // "png", "jpg", "exr": the file format whatever the path's extension; "" by extension
     std::vector<std::pair<std::string, std::string>> attributes;  // written as kAttributePrefix + key strings
 };
 
