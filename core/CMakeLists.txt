@@ -12,6 +12,7 @@ add_library(glassbench_core STATIC
   src/input_file.cpp
   src/json_file.cpp
   src/large_buffer.cpp
+  src/markup.cpp
   src/memory_budget.cpp
   src/oiio_module.cpp
   src/png_check.cpp

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "glassbench/core/markup.h"
+
 #include "report_detail.h"
 
 namespace glassbench::report_detail {
@@ -67,21 +69,7 @@ std::string heading(const std::string& text, int level) {
 
 }  // namespace
 
-std::string html_escape(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
+std::string html_escape(std::string_view text) { return markup_escape(text); }
 
 std::string cell_text(const json& value) {
     if (value.is_null()) return "\u2014";
