@@ -227,7 +227,39 @@ void main() {
     power: S.power, ior: S.ior, strength: S.normal_strength, exposure: 0, heat_max: 1, orbit: S.camera.orbit_deg,
   };
   const numeric = ['bias', 'scale', 'power', 'ior', 'strength', 'exposure', 'orbit'];
-  for (const [k, v] of params) if (k in state) state[k] = numeric.includes(k) || k === 'heat_max' ? parseFloat(v) : v;
+  // The URL may name any state: choices must be on the page, numbers are clamped to their slider's
+  // range (orbit wraps, heat_max must be one of its menu's values); anything else is ignored, and
+  // every change or refusal is said on the page (#url_notes), never left to a TypeError or a NaN.
+  const url_notes = [];
+  const choices = {
+    method: methods, env: D.environments.map((e) => e.name), normal_map: ['none'].concat(D.normal_maps.map((m) => m.name)),
+    heat_max: Array.from($('heat_max').options, (o) => o.value),
+  };
+  for (const [k, v] of params) {
+    if (!(k in state)) continue;
+    if (k in choices) {
+      if (choices[k].includes(v)) state[k] = k === 'heat_max' ? Number(v) : v;
+      else url_notes.push(k + '=' + v + ' ignored: not one of ' + choices[k].join(', '));
+      continue;
+    }
+    const x = v.trim() === '' ? NaN : Number(v);
+    if (!Number.isFinite(x)) { url_notes.push(k + '=' + v + ' ignored: not a number'); continue; }
+    if (k === 'orbit') { state.orbit = ((x % 360) + 360) % 360; continue; }
+    const lo = Number($(k).min), hi = Number($(k).max), c = Math.min(hi, Math.max(lo, x));
+    if (c !== x) url_notes.push(k + '=' + v + ' clamped to ' + c + ' (the slider runs from ' + lo + ' to ' + hi + ')');
+    state[k] = c;
+  }
+  if (url_notes.length) {
+    $('url_notes').textContent = 'URL parameters: ' + url_notes.join('; ') + '.';
+    $('url_notes').hidden = false;
+  }
+  // Absorption (Beer-Lambert, per scene unit) is modelled by sphere-exact only, as in the raster;
+  // the references have it, so every other program's error includes it.
+  if (S.absorption.some((a) => a !== 0)) {
+    $('absorption_note').textContent = 'The scene absorbs (sigma ' + S.absorption.join(', ') + ' per unit): ' +
+        'sphere-exact models it, as the raster does; the other programs ignore it, so their error includes it.';
+    $('absorption_note').hidden = false;
+  }
 
   function fill_select(id, options) {
     const sel = $(id);
@@ -282,7 +314,7 @@ void main() {
       u_world_to_env: S.world_to_env, u_env: {int: UNIT.env}, u_normal_map: {int: UNIT.normal_map},
       u_normal_strength: state.strength, u_fresnel_approx: [state.bias, state.scale, state.power],
       u_eta_ratio: S.ior_outside / ior, u_eta_ratios: channel.map((c) => S.ior_outside / c), u_channel_ior: channel,
-      u_ior_outside: S.ior_outside, u_absorption: [0, 0, 0], u_bounces: {int: S.bounces}, u_mirror: {int: 0},
+      u_ior_outside: S.ior_outside, u_absorption: S.absorption, u_bounces: {int: S.bounces}, u_mirror: {int: 0},
     };
     for (const k in u) set_uniform(sp, k, u[k]);
     gl.enable(gl.DEPTH_TEST);
@@ -445,6 +477,7 @@ void main() {
     pre.dataset.reference = stats ? '1' : '0';
     pre.dataset.mean = stats ? String(stats.mean) : '';
     pre.dataset.p95 = stats ? String(stats.p95) : '';
+    pre.dataset.ior = String(state.ior);
     pre.textContent = btoa(bin);
     document.body.appendChild(pre);
   }

@@ -97,6 +97,7 @@ nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env) {
             {"ior", m.ior}, {"ior_outside", m.ior_outside}, {"dispersion_offsets", vec_json(dispersion_offsets(s))},
             {"bias", m.fresnel_approx.bias}, {"scale", m.fresnel_approx.scale}, {"power", m.fresnel_approx.power},
             {"normal_map", m.normal_map.builtin}, {"normal_strength", m.normal_map.strength},
+            {"absorption", vec_json(m.absorption)},
             {"rotation_deg", s.environment.rotation_deg}};
 }
 

@@ -301,3 +301,49 @@ TEST_F(LivePage, SaysSoWhenNoReferenceExistsForTheSettings) {
     EXPECT_TRUE(on_grid.captures.at(0).reference);
 }
 
+
+// Issue 21: the URL is validated. An unknown method or environment and a non-number are ignored
+// with a message on the page (the frame is then the scene's own), and a number beyond its slider is
+// clamped to the slider's end: bias=3.5 draws as bias 1, the slider's maximum.
+TEST_F(LivePage, UrlParametersAreValidatedAndSaidOnThePage) {
+    const PageLoad p = load(page(), "capture=1&method=foo&env=nosuch&ior=abc&bias=3.5");
+    ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
+    for (const std::string note : {"method=foo ignored: not one of", "env=nosuch ignored: not one of courtyard",
+                                   "ior=abc ignored: not a number", "bias=3.5 clamped to 1 (the slider runs from -1 to 1)"})
+        EXPECT_NE(p.dom.find(note), std::string::npos) << note << "\n" << p.dom.substr(0, 3000);
+    EXPECT_EQ(p.dom.find("<p id=\"url_notes\" hidden"), std::string::npos);
+    EXPECT_EQ(p.dom.find("<p id=\"failure\">"), std::string::npos);  // no exception reached the page
+    const Scene s = page_scene("fresnel", 1.0);
+    expect_agreement(p.captures[0], render_raster(s, live_environment(s, test_options())), "fresnel, bias clamped to 1");
+    const PageLoad high = load(page(), "capture=1&ior=3.5");
+    ASSERT_EQ(high.captures.size(), 1u);
+    EXPECT_EQ(attribute(high.dom.substr(high.dom.find("<pre id=\"gb-capture-0\""), 400), "ior"), "2.5");
+    EXPECT_NE(high.dom.find("ior=3.5 clamped to 2.5"), std::string::npos);
+    const PageLoad clean = load(page(), "capture=1&bias=0.2");
+    EXPECT_NE(clean.dom.find("<p id=\"url_notes\" hidden"), std::string::npos);  // nothing to say
+}
+
+// The live sphere-exact program absorbs as the raster's does (Beer-Lambert over the path inside):
+// its frame matches the raster with the scene's absorption under the same bounds, and misses the
+// frame without absorption by far (exp(-sigma * length) darkens every refracted pixel). The page
+// says which programs model it.
+TEST(LiveAbsorption, SphereExactAbsorbsAsTheRasterDoes) {
+    Scene scene = load_scene(kScene);
+    scene.material.absorption = glm::dvec3(0.5, 1.0, 2.0);
+    LiveOptions o = test_options();
+    o.environments.clear();
+    o.ior_grid.clear();
+    const std::string dir = test::make_temp_dir("live-absorption");
+    write_live_page(scene, o, dir);
+    const PageLoad p = load(dir + "/live.html", "capture=1&method=sphere-exact");
+    fs::remove_all(dir);
+    ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
+    EXPECT_NE(p.dom.find("sphere-exact models it, as the raster does"), std::string::npos);
+    Scene s = live_scene(scene, o);
+    s.raster.method = "sphere-exact";
+    const Environment env = live_environment(s, o);
+    expect_agreement(p.captures[0], render_raster(s, env), "sphere-exact with absorption");
+    Scene clear = s;
+    clear.material.absorption = glm::dvec3(0.0);
+    EXPECT_LT(agreement(p.captures[0], to_srgb8(render_raster(clear, env))), kWithinOneLevel);
+}
