@@ -7,6 +7,7 @@ add_library(glassbench_scene STATIC
   src/glass.cpp
   src/normal_map.cpp
   src/scene_file.cpp
+  src/scene_overrides.cpp
   src/triangle_mesh.cpp
   src/validate.cpp
   src/provenance.cpp

@@ -78,6 +78,23 @@ std::string read_input_file(const std::string& path, const std::string& kind, st
     return bytes;
 }
 
+std::string read_standard_input(const std::string& kind, std::uint64_t max_bytes) {
+    if (isatty(STDIN_FILENO)) throw InputError("-: standard input is a terminal; pipe or redirect " + kind + " into it");
+    std::string bytes;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = read(STDIN_FILENO, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw InputError(std::string("-: cannot read standard input: ") + std::strerror(errno));
+        if (n == 0) break;
+        bytes.append(buffer, static_cast<std::size_t>(n));
+        if (bytes.size() > max_bytes)
+            throw InputError("-: standard input exceeds the limit of " + std::to_string(max_bytes) + " bytes");
+    }
+    if (bytes.empty()) throw InputError("-: standard input is empty, not " + kind);
+    return bytes;
+}
+
 std::uint64_t hash_input_file(const std::string& path, const std::string& kind) {
     std::uint64_t size = 0;
     const int fd = open_regular(path, kind, size);

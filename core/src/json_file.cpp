@@ -92,7 +92,10 @@ private:
 }  // namespace
 
 nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits) {
-    const std::string text = read_input_file(path, "a JSON file", limits.max_bytes);
+    return parse_json_text(read_input_file(path, "a JSON file", limits.max_bytes), path, limits);
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& path, const JsonLimits& limits) {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": file is empty");
     if (nesting_depth(text) > limits.max_depth)
         throw InputError(fmt::format("{}: JSON nested deeper than {} levels", path, limits.max_depth));

@@ -13,6 +13,7 @@
 #include "glassbench/scene/glass.h"
 #include "glassbench/core/json_file.h"
 #include "glassbench/scene/normal_map.h"
+#include "glassbench/scene/scene_overrides.h"
 #include "glassbench/scene/validate.h"
 
 namespace fs = std::filesystem;
@@ -193,10 +194,11 @@ Scene parse_scene(const nlohmann::json& document, const std::string& source, con
     return scene;
 }
 
-Scene load_scene(const std::string& path) {
-    const nlohmann::json doc = read_json_file(path, JsonLimits{1u << 20, 32});
-    std::string dir = fs::path(path).parent_path().string();
-    return parse_scene(doc, path, dir.empty() ? "." : dir);
+Scene load_scene(const std::string& path, const std::vector<SceneOverride>& overrides) {
+    nlohmann::json doc = read_scene_document(path, JsonLimits{1u << 20, 32});
+    apply_scene_overrides(doc, overrides);
+    std::string dir = fs::path(path).parent_path().string();  // "-" (stdin): the working directory
+    return parse_scene(doc, scene_source_name(path), dir.empty() ? "." : dir);
 }
 
 std::string resolve_path(const Scene& scene, const std::string& path) {

@@ -9,6 +9,7 @@ glassbench_add_test(scene_tests
   image_readers_test.cpp
   normal_map_test.cpp
   scene_file_test.cpp
+  scene_overrides_test.cpp
   triangle_mesh_test.cpp
 )
 target_link_libraries(scene_tests PRIVATE glassbench::scene)

@@ -16,6 +16,10 @@ std::uint64_t check_input_file(const std::string& path, const std::string& kind)
 // larger than `max_bytes`.
 std::string read_input_file(const std::string& path, const std::string& kind, std::uint64_t max_bytes);
 
+// The bytes of standard input (an input given as "-"), read to its end; throws InputError "-: problem"
+// if it is a terminal (reading would wait for typing), empty, or larger than `max_bytes`.
+std::string read_standard_input(const std::string& kind, std::uint64_t max_bytes);
+
 // FNV-1a (64-bit) of the regular file's bytes, read in blocks: what a cache keyed on a file's
 // contents needs (a replaced file with the same name and size gets a new key).
 std::uint64_t hash_input_file(const std::string& path, const std::string& kind);

@@ -22,6 +22,9 @@ struct JsonLimits {
 // too large, too deep, malformed with line and column).
 nlohmann::json read_json_file(const std::string& path, const JsonLimits& limits = {});
 
+// Parses JSON text read from elsewhere (standard input) under the same rules; `source` names it.
+nlohmann::json parse_json_text(const std::string& text, const std::string& source, const JsonLimits& limits = {});
+
 // Reads the fields of one JSON object, building error messages "source: a.b.c: problem".
 // Call finish() after reading every known field: it rejects the keys that were not read.
 class JsonReader {

@@ -4,15 +4,19 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/scene_overrides.h"
 
 namespace glassbench {
 
-// Reads and validates a scene file. Relative paths inside resolve against the file's directory.
-Scene load_scene(const std::string& path);
+// Reads and validates a scene file ("-": standard input), with `overrides` applied to its JSON
+// first (scene_overrides.h). Relative paths inside resolve against the file's directory (for
+// standard input, the working directory).
+Scene load_scene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
 // Validates a parsed JSON document; `source` names it in messages, `base_dir` resolves paths.
 Scene parse_scene(const nlohmann::json& document, const std::string& source, const std::string& base_dir);
