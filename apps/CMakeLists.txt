@@ -7,13 +7,26 @@ add_library(glassbench_front_commands OBJECT
   cmd_check.cpp
   cmd_compare.cpp
   compare_options.cpp
+  diagnostics.cpp
   progress.cpp
 )
 target_link_libraries(glassbench_front_commands PUBLIC glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)
 
+# The versions `glassbench version` prints, recorded when CMake runs.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE GLASSBENCH_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE _git_result ERROR_QUIET)
+if(NOT _git_result EQUAL 0)
+  set(GLASSBENCH_GIT_DESCRIBE "unknown (not a git checkout)")
+endif()
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info/build_info.h @ONLY)
+
 add_executable(glassbench-full
   glassbench_full.cpp
   app_common.cpp
+  cmd_version.cpp
+  scene_options.cpp
   cmd_env.cpp
   cmd_raster.cpp
   cmd_reference.cpp
@@ -30,6 +43,7 @@ target_link_libraries(glassbench-full PRIVATE glassbench::raytrace)
 target_link_libraries(glassbench-full PRIVATE glassbench::compare)
 target_link_libraries(glassbench-full PRIVATE glassbench::experiments)
 target_link_libraries(glassbench-full PRIVATE glassbench::live)
+target_include_directories(glassbench-full PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_info)
 
 add_executable(glassbench glassbench.cpp)
 target_link_libraries(glassbench PRIVATE glassbench_front_commands glassbench::compare CLI11::CLI11 fmt::fmt glassbench_warnings)

@@ -9,18 +9,17 @@
 #include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/scene.h"
+#include "diagnostics.h"
 #include "progress.h"
 
 namespace glassbench::app {
-
-// Prints "glassbench: note: <text>" on stderr.
-void note(const std::string& text);
 
 // Throws Error (exit 70: a renderer bug) if the image holds a NaN or an infinity; called on
 // every rendered image before it is written, so a broken render never exits 0.
 void require_finite(const Image& image, const std::string& what);
 
-// Loads the environment of a scene and notes on stderr anything it clamped.
+// Loads the environment of a scene and notes on stderr, once per environment file, anything it
+// clamped or stretched.
 Environment load_environment_noted(const Scene& scene);
 // The scene's assets (SceneAssets::load) with the environment's notes.
 SceneAssets load_assets_noted(const Scene& scene);

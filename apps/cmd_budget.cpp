@@ -8,20 +8,25 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/experiments/budget.h"
-#include "glassbench/scene/scene_file.h"
+#include "glassbench/core/atomic_file.h"
 
 namespace glassbench::app {
 
 namespace {
 
 struct BudgetCliOptions {
-    std::string scene;
+    SceneCli scene;
     BudgetOptions budget;
 };
 
 void run_budget_command(const BudgetCliOptions& o) {
-    const auto budget = run_budget(load_scene(o.scene), o.budget);
+    check_output_directory(o.budget.out_dir);
+    const Scene scene = load_scene_cli(o.scene);
+    CreatedDirectory dir(o.budget.out_dir);  // removed again if the budget fails
+    const auto budget = run_budget(scene, o.budget);
+    dir.keep();
     fmt::print("{:<28} {:>12} {:>10}\n", "step", "error", "share %");
     for (const auto& step : budget["steps"])
         fmt::print("{:<28} {:>12.5g} {:>10}\n", step["step"].get<std::string>(), step["error"].get<double>(),
@@ -36,11 +41,10 @@ void run_budget_command(const BudgetCliOptions& o) {
 void add_budget_command(CLI::App& root) {
     auto o = std::make_shared<BudgetCliOptions>();
     CLI::App* cmd = root.add_subcommand("budget", command_description("budget"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
-    cmd->add_option("-o,--output", o->budget.out_dir, "Output directory (must exist)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON); a glass sphere");
+    cmd->add_option("-o,--output", o->budget.out_dir, "Output directory (created if missing)")->required();
     cmd->add_option("--bounces", o->budget.bounces, "Internal bounces of the sphere-exact rung, [1, 16]")->capture_default_str();
-    cmd->add_option("--truth-spp", o->budget.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
-    cmd->add_option("--size", o->budget.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
+    cmd->add_option("--spp,--truth-spp", o->budget.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
     cmd->add_option("--frames", o->budget.raster_frames, "Timed frames per rung (median)")->capture_default_str()->check(CLI::Range(1, 1000));
     cmd->callback([o] { run_budget_command(*o); });
 }

@@ -10,6 +10,7 @@
 #include "command_list.h"
 #include "commands.h"
 #include "compare_options.h"
+#include "diagnostics.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/bounds.h"
 #include "glassbench/compare/comparison.h"
@@ -49,9 +50,10 @@ void run_check(const CheckArgs& a) {
     Verdict overall = Verdict::pass;
     for (const auto& r : results) overall = worst(overall, r.verdict);
     if (!a.json.empty()) write_text_file(a.json, check_json(results, bounds).dump(2) + "\n");
-    for (const auto& r : results) fmt::print("{}", check_report(r));
-    if (results.size() > 1) fmt::print("check: {} pairs => {}\n", results.size(), verdict_name(overall));
-    std::fflush(stdout);
+    std::FILE* out = result_stream({a.json});
+    for (const auto& r : results) fmt::print(out, "{}", check_report(r));
+    if (results.size() > 1) fmt::print(out, "check: {} pairs => {}\n", results.size(), verdict_name(overall));
+    std::fflush(out);
     if (overall != Verdict::pass) throw CheckVerdict(overall);
 }
 

@@ -8,17 +8,18 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <unistd.h>
 
 #include "command_list.h"
 #include "commands.h"
 #include "glassbench/scene/provenance.h"
 #include "compare_options.h"
+#include "diagnostics.h"
 #include "progress.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/comparison.h"
 #include "glassbench/core/error.h"
 #include "glassbench/compare/heatmap.h"
+#include "glassbench/core/image.h"
 #include "glassbench/compare/report.h"
 
 namespace glassbench::app {
@@ -44,10 +45,7 @@ bool apply_out_dir(CompareArgs& a) {
                               {&a.sheet, "sheet.png"}})
         if (path->empty()) *path = a.out_dir + "/" + name;
     if (fs::is_directory(a.out_dir)) return false;
-    fs::path p = fs::absolute(a.out_dir);
-    while (!fs::exists(p)) p = p.parent_path();
-    if (!fs::is_directory(p)) throw OutputError(a.out_dir + ": " + p.string() + " is not a directory");
-    if (access(p.c_str(), W_OK) != 0) throw OutputError(a.out_dir + ": directory " + p.string() + " is not writable");
+    check_output_directory(a.out_dir);
     return true;
 }
 
@@ -55,7 +53,7 @@ bool apply_out_dir(CompareArgs& a) {
 // error then measures sampling or the cube map's resampling, not the method (docs/compare.md).
 void warn_provenance(const Comparison& c) {
     const std::vector<std::string> m = provenance_mismatches(c.reference.provenance, c.test.provenance);
-    if (!m.empty()) fmt::print(stderr, "glassbench: warning: compare: {} (the background's error includes them)\n", fmt::join(m, "; "));
+    if (!m.empty()) warning(fmt::format("compare: {} (the background's error includes them)", fmt::join(m, "; ")));
 }
 
 void run_compare(CompareArgs a) {
@@ -63,9 +61,13 @@ void run_compare(CompareArgs a) {
     heatmap_options(a.heat, a.metric, false);
     const double exposure = a.exposure == "auto" ? 0 : parse_number("--exposure", a.exposure);
     const bool create_out_dir = apply_out_dir(a);
-    for (const auto* path : {&a.json, &a.csv, &a.maps, &a.heatmap, &a.sheet})
-        if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0))
-            check_output_path(*path);
+    // Each output's destination and encoding, before anything is read; those inside a DIR still to
+    // be created were checked with it.
+    const std::pair<const std::string*, void (*)(const std::string&)> checks[] = {
+        {&a.json, check_output_path}, {&a.csv, check_output_path}, {&a.maps, check_exr_output_path},
+        {&a.heatmap, check_image_output_path}, {&a.sheet, check_image_output_path}};
+    for (const auto& [path, check] : checks)
+        if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0)) check(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
     check_outputs_are_not_inputs({a.json, a.csv, a.maps, a.heatmap, a.sheet}, {a.reference, a.test, a.common.mask});
     const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
@@ -95,7 +97,7 @@ void run_compare(CompareArgs a) {
         if (progress) progress(static_cast<int>(k + 1), static_cast<int>(stages.size()));
     }
     batch.commit();
-    fmt::print("{}", comparison_table(c, a.metric));
+    fmt::print(result_stream({a.json, a.csv}), "{}", comparison_table(c, a.metric));
 }
 
 }  // namespace
@@ -111,7 +113,8 @@ void add_compare_command(CLI::App& root) {
     cmd->add_option("--maps", a->maps, "Write every per-pixel map as a channel of an EXR");
     cmd->add_option("--heatmap", a->heatmap, "Write the colour-mapped --metric map with a colour bar (.png or .exr)");
     cmd->add_option("--sheet", a->sheet, "Write reference | test | heatmap side by side (.png or .exr)");
-    cmd->add_option("--metric", a->metric, "Map for the heatmap and the table (flip, abs, abs.Y, rel, ssim, ...)");
+    cmd->add_option("--metric", a->metric, "Map for the heatmap and the table (flip, abs, abs.Y, rel, ssim, ...)")
+        ->check(CLI::IsMember(map_names()));
     cmd->add_option("--exposure", a->exposure, "Sheet exposure in stops, or auto (0 for LDR, p99 to 1 for HDR)");
     add_heatmap_options(cmd, a->heat);
     add_compare_options(cmd, a->common);

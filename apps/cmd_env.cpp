@@ -12,20 +12,20 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/core/memory_budget.h"
 #include "glassbench/scene/camera.h"
-#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 
 namespace {
 
 struct EnvOptions {
-    std::string scene;
+    SceneCli scene;
     std::string faces;     // e.g. out/env.exr -> out/env_px.exr ... out/env_nz.exr
     std::string equirect;  // e.g. out/env_equirect.exr
     std::string json;      // resampling report
@@ -69,14 +69,14 @@ nlohmann::ordered_json resampling_report(const Scene& scene, const Environment& 
             {"resampling_error", {{"sphere", error_json(sphere)}, {"view_background", error_json(view)}}}};
 }
 
-void print_report(const nlohmann::ordered_json& r) {
+void print_report(std::FILE* out, const nlohmann::ordered_json& r) {
     const auto& e = r["environment"];
-    fmt::print("environment: {}, cube face size {} ({}), cube {:.1f} MB, source {:.1f} MB\n", e["kind"].get<std::string>(),
+    fmt::print(out, "environment: {}, cube face size {} ({}), cube {:.1f} MB, source {:.1f} MB\n", e["kind"].get<std::string>(),
                e["face_size"].get<int>(), e["face_size_rule"].get<std::string>(), e["cube_bytes"].get<double>() / 1e6,
                e["source_bytes"].get<double>() / 1e6);
     for (const char* where : {"sphere", "view_background"}) {
         const auto& x = r["resampling_error"][where];
-        fmt::print("resampling error over {} ({} directions): mean {:.3g}, p99 {:.3g}, max {:.3g}, max relative {:.3g}\n", where,
+        fmt::print(out, "resampling error over {} ({} directions): mean {:.3g}, p99 {:.3g}, max {:.3g}, max relative {:.3g}\n", where,
                    x["directions"].get<std::size_t>(), x["mean"].get<double>(), x["p99"].get<double>(),
                    x["max"].get<double>(), x["max_relative"].get<double>());
     }
@@ -94,7 +94,7 @@ void run_env(const EnvOptions& o) {
         check_memory_budget(static_cast<std::uint64_t>(o.width) * (o.width / 2), 3 * sizeof(float),
                             fmt::format("--equirect: an export of {}x{} pixels", o.width, o.width / 2));
     }
-    const Scene scene = load_scene(o.scene);
+    const Scene scene = load_scene_cli(o.scene);
     const Environment env = load_environment_noted(scene);
     // Every output is staged before any lands, so a failure leaves none of them.
     OutputBatch batch;
@@ -122,9 +122,10 @@ void run_env(const EnvOptions& o) {
     if (!o.json.empty() || o.error) report = resampling_report(scene, env, o.directions);
     if (!o.json.empty()) batch.add_text(o.json, report.dump(2) + "\n");
     batch.commit();
-    for (const auto& path : written) fmt::print("{}\n", path);
-    if (o.error) print_report(report);
-    if (!o.json.empty()) fmt::print("{}\n", o.json);
+    std::FILE* out = result_stream({o.json});
+    for (const auto& path : written) fmt::print(out, "{}\n", path);
+    if (o.error) print_report(out, report);
+    if (!o.json.empty() && !is_standard_output(o.json)) fmt::print(out, "{}\n", o.json);
 }
 
 }  // namespace
@@ -132,7 +133,7 @@ void run_env(const EnvOptions& o) {
 void add_env_command(CLI::App& root) {
     auto o = std::make_shared<EnvOptions>();
     CLI::App* cmd = root.add_subcommand("env", command_description("env"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON)");
     cmd->add_option("--faces", o->faces, "Write six faces: PATH.ext becomes PATH_px.ext ... PATH_nz.ext");
     cmd->add_option("--equirect", o->equirect, "Write the cube map resampled to an equirect image");
     cmd->add_option("--width", o->width, "Width of the equirect export, pixels (height = width/2)");

@@ -8,20 +8,25 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/experiments/fit.h"
-#include "glassbench/scene/scene_file.h"
+#include "glassbench/core/atomic_file.h"
 
 namespace glassbench::app {
 
 namespace {
 
 struct FitCliOptions {
-    std::string scene;
+    SceneCli scene;
     FitOptions fit;
 };
 
 void run_fit_command(const FitCliOptions& o) {
-    const auto fit = run_fit(load_scene(o.scene), o.fit);
+    check_output_directory(o.fit.out_dir);
+    const Scene scene = load_scene_cli(o.scene);
+    CreatedDirectory dir(o.fit.out_dir);  // removed again if the fit fails
+    const auto fit = run_fit(scene, o.fit);
+    dir.keep();
     fmt::print("| IOR | seed error | Schlick error | fitted error | bias | scale | power |\n|---|---|---|---|---|---|---|\n");
     for (const auto& row : fit["fits"]) {
         const auto& p = row["fit"]["params"];
@@ -37,10 +42,10 @@ void run_fit_command(const FitCliOptions& o) {
 void add_fit_command(CLI::App& root) {
     auto o = std::make_shared<FitCliOptions>();
     CLI::App* cmd = root.add_subcommand("fit", command_description("fit"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
-    cmd->add_option("-o,--output", o->fit.out_dir, "Output directory (must exist)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON); a glass sphere");
+    cmd->add_option("-o,--output", o->fit.out_dir, "Output directory (created if missing)")->required();
     cmd->add_option("--ior", o->fit.iors, "Indices of refraction to fit (default 1.1 ... 2.4)")->delimiter(',');
-    cmd->add_option("--truth-spp", o->fit.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
+    cmd->add_option("--spp,--truth-spp", o->fit.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
     cmd->add_option("--evaluations", o->fit.max_evaluations, "Frames rendered per IOR by Nelder-Mead")->capture_default_str();
     cmd->callback([o] { run_fit_command(*o); });
 }

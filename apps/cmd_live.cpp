@@ -10,24 +10,25 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/live/live.h"
-#include "glassbench/scene/scene_file.h"
 
 namespace glassbench::app {
 
 namespace {
 
 struct LiveCommandOptions {
-    std::string scene;
+    SceneCli scene;
     std::string dir;
     LiveOptions live;
 };
 
 void run_live(LiveCommandOptions& o) {
     validate_live_options(o.live);
-    const Scene scene = load_scene(o.scene);
+    check_output_directory(o.dir);
+    const Scene scene = load_scene_cli(o.scene);
     CreatedDirectory dir(o.dir);  // removed again if the page cannot be made (a bad --env)
     o.live.progress = progress_bar("references");
     const LivePageSummary s = write_live_page(scene, o.live, o.dir);
@@ -41,7 +42,8 @@ void run_live(LiveCommandOptions& o) {
 void add_live_command(CLI::App& root) {
     auto o = std::make_shared<LiveCommandOptions>();
     CLI::App* cmd = root.add_subcommand("live", command_description("live"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON): camera, sphere, starting program and parameters")->required();
+    // The page is square: its own --size N replaces the scene's camera size.
+    add_scene_options(cmd, o->scene, "Scene file (JSON): camera, sphere, starting program and parameters", false);
     cmd->add_option("-o,--output", o->dir, "Output directory (created if missing); the page is DIR/live.html")->required();
     cmd->add_option("--size", o->live.size, "Page image width and height, pixels [16, 1024]");
     cmd->add_option("--face-size", o->live.face_size, "Cube-map face size of the embedded environments, texels");

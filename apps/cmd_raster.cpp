@@ -10,10 +10,11 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/core/atomic_file.h"
+#include "glassbench/core/image.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/provenance.h"
-#include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
 
 namespace glassbench::app {
@@ -21,7 +22,7 @@ namespace glassbench::app {
 namespace {
 
 struct RasterOptions {
-    std::string scene;
+    SceneCli scene;
     std::string output;
     std::optional<std::string> method;
     std::optional<int> msaa;
@@ -41,9 +42,9 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 }
 
 void run_raster(const RasterOptions& o) {
-    check_output_path(o.output);
-    check_outputs_are_not_inputs({o.output}, {o.scene});
-    Scene scene = load_scene(o.scene);
+    check_image_output_path(o.output);  // the extension and the directory, before the scene is read
+    check_outputs_are_not_inputs({o.output}, {o.scene.scene});
+    Scene scene = load_scene_cli(o.scene);
     apply_overrides(o, scene.raster);
     validate_scene(scene);  // the method and the fields before any file is read
     const SceneAssets assets = load_assets_noted(scene);
@@ -63,8 +64,8 @@ void run_raster(const RasterOptions& o) {
 void add_raster_command(CLI::App& root) {
     auto o = std::make_shared<RasterOptions>();
     CLI::App* cmd = root.add_subcommand("raster", command_description("raster"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
-    cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON)");
+    cmd->add_option("-o,--output", o->output, "Output image (.exr keeps every channel, .png, .hdr)")->required();
     cmd->add_option("--method", o->method, "Program (default: the scene's raster.method)")
         ->check(CLI::IsMember(raster_method_names()));
     cmd->add_option("--msaa", o->msaa, "Samples per pixel: 1, 2 or 4")->check(CLI::IsMember({1, 2, 4}));

@@ -1,6 +1,9 @@
 // `glassbench reference`: renders a scene's ground truth (raytrace/) into a multi-layer OpenEXR:
 // total RGB, coverage, rays, cut tail and the per-order layers (docs/reference.md).
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,13 +14,14 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/clock.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/image.h"
 #include "glassbench/core/memory_budget.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/provenance.h"
-#include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
 
 namespace glassbench::app {
@@ -25,10 +29,10 @@ namespace glassbench::app {
 namespace {
 
 struct ReferenceOptions {
-    std::string scene;
+    SceneCli scene;  // --spp among them
     std::string output;
     // Options given on the command line replace the scene's reference fields.
-    std::optional<int> spp, max_depth;
+    std::optional<int> max_depth;
     std::optional<double> min_weight;
     std::optional<unsigned long long> seed;
     std::optional<std::string> geometry, mode, sampling, environment;
@@ -47,7 +51,6 @@ unsigned long long parse_seed(const std::string& text) {
 }
 
 void apply_overrides(const ReferenceOptions& o, ReferenceSettings& s) {
-    if (o.spp) s.spp = *o.spp;
     if (o.max_depth) s.max_depth = *o.max_depth;
     if (o.min_weight) s.min_weight = *o.min_weight;
     if (o.seed) s.seed = *o.seed;
@@ -58,12 +61,14 @@ void apply_overrides(const ReferenceOptions& o, ReferenceSettings& s) {
 }
 
 void run_reference(const ReferenceOptions& o) {
-    const auto ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : std::string();
-    if (ext != ".exr") throw InputError("-o " + o.output + ": the reference writes multi-layer OpenEXR, use a .exr path");
-    check_output_path(o.output);
-    check_outputs_are_not_inputs({o.output}, {o.scene});
+    check_exr_output_path(o.output);
+    std::string ext = std::filesystem::path(o.output).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".exr")
+        throw OutputError(o.output + ": unsupported output extension '" + ext + "' (the reference writes multi-layer OpenEXR: use .exr)");
+    check_outputs_are_not_inputs({o.output}, {o.scene.scene});
     const auto t_load = std::chrono::steady_clock::now();
-    Scene scene = load_scene(o.scene);
+    Scene scene = load_scene_cli(o.scene);
     apply_overrides(o, scene.reference);
     validate_scene(scene);
     check_memory_budget(static_cast<std::uint64_t>(scene.camera.width) * scene.camera.height,
@@ -99,9 +104,9 @@ void run_reference(const ReferenceOptions& o) {
 void add_reference_command(CLI::App& root) {
     auto o = std::make_shared<ReferenceOptions>();
     CLI::App* cmd = root.add_subcommand("reference", command_description("reference"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON)");
     cmd->add_option("-o,--output", o->output, "Output OpenEXR (.exr)")->required();
-    cmd->add_option("--spp", o->spp, "Samples per pixel, a perfect square n*n (1 = pixel centre)");
+    add_spp_option(cmd, o->scene);
     cmd->add_option("--max-depth", o->max_depth, "Safety net on interfaces along a path (min-weight cuts first)");
     cmd->add_option("--min-weight", o->min_weight, "Cut branches below this throughput, (0, 1)");
     cmd->add_option("--geometry", o->geometry, "analytic sphere or the raster's mesh")->check(CLI::IsMember({"analytic", "mesh"}));

@@ -8,8 +8,9 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "scene_options.h"
 #include "compare_options.h"
-#include "glassbench/scene/scene_file.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/experiments/stability.h"
 
 namespace glassbench::app {
@@ -17,12 +18,18 @@ namespace glassbench::app {
 namespace {
 
 struct StabilityCliOptions {
-    std::string scene;
+    SceneCli scene;
     StabilityOptions stability;
 };
 
-void run_stability_command(const StabilityCliOptions& o) {
-    const auto doc = run_stability(load_scene(o.scene), o.stability);
+void run_stability_command(StabilityCliOptions o) {
+    check_output_directory(o.stability.out_dir);
+    const Scene scene = load_scene_cli(o.scene);
+    // --size sets the scene's camera like every command's; without it the sweep's default size stays.
+    if (!o.scene.size.empty()) o.stability.size = 0;
+    CreatedDirectory dir(o.stability.out_dir);  // removed again if the run fails
+    const auto doc = run_stability(scene, o.stability);
+    dir.keep();
     fmt::print("{}", stability_table(doc));
     fmt::print("{}/stability.json\n", o.stability.out_dir);
 }
@@ -33,15 +40,14 @@ void add_stability_command(CLI::App& root) {
     auto o = std::make_shared<StabilityCliOptions>();
     auto& s = o->stability;
     CLI::App* cmd = root.add_subcommand("stability", command_description("stability"));
-    cmd->add_option("--scene", o->scene, "Scene file (JSON); a glass sphere")->required();
-    cmd->add_option("-o,--output", s.out_dir, "Output directory (must exist)")->required();
+    add_scene_options(cmd, o->scene, "Scene file (JSON); a glass sphere");
+    cmd->add_option("-o,--output", s.out_dir, "Output directory (created if missing)")->required();
     cmd->add_option("--method", s.methods, "Raster methods (default: all but background)")->delimiter(',');
     cmd->add_option("--ior", s.iors, "material.ior values (default 0.5 ... 3)")->delimiter(',');
     cmd->add_option("--segments", s.segments, "Mesh tessellations, segments (rings = segments / 2)")->delimiter(',');
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
     cmd->add_option("--distance", s.distances, "Environment distances in sphere radii, each > 1 (the parallax axis)")->delimiter(',');
-    cmd->add_option("--size", s.size, "Image width and height, pixels (0: the scene's)")->capture_default_str();
-    cmd->add_option("--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
+    cmd->add_option("--spp,--truth-spp", s.truth_spp, "Reference samples per pixel (a perfect square)")->capture_default_str();
     cmd->add_option("--threshold", s.error_threshold, "Object mean |error| above which a point fails")
         ->capture_default_str()
         ->check(finite_number());

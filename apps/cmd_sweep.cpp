@@ -10,6 +10,7 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/experiments/sweep.h"
 
@@ -25,13 +26,16 @@ struct SweepCliOptions {
 };
 
 void run_sweep_command(const SweepCliOptions& o) {
+    if (!o.merge.empty() && !o.spec.empty()) throw InputError("sweep: give either a spec or --merge shard files, not both");
+    if (o.merge.empty() && o.spec.empty()) throw InputError("sweep: give a spec file (or --merge shard files)");
+    check_output_directory(o.out_dir);
     if (!o.merge.empty()) {
-        if (!o.spec.empty()) throw InputError("sweep: give either a spec or --merge shard files, not both");
+        CreatedDirectory dir(o.out_dir);  // removed again if the shards cannot be merged
         const auto merged = merge_sweep_results(o.merge, o.out_dir);
+        dir.keep();
         fmt::print("{}/results.json ({} points)\n", o.out_dir, merged["rows"].size());
         return;
     }
-    if (o.spec.empty()) throw InputError("sweep: give a spec file (or --merge shard files)");
     SweepOptions options;
     options.out_dir = o.out_dir;
     parse_shard(o.shard, options.shard, options.shards);
@@ -40,7 +44,9 @@ void run_sweep_command(const SweepCliOptions& o) {
     options.progress = [&](std::size_t done, std::size_t total, const std::string&) {
         if (bar) bar(static_cast<int>(done), static_cast<int>(total));
     };
+    CreatedDirectory dir(o.out_dir);  // removed again if the sweep fails
     const auto results = run_sweep(spec, options);
+    dir.keep();
     const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
     fmt::print("{}/{}.json ({} points)\n", o.out_dir, stem, results["rows"].size());
 }
@@ -51,7 +57,7 @@ void add_sweep_command(CLI::App& root) {
     auto o = std::make_shared<SweepCliOptions>();
     CLI::App* cmd = root.add_subcommand("sweep", command_description("sweep"));
     cmd->add_option("spec", o->spec, "Sweep spec (JSON), see docs/experiments.md");
-    cmd->add_option("-o,--output", o->out_dir, "Output directory (must exist)")->required();
+    cmd->add_option("-o,--output", o->out_dir, "Output directory (created if missing)")->required();
     cmd->add_option("--shard", o->shard, "Run shard i of N (i/N, 0-based): the points with index % N == i");
     cmd->add_option("--merge", o->merge, "Join these shard result files into OUTPUT/results.json");
     cmd->callback([o] { run_sweep_command(*o); });

@@ -27,10 +27,11 @@ namespace {
 using glassbench::app::command_list;
 
 // The command a command line names: its first argument that is not an option (the root app takes
-// no positional argument and no option with a value), or nullptr.
+// no positional argument and no option with a value), "version" for --version, or nullptr.
 const char* named_command(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--") == 0) return nullptr;
+        if (std::strcmp(argv[i], "--version") == 0) return "version";  // printed by glassbench-full
         if (argv[i][0] == '-') continue;
         for (const auto& c : command_list())
             if (std::strcmp(argv[i], c.name) == 0) return c.name;

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
                                     {"budget", add_budget_command},
                                     {"fit", add_fit_command},
                                     {"stability", add_stability_command},
-                                    {"live", add_live_command}},
+                                    {"live", add_live_command},
+                                    {"version", add_version_command}},
                                    [](CLI::App&, const char* name, const char*) {
                                        throw glassbench::Error(std::string("glassbench-full: no command ") + name);
                                    });

@@ -5,10 +5,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "diagnostics.h"
+
 namespace glassbench::app {
 
 std::function<void(int, int)> progress_bar(const std::string& label) {
-    if (!isatty(STDERR_FILENO)) return {};
+    if (!isatty(STDERR_FILENO) || verbosity() == Verbosity::quiet) return {};
     return [label, shown = -1](int done, int total) mutable {
         const int percent = total > 0 ? done * 100 / total : 100;
         if (percent == shown) return;

@@ -9,7 +9,7 @@
 namespace glassbench::app {
 
 // A progress bar "label [####    ] 42%" on stderr, redrawn in place, if stderr is a terminal;
-// otherwise an empty function (no progress output in logs and pipes).
+// otherwise (and with --quiet) an empty function: no progress output in logs and pipes.
 std::function<void(int done, int total)> progress_bar(const std::string& label);
 
 }  // namespace glassbench::app

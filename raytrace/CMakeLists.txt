@@ -21,3 +21,5 @@ target_compile_options(glassbench_raytrace PRIVATE -fno-math-errno -fno-trapping
 # or renaming a file cannot drop them; raytrace_tests checks that the clones do not contract.
 target_compile_options(glassbench_raytrace PRIVATE -ffp-contract=off -mprefer-vector-width=512)
 target_compile_definitions(glassbench_raytrace PRIVATE GLASSBENCH_RAYTRACE_FP_CONTRACT_OFF)
+# `glassbench version` names the Embree it was built against (apps/build_info.h.in).
+set(GLASSBENCH_EMBREE_VERSION "${EMBREE_VERSION}" CACHE INTERNAL "Embree version glassbench is built against")

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <tbb/parallel_for.h>
 
 #include "glassbench/core/error.h"
@@ -176,7 +177,7 @@ std::pair<std::string, std::string> split_quantity(const std::string& name) {
 std::size_t map_index(const std::string& map) {
     const auto& names = map_names();
     const auto it = std::find(names.begin(), names.end(), map);
-    if (it == names.end()) throw InputError("unknown metric '" + map + "'");
+    if (it == names.end()) throw InputError(fmt::format("unknown metric '{}' (one of {})", map, fmt::join(names, ", ")));
     return static_cast<std::size_t>(it - names.begin());
 }
 

@@ -150,6 +150,7 @@ std::string with_canonical_directory(const std::string& path) {
 }
 
 Target resolve(const std::string& given) {
+    if (is_standard_output(given)) return {Kind::own_fd, given, STDOUT_FILENO, false};
     std::string p = given;
     for (int hop = 0; hop < 40; ++hop) {
         p = with_canonical_directory(p);
@@ -342,6 +343,18 @@ CreatedDirectory::~CreatedDirectory() {
 }
 
 // ---- Single outputs ----------------------------------------------------------------------------
+
+bool is_standard_output(const std::string& path) { return path == "-"; }
+
+void check_output_directory(const std::string& dir) {
+    if (dir.empty()) throw OutputError("output directory is empty");
+    if (is_standard_output(dir)) throw OutputError("-: an output directory cannot be standard output");
+    std::error_code ec;
+    fs::path p = fs::absolute(dir).lexically_normal();
+    while (!fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+    if (!fs::is_directory(p, ec)) throw OutputError(dir + ": " + p.string() + " is not a directory");
+    if (access(p.c_str(), W_OK) != 0) throw OutputError(dir + ": directory " + p.string() + " is not writable");
+}
 
 void check_output_path(const std::string& path) {
     if (path.empty()) throw OutputError("output path is empty");

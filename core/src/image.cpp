@@ -142,7 +142,14 @@ oiio_module::Encoding encoding(int width, int height, int nchannels, bool uint8,
     return e;
 }
 
+// No image command has a --format to name the encoding standard output would carry.
+void refuse_standard_output(const std::string& path) {
+    if (is_standard_output(path))
+        throw OutputError("-: images cannot be written to standard output (only JSON and CSV outputs can); give a file name");
+}
+
 void check_image(const std::string& path, const Image& image) {
+    refuse_standard_output(path);
     if (image.width <= 0 || image.height <= 0 || image.channels.empty() ||
         image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels.size())
         throw Error(path + ": image to write is empty or inconsistent");
@@ -191,6 +198,7 @@ void stage_png(OutputBatch& batch, const std::string& path, const Image& image, 
 
 // The lower-case extension of an image output path; throws OutputError if stage_image cannot write it.
 std::string output_extension(const std::string& path) {
+    refuse_standard_output(path);
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext != ".exr" && ext != ".png" && ext != ".hdr")
@@ -214,6 +222,11 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
 
 void check_image_output_path(const std::string& path) {
     output_extension(path);
+    check_output_path(path);
+}
+
+void check_exr_output_path(const std::string& path) {
+    refuse_standard_output(path);
     check_output_path(path);
 }
 

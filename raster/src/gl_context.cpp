@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "glassbench/core/error.h"
+#include "glassbench/raster/raster.h"
 
 namespace glassbench::raster_detail {
 
@@ -32,6 +33,8 @@ GlContext::GlContext() : m_impl(std::make_unique<Impl>()) {
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &m_limits.max_texture_size);
     const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     m_renderer = name ? name : "unknown";
+    const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    m_version = version ? version : "unknown";
     check_gl("context creation");
 }
 
@@ -71,3 +74,12 @@ void check_gl(const char* pass) {
 }
 
 }  // namespace glassbench::raster_detail
+
+namespace glassbench {
+
+std::string opengl_version() {
+    const raster_detail::GlContext context;
+    return context.version() + ", " + context.renderer();
+}
+
+}  // namespace glassbench

@@ -29,12 +29,15 @@ public:
     const GlLimits& limits() const { return m_limits; }
     // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     const std::string& renderer() const { return m_renderer; }
+    // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6".
+    const std::string& version() const { return m_version; }
 
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
     GlLimits m_limits;
     std::string m_renderer;
+    std::string m_version;
 };
 
 // Throws BackendError "raster: <pass>: GL error GL_INVALID_..." if any GL error is pending.

@@ -8,6 +8,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "glassbench/core/image.h"
 #include "run_binary.h"
 
@@ -48,6 +50,15 @@ TEST(OutputCli, DevStdoutReceivesTheCsv) {
     const RunResult r = run_glassbench({"compare", a, b, "--csv", "/dev/stdout"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out.rfind("reference,test,flip,region", 0), 0u) << r.out;
+    // "-" is stdout too, and then stdout holds only the CSV: its header, then one row per region,
+    // each naming the two inputs (the table goes to stderr).
+    const RunResult dash = run_glassbench({"compare", a, b, "--csv", "-"});
+    ASSERT_EQ(dash.exit_code, 0) << dash.err;
+    EXPECT_EQ(dash.out.rfind("reference,test,flip,region", 0), 0u) << dash.out;
+    std::size_t rows = 0;
+    for (std::size_t at = dash.out.find('\n') + 1; at < dash.out.size(); at = dash.out.find('\n', at) + 1, ++rows)
+        EXPECT_EQ(dash.out.compare(at, a.size() + b.size() + 2, a + "," + b + ","), 0) << dash.out.substr(at, 80);
+    EXPECT_GE(rows, 1u);
     fs::remove_all(dir);
 }
 
@@ -108,5 +119,18 @@ TEST(OutputCli, LongFileNameIsWritten) {
     const RunResult r = run_glassbench({"compare", a, b, "--json", name});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::is_regular_file(name));
+    fs::remove_all(dir);
+}
+
+TEST(OutputCli, DashSendsTheJsonToStdoutAndTheTableToStderr) {
+    const std::string dir = make_temp_dir("habits");
+    const auto [a, b] = image_pair(dir);
+    const bool dash_before = fs::exists("-");
+    const RunResult r = run_glassbench({"compare", a, b, "--json", "-"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto doc = nlohmann::json::parse(r.out);  // throws (fails the test) unless stdout is the JSON alone
+    EXPECT_TRUE(doc.contains("reference")) << r.out;
+    EXPECT_NE(r.err.find("region"), std::string::npos) << "the table moves to stderr:\n" << r.err;
+    EXPECT_EQ(fs::exists("-"), dash_before) << "a file named '-' was created";
     fs::remove_all(dir);
 }

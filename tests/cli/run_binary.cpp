@@ -38,14 +38,14 @@ void write_file(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-RunResult run_program(const std::string& binary, const std::vector<std::string>& args) {
+RunResult run_program(const std::string& binary, const std::vector<std::string>& args, const std::string& stdin_path) {
     const std::string dir = make_temp_dir("run");
     const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 0, stdin_path.c_str(), O_RDONLY, 0);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(binary.c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -66,6 +66,8 @@ RunResult run_program(const std::string& binary, const std::vector<std::string>&
 
 std::string read_file(const std::string& path) { return slurp(path); }
 
-RunResult run_glassbench(const std::vector<std::string>& args) { return run_program(GLASSBENCH_BINARY, args); }
+RunResult run_glassbench(const std::vector<std::string>& args, const std::string& stdin_path) {
+    return run_program(GLASSBENCH_BINARY, args, stdin_path);
+}
 
 }  // namespace glassbench::test

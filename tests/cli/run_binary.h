@@ -14,8 +14,10 @@ struct RunResult {
 };
 
 // Runs GLASSBENCH_BINARY (or `binary`) with `args`, in the current directory, no shell involved.
-RunResult run_glassbench(const std::vector<std::string>& args);
-RunResult run_program(const std::string& binary, const std::vector<std::string>& args);
+// Standard input is /dev/null unless `stdin_path` names a file to read it from (--scene -).
+RunResult run_glassbench(const std::vector<std::string>& args, const std::string& stdin_path = "/dev/null");
+RunResult run_program(const std::string& binary, const std::vector<std::string>& args,
+                      const std::string& stdin_path = "/dev/null");
 
 // A fresh empty directory under the system temp dir, removed by the caller (or left for debugging).
 std::string make_temp_dir(const std::string& tag);

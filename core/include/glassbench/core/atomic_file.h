@@ -1,7 +1,8 @@
 // Output files, one writer for every command: a command stages its outputs in hidden temporary
 // files and commits them together, so a failed run leaves none of them (and every previous version
 // intact). A path that is a symbolic link is written at the link's target (the link stays); a special
-// file (terminal, pipe, FIFO, /dev/null, /dev/stdout) is written through, never replaced. Temporary
+// file (terminal, pipe, FIFO, /dev/null, /dev/stdout) is written through, never replaced; the path
+// "-" is standard output, written through in the same way. Temporary
 // files are removed on SIGTERM, SIGINT, SIGHUP and SIGPIPE, and a killed run's leftovers are removed
 // by the next write into the same directory. Rules in docs/cli.md ("Outputs"). Depends on the
 // standard library only.
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace glassbench {
+
+// True for "-", the output path that means standard output (a file named "-" is "./-"). Commands
+// print their usual stdout lines on stderr when an output takes stdout, so it holds only that output.
+bool is_standard_output(const std::string& path);
 
 // Throws OutputError if `path` cannot be an output: empty, a directory, a block device, a FIFO no
 // one reads, or (for a file to be created) a directory that does not exist or is not writable.
@@ -77,6 +82,11 @@ public:
 private:
     std::string m_created;  // the topmost directory this object created, or empty
 };
+
+// Throws OutputError unless `dir` can hold a command's outputs: an existing writable directory, or
+// a missing one whose nearest existing ancestor is a writable directory (CreatedDirectory makes it).
+// Call before any work, like check_output_path.
+void check_output_directory(const std::string& dir);
 
 // Writes a text file atomically.
 void write_text_file(const std::string& path, const std::string& text);

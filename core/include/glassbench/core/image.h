@@ -89,6 +89,8 @@ void stage_image(OutputBatch& batch, const std::string& path, const Image& image
 // Throws OutputError unless write_image could write `path`: a supported extension and
 // check_output_path(). Call for every output before any work, so no run writes some outputs and fails.
 void check_image_output_path(const std::string& path);
+// The same for write_exr and stage_exr, which write OpenEXR under any name.
+void check_exr_output_path(const std::string& path);
 
 // sRGB transfer functions (IEC 61966-2-1), exact piecewise form.
 float srgb_to_linear(float v);

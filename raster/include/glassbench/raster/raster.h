@@ -36,6 +36,11 @@ struct RasterStats {
 };
 RasterStats raster_stats(const Image& image);
 
+// GL_VERSION and GL_RENDERER of a fresh OSMesa context, e.g. "4.5 (Core Profile) Mesa 22.3.6,
+// llvmpipe (LLVM 15.0.6, 256 bits)": the Mesa release is only known at run time (`glassbench
+// version`). Throws BackendError if OSMesa cannot create the context.
+std::string opengl_version();
+
 // The camera uniforms the programs read, in float as GL receives them (matrices column-major):
 // u_tex (seed section 2.2's M_tex, clip coordinates to the world direction from the eye),
 // u_view_projection, u_fragcoord_to_ray (window coordinates, gl_FragCoord, to that direction) and
