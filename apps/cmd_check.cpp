@@ -65,7 +65,7 @@ void add_check_command(CLI::App& root) {
     cmd->add_option("--bounds", a->bounds, "Bounds file (JSON, see docs/compare.md)")->required();
     cmd->add_option("IMAGES", a->images, "REF TEST")->expected(2);
     cmd->add_option("--dir", a->dir, "Check every DIR/reference/NAME against DIR/test/NAME");
-    cmd->add_option("--json", a->json, "Write every value and verdict as JSON");
+    cmd->add_option("--json", a->json, "Write every value and verdict as JSON (- for stdout)");
     add_compare_options(cmd, a->common);
     cmd->callback([a] { run_check(*a); });
 }

@@ -108,8 +108,8 @@ void add_compare_command(CLI::App& root) {
     cmd->add_option("REF", a->reference, "Reference image (EXR, HDR, PNG, JPEG, TIFF)")->required();
     cmd->add_option("TEST", a->test, "Test image: same size and channels as REF")->required();
     cmd->add_option("-o,--output", a->out_dir, "Output directory: compare.json, maps.exr, heatmap.png, sheet.png");
-    cmd->add_option("--json", a->json, "Write every statistic, input and option as JSON");
-    cmd->add_option("--csv", a->csv, "Append one row per region to this CSV file");
+    cmd->add_option("--json", a->json, "Write every statistic, input and option as JSON (- for stdout)");
+    cmd->add_option("--csv", a->csv, "Append one row per region to this CSV file (- for stdout)");
     cmd->add_option("--maps", a->maps, "Write every per-pixel map as a channel of an EXR");
     cmd->add_option("--heatmap", a->heatmap, "Write the colour-mapped --metric map with a colour bar (.png or .exr)");
     cmd->add_option("--sheet", a->sheet, "Write reference | test | heatmap side by side (.png or .exr)");

@@ -138,7 +138,7 @@ void add_env_command(CLI::App& root) {
     cmd->add_option("--equirect", o->equirect, "Write the cube map resampled to an equirect image");
     cmd->add_option("--width", o->width, "Width of the equirect export, pixels (height = width/2)");
     cmd->add_flag("--error", o->error, "Print the cube map's resampling error against the source on stdout");
-    cmd->add_option("--json", o->json, "Write the resampling report (face size, memory, error) as JSON");
+    cmd->add_option("--json", o->json, "Write the resampling report (face size, memory, error) as JSON (- for stdout)");
     cmd->add_option("--directions", o->directions, "Directions over the sphere for the error, [1024, 2^26]")
         ->check(CLI::Range(1024, 1 << 26));
     cmd->callback([o] { run_env(*o); });

@@ -8,6 +8,7 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/experiments/html_report.h"
 
 namespace glassbench::app {
@@ -26,7 +27,7 @@ void run_report(const ReportCommandOptions& o) {
     ReportOptions report = o.report;
     if (!o.live.empty()) report.live_link = live_page_link(o.live, output);
     write_report(o.dir, output, report);
-    fmt::print("{}\n", output);
+    if (!is_standard_output(output)) fmt::print("{}\n", output);  // -o -: stdout holds the page alone
 }
 
 }  // namespace

@@ -132,7 +132,7 @@ std::unique_ptr<CLI::App> make_root_app(const std::vector<std::pair<std::string,
     CLI::Option* quiet = app->add_flag_callback("-q,--quiet", [] { set_verbosity(Verbosity::quiet); },
                                                 "Print errors and warnings only: no notes, no progress bars");
     app->add_flag_callback("--verbose", [] { set_verbosity(Verbosity::verbose); },
-                           "Also print what each step read and did (scene, overrides, timings)")
+                           "Also note what each step read: the scene, its size and the overrides applied")
         ->excludes(quiet);
     app->add_flag("--version", "Print the versions of glassbench and of the libraries it renders with (as `version`)");
     for (const CommandInfo& c : command_list()) {
