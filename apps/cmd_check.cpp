@@ -14,6 +14,8 @@
 #include "command_list.h"
 #include "commands.h"
 #include "compare_options.h"
+#include "diagnostics.h"
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/compare/bounds.h"
 #include "glassbench/compare/comparison.h"
 #include "glassbench/compare/heatmap.h"
@@ -88,9 +90,10 @@ void run_check(const CheckArgs& a) {
     if (!a.junit.empty()) batch.add_text(a.junit, check_junit(results));
     batch.commit();
     if (artifacts) artifacts->keep();
-    for (const auto& r : results) fmt::print("{}", check_report(r));
-    if (results.size() > 1) fmt::print("check: {} pairs => {}\n", results.size(), verdict_name(overall));
-    std::fflush(stdout);
+    std::FILE* out = result_stream({a.json, a.junit});
+    for (const auto& r : results) fmt::print(out, "{}", check_report(r));
+    if (results.size() > 1) fmt::print(out, "check: {} pairs => {}\n", results.size(), verdict_name(overall));
+    std::fflush(out);
     if (overall != Verdict::pass) throw CheckVerdict(overall);
 }
 
@@ -114,8 +117,8 @@ void add_check_command(CLI::App& root) {
     cmd->add_option("IMAGES", a->images, "REF TEST")->expected(2);
     cmd->add_option("--dir", a->dir, "Check every DIR/reference/NAME against DIR/test/NAME");
     add_threshold_options(cmd, a->thresholds);
-    cmd->add_option("--json", a->json, "Write every value and verdict as JSON");
-    cmd->add_option("--junit", a->junit, "Write a JUnit XML report (a testcase per bound)");
+    cmd->add_option("--json", a->json, "Write every value and verdict as JSON (- for stdout)");
+    cmd->add_option("--junit", a->junit, "Write a JUnit XML report (a testcase per bound; - for stdout)");
     cmd->add_option("--artifacts", a->artifacts, "Write DIR/NAME.heatmap.png and DIR/NAME.sheet.png for each pair that did not pass");
     add_compare_options(cmd, a->common);
     cmd->callback([a] { run_check(*a); });

@@ -8,6 +8,7 @@ add_library(glassbench_scene STATIC
   src/mesh_file.cpp
   src/normal_map.cpp
   src/scene_file.cpp
+  src/scene_overrides.cpp
   src/triangle_mesh.cpp
   src/validate.cpp
   src/provenance.cpp

@@ -1,5 +1,7 @@
 #include "glassbench/experiments/sweep_spec.h"
 
+#include "glassbench/scene/scene_overrides.h"
+
 #include "glassbench/experiments/sweep.h"
 
 #include <filesystem>
@@ -26,44 +28,8 @@ std::uint64_t fnv1a64(const std::string& text) {
 
 std::string hex64(std::uint64_t value) { return fmt::format("{:016x}", value); }
 
-namespace {
-
-// Component `key` of an array: an index that exists ("objects.1.center" picks the second object).
-nlohmann::json& array_element(nlohmann::json& array, const std::string& path, const std::string& key) {
-    const bool digits = key.find_first_not_of("0123456789") == std::string::npos && key.size() < 10;
-    if (!digits || std::stoul(key) >= array.size())
-        throw InputError(fmt::format("axis path \"{}\": \"{}\" is not an index of an array of {}", path, key, array.size()));
-    return array[std::stoul(key)];
-}
-
-}  // namespace
-
 void set_json_path(nlohmann::json& document, const std::string& path, const nlohmann::json& value) {
-    nlohmann::json* node = &document;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t dot = path.find('.', start);
-        const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-        if (key.empty()) throw InputError(fmt::format("axis path \"{}\": empty component", path));
-        if (node->is_array()) {
-            nlohmann::json& element = array_element(*node, path, key);
-            if (dot == std::string::npos) {
-                element = value;
-                return;
-            }
-            node = &element;
-            start = dot + 1;
-            continue;
-        }
-        if (!node->is_object()) throw InputError(fmt::format("axis path \"{}\": \"{}\" is not inside an object", path, key));
-        if (dot == std::string::npos) {
-            (*node)[key] = value;
-            return;
-        }
-        if (!node->contains(key)) (*node)[key] = nlohmann::json::object();
-        node = &(*node)[key];
-        start = dot + 1;
-    }
+    apply_scene_overrides(document, {SceneOverride{path, value, fmt::format("axis path \"{}\"", path)}});
 }
 
 namespace {

@@ -329,7 +329,7 @@ TEST_F(LivePage, UrlParametersAreValidatedAndSaidOnThePage) {
 // says which programs model it.
 TEST(LiveAbsorption, SphereExactAbsorbsAsTheRasterDoes) {
     Scene scene = load_scene(kScene);
-    scene.material.absorption = glm::dvec3(0.5, 1.0, 2.0);
+    scene.material().absorption = glm::dvec3(0.5, 1.0, 2.0);
     LiveOptions o = test_options();
     o.environments.clear();
     o.ior_grid.clear();
@@ -344,6 +344,6 @@ TEST(LiveAbsorption, SphereExactAbsorbsAsTheRasterDoes) {
     const Environment env = live_environment(s, o);
     expect_agreement(p.captures[0], render_raster(s, env), "sphere-exact with absorption");
     Scene clear = s;
-    clear.material.absorption = glm::dvec3(0.0);
+    clear.material().absorption = glm::dvec3(0.0);
     EXPECT_LT(agreement(p.captures[0], to_srgb8(render_raster(clear, env))), kWithinOneLevel);
 }

@@ -84,10 +84,10 @@ TEST_F(ReferenceCli, MainLayerHalfExrDropsTheOrderLayers) {
     const auto r = run_glassbench({"reference", "--scene", scene(), "-o", small, "--spp", "4", "--layers", "main", "--half", "--compression", "piz"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Image full = read_image(out()), main = read_image(small);
-    EXPECT_EQ(main.channels, (std::vector<std::string>{"R", "G", "B", "coverage", "rays", "tail"}));
+    EXPECT_EQ(main.channels, (std::vector<std::string>{"R", "G", "B", "coverage", "object_id", "rays", "tail"}));
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x)
-            for (const std::string c : {"R", "G", "B", "coverage"}) {
+            for (const std::string c : {"R", "G", "B", "coverage", "object_id"}) {
                 const float v = full.at(x, y, full.channel_index(c));
                 EXPECT_NEAR(main.at(x, y, main.channel_index(c)), v, std::abs(v) / 2048.0f) << c;
             }
