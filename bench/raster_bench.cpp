@@ -19,7 +19,9 @@
 #include "gl_program.h"
 #include "gl_resources.h"
 #include "glassbench/raster/raster.h"
+#include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "programs.h"
 #include "shader_sources.h"
 #include "sphere_geometry.h"
@@ -98,8 +100,10 @@ std::string bare_sphere_fragment(const Scene& scene) {
 // float. Set-up uses glassbench's helpers; frame() is GL calls only.
 class BareFrame {
 public:
-    BareFrame(const Scene& scene, const Environment& env) : m_size(scene.camera.width), m_samples(scene.raster.msaa) {
-        const GpuMesh mesh = gpu_mesh(uv_sphere_mesh(scene.sphere()));
+    // `triangles`: what the object pass draws (the scene's UV sphere when null).
+    BareFrame(const Scene& scene, const Environment& env, const TriangleMesh* triangles = nullptr)
+        : m_size(scene.camera.width), m_samples(scene.raster.msaa) {
+        const GpuMesh mesh = gpu_mesh(triangles ? *triangles : uv_sphere_mesh(scene.sphere()));
         m_indices = static_cast<GLsizei>(mesh.indices.size());
         upload_background_quad(m_bg_vao, m_bg_vbo);
         // Indexed, position and normal interleaved, the normal interpolated by the rasteriser.
@@ -107,10 +111,10 @@ public:
         upload_cube_map(env.cube(), 0, 0);
         m_background = std::make_unique<GlProgram>("bare background", assemble(background_vertex(ShaderTarget::gl45)),
                                                    std::string(shader_source("prelude_gl45.glsl")) + kBareBackgroundFragment);
-        set_background_uniforms(*m_background, raster_camera_uniforms(scene), env.world_to_env());
+        set_background_uniforms(*m_background, raster_camera_uniforms(scene, m_meshes(triangles)), env.world_to_env());
         if (scene.raster.method != "background") {
             m_sphere = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene));
-            set_sphere_uniforms(*m_sphere, scene, 0, raster_camera_uniforms(scene), env.world_to_env());
+            set_sphere_uniforms(*m_sphere, scene, 0, raster_camera_uniforms(scene, m_meshes(triangles)), env.world_to_env());
         }
         make_targets();
         m_pixels.resize(static_cast<std::size_t>(m_size) * m_size * 4);
@@ -171,7 +175,14 @@ private:
         glDepthFunc(GL_LESS);
     }
 
+    // The depth range of a mesh scene spans its triangles (raster_camera_uniforms' meshes).
+    const std::vector<TriangleMesh>* m_meshes(const TriangleMesh* triangles) {
+        if (triangles) m_mesh_list = {*triangles};
+        return triangles ? &m_mesh_list : nullptr;
+    }
+
     GlContext m_context;
+    std::vector<TriangleMesh> m_mesh_list;
     int m_size, m_samples;
     GLsizei m_indices = 0;
     unsigned m_bg_vao = 0, m_bg_vbo = 0, m_vao = 0, m_buffers[2] = {0, 0};
@@ -194,10 +205,42 @@ double quantile(std::vector<double>& v, double q) {
     return v[static_cast<std::size_t>(k)];
 }
 
+// The default scene's glass as a closed mesh of 99,856 triangles (the torus generator at 316 x 158).
+struct MeshScene {
+    Scene scene;
+    std::vector<TriangleMesh> meshes;
+};
+MeshScene torus_scene(const std::string& method, int size, int msaa) {
+    MeshScene m{scene_for(method, size, msaa), {}};
+    ObjectSettings& o = m.scene.objects.front();
+    o.shape = ShapeKind::mesh;
+    o.mesh.file = "torus (generated)";
+    o.mesh.transform.rotate_deg = glm::dvec3(70.0, 0.0, 0.0);
+    m.scene.objects_listed = true;
+    m.meshes = {place_mesh(torus_mesh(0.7, 0.3, 316, 158), o.mesh)};
+    return m;
+}
+
+void time_pairs(benchmark::State& state, RasterRenderer& renderer, BareFrame& bare);
+
 void BM_RasterFrame(benchmark::State& state, const std::string& method) {
     const Scene scene = scene_for(method, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
     RasterRenderer renderer(scene, environment());
     BareFrame bare(scene, environment());
+    time_pairs(state, renderer, bare);
+}
+
+// A 100k-triangle closed mesh against a bare program drawing the same triangles (issue #18's
+// floor: a frame within 1.2x).
+void BM_RasterTorus100k(benchmark::State& state, const std::string& method) {
+    const MeshScene m = torus_scene(method, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    RasterRenderer renderer(m.scene, RenderAssets(environment(), nullptr, &m.meshes));
+    BareFrame bare(m.scene, environment(), &m.meshes.front());
+    state.counters["triangles"] = double(m.meshes.front().triangles.size());
+    time_pairs(state, renderer, bare);
+}
+
+void time_pairs(benchmark::State& state, RasterRenderer& renderer, BareFrame& bare) {
     Image image;
     const auto raster_frame = [&] { renderer.render_into(image); benchmark::DoNotOptimize(image.pixels.data()); };
     state.counters["first_frame_ms"] = milliseconds(raster_frame);
@@ -240,6 +283,8 @@ GLASSBENCH_RASTER_FRAME(fresnel, "fresnel");
 GLASSBENCH_RASTER_FRAME(dispersion, "dispersion");
 GLASSBENCH_RASTER_FRAME(fresnel_exact, "fresnel-exact");
 GLASSBENCH_RASTER_FRAME(sphere_exact, "sphere-exact");
+BENCHMARK_CAPTURE(BM_RasterTorus100k, fresnel, std::string("fresnel"))->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
+BENCHMARK_CAPTURE(BM_RasterTorus100k, fresnel_exact, std::string("fresnel-exact"))->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
 
 }  // namespace
 

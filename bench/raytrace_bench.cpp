@@ -1,5 +1,6 @@
 // Benchmarks of the reference renderer (raytrace/) on all cores: path segments per second and the
-// time of the default scene (512x512, 16 spp, all orders), and a bare Embree single-sphere
+// time of the default scene (512x512, 16 spp, all orders), segments per second through a closed
+// 100k-triangle glass mesh, and a bare Embree single-sphere
 // rtcIntersect1 loop over the same camera rays, for the ratio of full transport to bare traversal.
 #include <atomic>
 #include <cmath>
@@ -12,7 +13,9 @@
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "embree_user_geometry.h"
 
 namespace {
@@ -29,8 +32,8 @@ const Environment& default_environment() {
     return env;
 }
 
-void render_and_count(benchmark::State& state, const Scene& scene) {
-    const ReferenceRenderer renderer(scene, default_environment());
+void render_and_count(benchmark::State& state, const Scene& scene, const RenderAssets& assets) {
+    const ReferenceRenderer renderer(scene, assets);
     long long rays = 0;
     for (auto _ : state) {
         const ReferenceImage out = renderer.render();
@@ -43,7 +46,7 @@ void render_and_count(benchmark::State& state, const Scene& scene) {
 }
 
 // The default scene exactly as `glassbench reference` renders it: 512x512, 16 spp, split tree.
-void BM_DefaultScene512Spp16(benchmark::State& state) { render_and_count(state, default_scene()); }
+void BM_DefaultScene512Spp16(benchmark::State& state) { render_and_count(state, default_scene(), default_environment()); }
 BENCHMARK(BM_DefaultScene512Spp16)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // The same scene at 128x128, 4 spp, repeated: path segments per second.
@@ -51,9 +54,27 @@ void BM_DefaultSceneSegments(benchmark::State& state) {
     Scene scene = default_scene();
     scene.camera.width = scene.camera.height = 128;
     scene.reference.spp = 4;
-    render_and_count(state, scene);
+    render_and_count(state, scene, default_environment());
 }
 BENCHMARK(BM_DefaultSceneSegments)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A closed glass mesh of 99,856 triangles (the torus generator at 316 x 158) filling the default
+// camera's view, 128x128, 4 spp: path segments per second through Embree's triangle traversal,
+// every one of them cast (issue #18's floor: >= 20 M/s on 2 cores).
+void BM_Torus100kSegments(benchmark::State& state) {
+    Scene scene = default_scene();
+    scene.camera.width = scene.camera.height = 128;
+    scene.reference.spp = 4;
+    ObjectSettings& o = scene.objects.front();
+    o.shape = ShapeKind::mesh;
+    o.mesh.file = "torus (generated)";
+    o.mesh.transform.rotate_deg = glm::dvec3(70.0, 0.0, 0.0);
+    scene.objects_listed = true;
+    const std::vector<TriangleMesh> meshes{place_mesh(torus_mesh(0.7, 0.3, 316, 158), o.mesh)};
+    state.counters["triangles"] = double(meshes[0].triangles.size());
+    render_and_count(state, scene, RenderAssets(default_environment(), nullptr, &meshes));
+}
+BENCHMARK(BM_Torus100kSegments)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 struct BareSphere {
     float cx, cy, cz, r;

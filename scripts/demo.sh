@@ -21,7 +21,7 @@ step "reference (Embree, exact Fresnel, every internal bounce) and the seed's fr
 "$bin" raster --scene "$scene" --ssaa 4 -o "$out/raster_fresnel.exr" > /dev/null
 "$bin" compare "$out/reference.exr" "$out/raster_fresnel.exr" -o "$out/compare" > /dev/null
 
-step "sweep: every raster method x 3 IORs, infinitely distant and as a nearby room, against the reference (assets/sweeps/demo.json)"
+step "sweep: the default glass and a glass beside a chrome sphere x every raster method x 3 IORs, infinitely distant and as a nearby room, against the reference (assets/sweeps/demo.json)"
 "$bin" sweep assets/sweeps/demo.json -o "$out/sweep" > /dev/null
 
 step "live page (references for both shipped environments)"

@@ -47,7 +47,18 @@ nlohmann::json base_scene_document(const JsonReader& top, const std::string& bas
     return read_json_file(path, JsonLimits{1u << 20, 32});
 }
 
-void parse_axes(const JsonReader& top, SweepSpec& spec) {
+// The "scene" axis: each value a scene file (relative to the spec), read once.
+void load_axis_scenes(const JsonReader& a, const std::string& spec_dir, SweepAxis& axis) {
+    for (const auto& v : axis.values) {
+        if (!v.is_string() || v.get<std::string>().empty()) a.fail("values", "the scene axis takes scene file paths, got " + describe_json(v));
+        const std::string path = (fs::path(spec_dir) / v.get<std::string>()).lexically_normal().string();
+        const std::string dir = fs::path(path).parent_path().string();
+        axis.scenes.push_back(read_json_file(path, JsonLimits{1u << 20, 32}));
+        axis.scene_dirs.push_back(dir.empty() ? "." : dir);
+    }
+}
+
+void parse_axes(const JsonReader& top, const std::string& spec_dir, SweepSpec& spec) {
     const auto& axes = top.raw("axes");
     if (!axes.is_array() || axes.empty()) top.fail("axes", "expected a non-empty array of {\"path\", \"values\"}");
     for (std::size_t k = 0; k < axes.size(); ++k) {
@@ -67,6 +78,7 @@ void parse_axes(const JsonReader& top, SweepSpec& spec) {
             axis.values.push_back(v);
         }
         a.finish();
+        if (axis.path == "scene") load_axis_scenes(a, spec_dir, axis);
         spec.axes.push_back(std::move(axis));
     }
 }
@@ -79,7 +91,7 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
     const JsonReader top(document, source, "");
     if (!top.has("scene")) top.fail("scene", "missing: a scene file path or an inline scene object");
     spec.base_scene = base_scene_document(top, base_dir, spec.base_dir);
-    parse_axes(top, spec);
+    parse_axes(top, base_dir, spec);
     spec.raster_frames = static_cast<int>(top.integer("raster_frames", spec.raster_frames, 1, 1000));
     if (top.has("thresholds")) {
         const auto& t = top.raw("thresholds");
@@ -101,7 +113,10 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
         if (count > max_points) top.fail("axes", fmt::format("the sweep has more than {} points", max_points));
     }
     top.finish();
-    spec.hash = fnv1a64(document.dump() + spec.base_scene.dump());
+    std::string scenes = spec.base_scene.dump();
+    for (const auto& a : spec.axes)
+        for (const auto& s : a.scenes) scenes += s.dump();
+    spec.hash = fnv1a64(document.dump() + scenes);
     sweep_points(spec);  // validates every point's scene up front
     return spec;
 }
@@ -121,13 +136,21 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
         p.index = index;
         p.params = nlohmann::json::object();
         nlohmann::json doc = spec.base_scene;
+        std::string base_dir = spec.base_dir;
         std::size_t rest = index;
         std::vector<std::size_t> pick(spec.axes.size());
         for (std::size_t k = spec.axes.size(); k-- > 0;) {
             pick[k] = rest % spec.axes[k].values.size();
             rest /= spec.axes[k].values.size();
         }
+        for (std::size_t k = 0; k < spec.axes.size(); ++k)  // a scene axis first: the others apply to its scene
+            if (!spec.axes[k].scenes.empty()) {
+                doc = spec.axes[k].scenes[pick[k]];
+                base_dir = spec.axes[k].scene_dirs[pick[k]];
+                p.params["scene"] = spec.axes[k].values[pick[k]];
+            }
         for (std::size_t k = 0; k < spec.axes.size(); ++k) {
+            if (!spec.axes[k].scenes.empty()) continue;
             const auto& value = spec.axes[k].values[pick[k]];
             const nlohmann::json settings = spec.axes[k].variants ? value : nlohmann::json{{spec.axes[k].path, value}};
             for (const auto& item : settings.items()) {
@@ -140,9 +163,9 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
             }
         }
         const std::string where = fmt::format("{} (point {}: {})", spec.source, index, p.params.dump());
-        p.scene = parse_scene(doc, where, spec.base_dir);
+        p.scene = parse_scene(doc, where, base_dir);
         for (const auto& item : spec.truth.items()) set_json_path(doc, "reference." + item.key(), item.value());
-        p.truth = parse_scene(doc, where + " truth", spec.base_dir);
+        p.truth = parse_scene(doc, where + " truth", base_dir);
         // A spec that sets the truth's sampling or a point's ssaa itself keeps what it set.
         if (!spec.truth.contains("sampling") && !p.params.contains("raster.ssaa")) match_footprints(p.truth, p.scene);
         points.push_back(std::move(p));

@@ -37,6 +37,16 @@ nlohmann::json& step(nlohmann::json& node, const std::string& segment, const std
                                  node.is_array() ? " (index an array by number: a.0)" : ""));
 }
 
+// In a scene with an objects list, "material.…" and "sphere.…" name the subject, objects[0]: its
+// material, and its sphere fields, which sit in the object itself ("sphere.radius" is
+// "objects.0.radius"). A one-sphere scene keeps them at the top level.
+std::vector<std::string> subject_segments(const nlohmann::json& document, std::vector<std::string> segments) {
+    if (!document.is_object() || !document.contains("objects") || segments.empty()) return segments;
+    if (segments.front() == "material") segments.insert(segments.begin(), {"objects", "0"});
+    else if (segments.front() == "sphere") segments.front() = "0", segments.insert(segments.begin(), "objects");
+    return segments;
+}
+
 }  // namespace
 
 SceneOverride parse_set_override(const std::string& text) {
@@ -65,7 +75,7 @@ void apply_scene_overrides(nlohmann::json& document, const std::vector<SceneOver
     for (const SceneOverride& o : overrides) {
         nlohmann::json* node = &document;
         std::string walked = "the top level";
-        for (const std::string& segment : path_segments(o.path, o.origin)) {
+        for (const std::string& segment : subject_segments(document, path_segments(o.path, o.origin))) {
             node = &step(*node, segment, walked, o);
             walked = walked == "the top level" ? segment : walked + "." + segment;
         }

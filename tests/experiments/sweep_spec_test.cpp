@@ -37,6 +37,27 @@ TEST(SweepSpec, PointsAreTheCartesianProductWithTheFirstAxisSlowest) {
     for (std::size_t k = 0; k < points.size(); ++k) EXPECT_EQ(points[k].index, k);
 }
 
+// A "scene" axis starts each point from one of its scene files, and the other axes apply to that
+// scene: material.ior reaches the one-sphere scene's material and the two-object scene's subject.
+TEST(SweepSpec, ASceneAxisSwitchesTheBaseSceneUnderTheOtherAxes) {
+    const SweepSpec spec = parse_sweep_spec(json::parse(R"({
+      "scene": "default.json",
+      "axes": [{"path": "scene", "values": ["default.json", "glass_beside_chrome.json"]},
+               {"path": "material.ior", "values": [1.33, 2.0]}]})"),
+                                            "sweep.json", GLASSBENCH_SOURCE_DIR "/assets/scenes");
+    const auto points = sweep_points(spec);
+    ASSERT_EQ(points.size(), 4u);
+    EXPECT_EQ(points[0].params["scene"], "default.json");
+    EXPECT_EQ(points[0].scene.objects.size(), 1u);
+    EXPECT_EQ(points[3].params["scene"], "glass_beside_chrome.json");
+    ASSERT_EQ(points[3].scene.objects.size(), 2u);
+    EXPECT_EQ(points[3].scene.material().ior, 2.0);
+    EXPECT_EQ(points[3].scene.objects[1].material.kind, MaterialKind::mirror);
+    EXPECT_EQ(points[3].truth.objects.size(), 2u);
+    EXPECT_THROW(parse_sweep_spec(json::parse(R"({"scene": {}, "axes": [{"path": "scene", "values": [1]}]})"), "s.json", "."),
+                 InputError);
+}
+
 TEST(SweepSpec, TheEnvironmentDistanceIsAnAxisTheTruthSharesToo) {
     const auto points = sweep_points(spec_of(R"({
       "scene": {"camera": {"width": 16, "height": 16}, "sphere": {"center": [0.5, 0, 0]}},

@@ -98,6 +98,19 @@ TEST(SceneOverrides, ArrayElementsAreIndexedAndLaterOverridesWin) {
     EXPECT_EQ(doc["material"]["ior"], json(1.7));
 }
 
+// With an objects list the top-level material and sphere do not exist: their paths name the
+// subject, objects[0], as the one-object tools (sweeps, stability) vary it.
+TEST(SceneOverrides, MaterialAndSpherePathsNameTheSubjectOfAnObjectsList) {
+    json doc = json::parse(R"({"objects": [{"shape": "sphere", "material": {"ior": 1.5}}, {"shape": "sphere", "center": [3, 0, 0]}]})");
+    apply_scene_overrides(doc, {parse_set_override("material.ior=1.7"), parse_set_override("sphere.radius=0.5"),
+                                parse_set_override("objects.1.material.kind=mirror")});
+    EXPECT_EQ(doc["objects"][0]["material"]["ior"], json(1.7));
+    EXPECT_EQ(doc["objects"][0]["radius"], json(0.5));
+    EXPECT_EQ(doc["objects"][1]["material"]["kind"], json("mirror"));
+    EXPECT_FALSE(doc.contains("material"));
+    EXPECT_FALSE(doc.contains("sphere"));
+}
+
 TEST(SceneOverrides, SizeIsWidthByHeightOrSquare) {
     const auto square = size_overrides("64");
     ASSERT_EQ(square.size(), 2u);

@@ -17,9 +17,12 @@ namespace glassbench {
 // One axis: either one path and its values, or "variants", each an object {path: value, ...}
 // setting several paths together (e.g. a method with its own settings).
 struct SweepAxis {
-    std::string path;                   // dotted JSON path into the scene, e.g. "material.ior"
+    std::string path;                   // dotted JSON path into the scene, e.g. "material.ior"; "scene": the
+                                        // values are scene files, each point starting from one of them
     std::vector<nlohmann::json> values;  // the values it takes, in order (variants: the objects)
     bool variants = false;              // values are {path: value} objects
+    std::vector<nlohmann::json> scenes;  // path "scene": each value's scene document
+    std::vector<std::string> scene_dirs; // ... and the directory its relative paths resolve against
 };
 
 struct SweepSpec {

@@ -29,7 +29,9 @@ SceneOverride parse_set_override(const std::string& text);
 std::vector<SceneOverride> size_overrides(const std::string& text);
 
 // Sets each override's value in `document`, in order (a later one wins). Missing objects along a
-// path are created; a segment that is all digits indexes an existing array. Throws InputError naming
+// path are created; a segment that is all digits indexes an existing array. In a document with an
+// "objects" list, paths under "material" and "sphere" name the subject, objects[0] ("material.ior"
+// is "objects.0.material.ior", "sphere.radius" is "objects.0.radius"). Throws InputError naming
 // the override when the path runs through a value that is neither, or past an array's end.
 void apply_scene_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides);
 
