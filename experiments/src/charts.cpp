@@ -362,6 +362,14 @@ Chart tessellation_chart(std::vector<ChartSeries> series, const std::string& err
     return preset("Error vs tessellation", "triangles", error_label, true, std::move(series));
 }
 
+Chart error_vs_distance_chart(std::vector<ChartSeries> series, const std::string& error_label) {
+    return preset("Error vs environment distance", "environment distance (scene units)", error_label, true, std::move(series));
+}
+
+Chart error_vs_gap_chart(std::vector<ChartSeries> series, const std::string& error_label) {
+    return preset("Error vs neighbour gap", "gap to the chrome neighbour (sphere radii)", error_label, true, std::move(series));
+}
+
 BarChart error_budget_chart(std::vector<Bar> steps) {
     BarChart c;
     c.title = "Error budget";

@@ -202,7 +202,8 @@ Scene moved_object(const Scene& base, const StabilityOptions& o, double radii) {
     return s;
 }
 
-// A chrome sphere of the glass's radius, `gap` radii from it to the camera's right.
+// A chrome sphere of the glass's radius, `gap` radii from it, to the camera's right and 45 degrees
+// behind it: in view beside the glass, reflected in it and seen through it.
 Scene with_neighbour(const Scene& base, double gap) {
     Scene s = base;
     ObjectSettings chrome = s.objects.front();
@@ -210,7 +211,8 @@ Scene with_neighbour(const Scene& base, double gap) {
     chrome.material = MaterialSettings{};
     chrome.material.kind = MaterialKind::mirror;
     chrome.material.ior_outside = s.material().ior_outside;
-    chrome.sphere.center += (2.0 + gap) * s.sphere().radius * camera_right(s);
+    const glm::dvec3 behind = glm::normalize(s.camera.target - orbited_eye(s.camera));
+    chrome.sphere.center += (2.0 + gap) * s.sphere().radius * glm::normalize(camera_right(s) + behind);
     s.objects.push_back(chrome);
     s.objects_listed = true;
     return s;
@@ -348,7 +350,9 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     settings.raster_frames = 1;  // stability, not speed: one timed frame after the first
     settings.thresholds = {options.error_threshold};
     const ojson rows = evaluate_points(points, options.out_dir, settings);
-    write_text_file(options.out_dir + "/results.json", ojson{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}}.dump(2) + "\n");
+    const ojson results{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}};
+    write_text_file(options.out_dir + "/results.json", results.dump(2) + "\n");
+    write_sweep_charts(results, options.out_dir);  // error against the distance and the neighbour's gap among them
     fs::create_directories(options.out_dir + "/failures");
     ojson table = ojson::array();
     std::map<std::string, double> finest;

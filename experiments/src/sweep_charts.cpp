@@ -165,6 +165,40 @@ Chart tessellation(const ojson& rows) {
     return tessellation_chart(std::move(series), "object mean |error| (linear radiance)");
 }
 
+// Error against a numeric parameter `key` whose baseline is a word (`baseline`: "infinite", "none"):
+// one line per method over the numeric values, and the baseline as a level line across them.
+std::vector<ChartSeries> against_parameter(const ojson& rows, const std::string& key, const std::string& baseline) {
+    const ojson::json_pointer at("/params/" + key);
+    const auto numeric = [&](const ojson& r) { return r.contains(at) && r[at].is_number() && r.value("method", std::string()) != "reference"; };
+    const auto word = [&](const ojson& r) { return r.contains(at) && r[at] == baseline && r.value("method", std::string()) != "reference"; };
+    const XOf x = [&](const ojson& r) { return r[at].get<double>(); };
+    const std::set<std::string> excluded{key, "environment.center", "axis"};
+    std::vector<ChartSeries> series = grouped(rows, numeric, x, excluded, true);
+    double lo = kNaN, hi = kNaN;
+    for (const auto& s : series)
+        for (const auto& p : s.points) lo = std::isfinite(lo) ? std::min(lo, p.x) : p.x, hi = std::isfinite(hi) ? std::max(hi, p.x) : p.x;
+    if (!std::isfinite(lo)) return series;
+    for (auto s : grouped(rows, word, [&](const ojson&) { return lo; }, excluded, false)) {
+        double sum = 0.0;
+        for (const auto& p : s.points) sum += p.y;
+        series.push_back({s.title + ", " + baseline, {{lo, sum / static_cast<double>(s.points.size())}, {hi, sum / static_cast<double>(s.points.size())}}, true});
+    }
+    return series;
+}
+
+// A parameter worth a chart: some row gives it a number, and another a second number or the baseline.
+bool charted(const ojson& rows, const std::string& key, const std::string& baseline) {
+    const ojson::json_pointer at("/params/" + key);
+    std::set<double> numbers;
+    bool has_baseline = false;
+    for (const auto& r : rows) {
+        if (!r.contains(at)) continue;
+        if (r[at].is_number()) numbers.insert(r[at].get<double>());
+        has_baseline = has_baseline || r[at] == baseline;
+    }
+    return !numbers.empty() && (numbers.size() > 1 || has_baseline);
+}
+
 bool row_fails(const ojson& row, double threshold) {
     for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
         if (number_at(row, key) > 0) return true;
@@ -190,6 +224,11 @@ std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     if (varies(rows, reference_spp)) charts.emplace_back("03_convergence", convergence(rows));
     if (varies(rows, [](const ojson& r) { return number_at(r, "/scene/triangles"); }))
         charts.emplace_back("04_tessellation", tessellation(rows));
+    const std::string error_label = "object mean |error| (linear radiance)";
+    if (charted(rows, "environment.distance", "infinite"))
+        charts.emplace_back("05_error_vs_distance", error_vs_distance_chart(against_parameter(rows, "environment.distance", "infinite"), error_label));
+    if (charted(rows, "neighbour.gap_radii", "none"))
+        charts.emplace_back("06_error_vs_gap", error_vs_gap_chart(against_parameter(rows, "neighbour.gap_radii", "none"), error_label));
     charts.erase(std::remove_if(charts.begin(), charts.end(), [](const auto& c) { return !plottable(c.second); }), charts.end());
     return charts;
 }

@@ -120,6 +120,12 @@ Chart convergence_chart(std::vector<ChartSeries> series, const ReferenceSlope& e
                         const std::string& error_label);
 // Error against triangle count (log x) for the mesh sphere, with the analytic silhouette's series.
 Chart tessellation_chart(std::vector<ChartSeries> series, const std::string& error_label);
+// Error against the environment's distance (log x) per method, the infinitely distant baseline as a
+// level line: where the direction-only lookup's parallax sets in.
+Chart error_vs_distance_chart(std::vector<ChartSeries> series, const std::string& error_label);
+// Error against the gap to a chrome neighbour (log x) per method, the scene without it as a level
+// line: what inter-object reflection adds.
+Chart error_vs_gap_chart(std::vector<ChartSeries> series, const std::string& error_label);
 // The error budget: each step's share of the total error, in percent.
 BarChart error_budget_chart(std::vector<Bar> steps);
 

@@ -31,8 +31,9 @@ struct StabilityOptions {
     // offset_distance radii, by these many radii (after a baseline at 0: what moving does)
     std::vector<double> offsets{1, 2, 4};
     double offset_distance = 8.0;
-    // "neighbour" axis: a chrome sphere of the same radius beside the glass, this many radii
-    // between their surfaces (after a baseline without it, "none": inter-object reflection)
+    // "neighbour" axis: a chrome sphere of the same radius beside the glass (to the camera's right
+    // and 45 degrees behind), this many radii between their surfaces (after a baseline without
+    // it, "none": inter-object reflection)
     std::vector<double> gaps{2, 1, 0.5, 0.25};
     bool shapes = true;                // "shape" axis: the glass as the sphere (baseline), the torus
                                        // and the trefoil of assets/meshes at the sphere's size
