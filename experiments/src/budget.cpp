@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "glassbench/experiments/budget.h"
 
 #include <cmath>
@@ -101,12 +102,19 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
         match_footprints(t, s);
         ladder.push_back(rung_point(ladder.size(), label, std::move(s), t));
     };
+    // The silhouette rung needs a sphere to draw analytically, the closed-form rungs (sphere-exact)
+    // need every object to be one; on other scenes what they would remove stays in the residual.
+    const auto spheres = std::count_if(scene.objects.begin(), scene.objects.end(),
+                                       [](const ObjectSettings& o) { return o.shape == ShapeKind::sphere; });
+    const bool closed_form = static_cast<std::size_t>(spheres) == scene.objects.size();
     add("seed fresnel (mesh)", with(mono, "fresnel", GeometryMode::mesh, 0));
-    add("analytic silhouette", with(mono, "fresnel", GeometryMode::analytic, 0));
+    if (spheres > 0) add("analytic silhouette", with(mono, "fresnel", GeometryMode::analytic, 0));
     add("exact Fresnel", with(mono, "fresnel-exact", GeometryMode::analytic, 0));
-    add("second refraction", with(mono, "sphere-exact", GeometryMode::analytic, 0));
-    add(fmt::format("internal bounces ({})", options.bounces), with(mono, "sphere-exact", GeometryMode::analytic, options.bounces));
-    if (scene.material().dispersion) {
+    if (closed_form) {
+        add("second refraction", with(mono, "sphere-exact", GeometryMode::analytic, 0));
+        add(fmt::format("internal bounces ({})", options.bounces), with(mono, "sphere-exact", GeometryMode::analytic, options.bounces));
+    }
+    if (closed_form && scene.material().dispersion) {
         Scene dispersed = sized;
         dispersed.raster.msaa = 1;
         add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));

@@ -60,6 +60,26 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     EXPECT_TRUE(dispersed[0].truth.material().dispersion.has_value());  // the truth keeps dispersion
 }
 
+// A scene with a mesh keeps the rungs every object can take: no analytic silhouette without a
+// sphere, no closed-form sphere-exact rungs unless every object is a sphere.
+TEST(BudgetLadder, LeavesOutTheRungsAMeshCannotTake) {
+    Scene scene = test::tiny_glass_scene();
+    scene.objects.front().shape = ShapeKind::mesh;
+    scene.objects.front().mesh.file = "torus.obj";
+    scene.objects_listed = true;
+    const auto mesh_only = budget_ladder(scene, {});
+    ASSERT_EQ(mesh_only.size(), 3u);
+    EXPECT_EQ(mesh_only[0].scene.raster.method, "fresnel");
+    EXPECT_EQ(mesh_only[1].scene.raster.method, "fresnel-exact");
+    EXPECT_EQ(mesh_only[2].scene.raster.method, "reference");
+    ObjectSettings ball;
+    ball.sphere.center = glm::dvec3(3.0, 0.0, 0.0);
+    scene.objects.push_back(ball);
+    const auto mixed = budget_ladder(scene, {});
+    ASSERT_EQ(mixed.size(), 4u);  // the silhouette rung is back for the sphere
+    for (const auto& rung : mixed) EXPECT_NE(rung.scene.raster.method, "sphere-exact");
+}
+
 TEST(BudgetLadder, RefusesAMirrorBadBouncesAndBadSizes) {
     Scene mirror = test::tiny_glass_scene();
     mirror.material().kind = MaterialKind::mirror;
