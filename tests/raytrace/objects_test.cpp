@@ -139,6 +139,37 @@ TEST(Objects, WhiteFurnaceHoldsForNonConvexMeshesBesideASphere) {
     }
 }
 
+// A glass plate 2 x 2 and 1e-4 thick (a box of 12 triangles): a ray at normal incidence through
+// its middle leaves forward with T^2 / (1 - R^2) and backward with the rest, as through the sphere
+// above. The plate is 100 times thicker than the offset off a leaving triangle (1e-6 of the mesh's
+// extent), so a self-hit or a missed exit would break these sums.
+TEST(Objects, ThinPlateTransmitsAsTheParallelSlabFormula) {
+    TriangleMesh plate;
+    for (int k = 0; k < 8; ++k) plate.positions.emplace_back(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 5e-5 : -5e-5);
+    // Each face of the box, counter-clockwise from outside (vertex k has x, y, z from its bits).
+    plate.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                       {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    MeshSettings flat;
+    flat.normals = MeshNormals::flat;
+    const std::vector<TriangleMesh> meshes{place_mesh(plate, flat)};
+    ASSERT_GT(enclosed_volume(plate), 0.0);  // the table above winds outward
+    Scene scene;
+    scene.source = "<test>";
+    scene.objects = {mesh_object("plate.obj")};
+    scene.objects[0].mesh.normals = MeshNormals::flat;
+    const Environment env = Environment::load(scene);
+    const ReferenceRenderer renderer(scene, RenderAssets(env, nullptr, &meshes));
+    const RayTree tree = renderer.trace(Ray{glm::dvec3(0.1, 0.2, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
+    const double r = 0.04, t = 1.0 - r, forward = t * t / (1.0 - r * r);
+    glm::dvec3 down(0.0), up(0.0);
+    for (const PathLeaf& l : tree.leaves) (l.direction.z < 0.0 ? down : up) += l.weight();
+    const double tail = detail::max_component(tree.tail);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(down[c], forward, tail + 1e-12);
+        EXPECT_NEAR(up[c], 1.0 - forward, tail + 1e-12);
+    }
+}
+
 TEST(Objects, ObjectIdNamesTheFirstObjectHitAndImagesIgnoreThreads) {
     Scene scene;
     scene.source = "<test>";
