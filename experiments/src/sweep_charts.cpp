@@ -226,9 +226,9 @@ std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
         charts.emplace_back("04_tessellation", tessellation(rows));
     const std::string error_label = "object mean |error| (linear radiance)";
     if (charted(rows, "environment.distance", "infinite"))
-        charts.emplace_back("06_error_vs_distance", error_vs_distance_chart(against_parameter(rows, "environment.distance", "infinite"), error_label));
+        charts.emplace_back("07_error_vs_distance", error_vs_distance_chart(against_parameter(rows, "environment.distance", "infinite"), error_label));
     if (charted(rows, "neighbour.gap_radii", "none"))
-        charts.emplace_back("07_error_vs_gap", error_vs_gap_chart(against_parameter(rows, "neighbour.gap_radii", "none"), error_label));
+        charts.emplace_back("08_error_vs_gap", error_vs_gap_chart(against_parameter(rows, "neighbour.gap_radii", "none"), error_label));
     charts.erase(std::remove_if(charts.begin(), charts.end(), [](const auto& c) { return !plottable(c.second); }), charts.end());
     return charts;
 }

@@ -80,8 +80,8 @@ TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
     EXPECT_LT(error(3) - error(2), error(1) - error(0));
     EXPECT_TRUE(doc["summary"]["parallax"].contains("distance"));
     EXPECT_NE(stability_table(doc).find("distance"), std::string::npos);
-    EXPECT_TRUE(fs::exists(dir + "/charts/06_error_vs_distance.svg"));
-    EXPECT_FALSE(fs::exists(dir + "/charts/07_error_vs_gap.svg"));  // no neighbour axis in this run
+    EXPECT_TRUE(fs::exists(dir + "/charts/07_error_vs_distance.svg"));
+    EXPECT_FALSE(fs::exists(dir + "/charts/08_error_vs_gap.svg"));  // no neighbour axis in this run
     fs::remove_all(dir);
 }
 
@@ -131,7 +131,7 @@ TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
     EXPECT_EQ(fails_with("offset", "3", "moved object"), error("offset", "3") - error("offset", "0") > threshold);
     EXPECT_FALSE(fails_with("neighbour", "none", "inter-object"));  // a baseline never fails with its own cause
     EXPECT_TRUE(fs::exists(dir + "/meshes/torus.obj"));
-    EXPECT_TRUE(fs::exists(dir + "/charts/07_error_vs_gap.svg"));  // one gap and the baseline: a chart
+    EXPECT_TRUE(fs::exists(dir + "/charts/08_error_vs_gap.svg"));  // one gap and the baseline: a chart
     fs::remove_all(dir);
 }
 
