@@ -248,6 +248,11 @@ void RasterRenderer::set_environment(const Environment& environment) {
     auto& impl = *m_impl;
     impl.context.make_current();
     const CubeMap& cube = environment.cube();
+    // Given faces come at their images' size; a converted cube is within the range already.
+    if (cube.size() > kFaceSizeRange.hi)
+        throw InputError(fmt::format("{}: {}: cube faces of {} texels exceed the raster's largest cube map, {} texels ({:.2f} GiB as RGBA32F)",
+                                     impl.scene.source, impl.scene.environment.kind == EnvironmentKind::faces ? "environment.faces" : "environment.face_size",
+                                     cube.size(), kFaceSizeRange.hi, 96.0 * kFaceSizeRange.hi * kFaceSizeRange.hi / (1 << 30)));
     if (cube.size() > impl.context.limits().max_cube_map_size)
         throw InputError(fmt::format("{}: environment: cube face size {} exceeds GL_MAX_CUBE_MAP_TEXTURE_SIZE = {}",
                                      impl.scene.source, cube.size(), impl.context.limits().max_cube_map_size));
@@ -304,7 +309,10 @@ RasterStats raster_stats(const Image& image) {
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             s.object_pixels += cov >= 0 && image.at(x, y, cov) > 0.0f;
-            s.undefined_pixels += und >= 0 && image.at(x, y, und) > 0.0f;
+            // A NaN or infinite colour is undefined whatever the shader flagged: float overflow is
+            // something no flag of the programs sees coming.
+            const bool finite = std::isfinite(image.at(x, y, 0)) && std::isfinite(image.at(x, y, 1)) && std::isfinite(image.at(x, y, 2));
+            s.undefined_pixels += !finite || (und >= 0 && image.at(x, y, und) > 0.0f);
             s.tir_pixels += tir >= 0 && image.at(x, y, tir) > 0.0f;
             s.fresnel_clamped_pixels += clamped >= 0 && image.at(x, y, clamped) > 0.0f;
         }

@@ -18,6 +18,7 @@
 #include "glassbench/core/input_file.h"
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/scene_file.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench {
 
@@ -297,6 +298,24 @@ void check_pair(const Scene& s, const std::vector<TriangleMesh>& meshes, const s
     if (inside_mesh(meshes[mesh], ball.center)) fail(sphere == j ? "lies inside" : "encloses");
 }
 
+// validate.h's precision limits again, now with every mesh's bounding sphere, the eye's distance to
+// its triangles and its triangle count.
+void check_mesh_precision(const Scene& s, const std::vector<TriangleMesh>& meshes, const std::vector<Box>& boxes) {
+    const glm::dvec3 eye = orbited_eye(s.camera);
+    std::vector<ObjectBounds> all(s.objects.size());
+    long long triangles = 0;
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const bool mesh = s.objects[i].shape == ShapeKind::mesh;
+        const SphereSettings& sphere = s.objects[i].sphere;
+        const glm::dvec3 center = mesh ? 0.5 * (boxes[i].lo + boxes[i].hi) : sphere.center;
+        const double radius = mesh ? 0.5 * glm::length(boxes[i].hi - boxes[i].lo) : sphere.radius;
+        const double gap = mesh ? distance_to_mesh(meshes[i], eye) : glm::length(eye - center) - radius;
+        all[i] = ObjectBounds{true, center, radius, gap};
+        if (mesh) triangles += static_cast<long long>(meshes[i].triangles.size());
+    }
+    check_precision(s, all, triangles);
+}
+
 }  // namespace
 
 void check_scene_geometry(const Scene& s, const std::vector<TriangleMesh>& meshes) {
@@ -318,6 +337,7 @@ void check_scene_geometry(const Scene& s, const std::vector<TriangleMesh>& meshe
             throw InputError(fmt::format("{}: objects[{}]: must lie inside the environment's sphere (reaches {} from its centre, radius {})",
                                          s.source, i, reach, e.distance));
     }
+    check_mesh_precision(s, meshes, boxes);
 }
 
 }  // namespace glassbench

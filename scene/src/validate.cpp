@@ -16,6 +16,8 @@ namespace {
 
 bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+double max_abs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
 // Builds "<source>: <field>: <rule>, got <value>" messages for one scene.
 class Checker {
 public:
@@ -36,6 +38,14 @@ public:
     void finite(const std::string& field, const glm::dvec3& v) const {
         if (!finite3(v)) fail(field, fmt::format("must be finite, got [{}, {}, {}]", v.x, v.y, v.z));
     }
+    void coordinates(const std::string& field, const glm::dvec3& v) const {
+        if (max_abs(v) > kMaxCoordinate)
+            fail(field, fmt::format("every coordinate must be within +-{:g} (float precision), got [{:g}, {:g}, {:g}]", kMaxCoordinate, v.x, v.y, v.z));
+    }
+    void index(const std::string& field, double value) const {
+        if (!(value >= kMinIor && value <= kMaxIor))
+            fail(field, fmt::format("must be in [{:g}, {:g}] (float precision), got {}", kMinIor, kMaxIor, value));
+    }
 
 private:
     std::string m_source;
@@ -46,6 +56,8 @@ void check_camera(const Checker& c, const CameraSettings& cam) {
     c.finite("camera.target", cam.target);
     c.finite("camera.up", cam.up);
     c.finite("camera.orbit_deg", cam.orbit_deg);
+    c.coordinates("camera.eye", orbited_eye(cam));
+    c.coordinates("camera.target", cam.target);
     if (!(cam.fov_y > 0.0 && cam.fov_y < 180.0)) c.fail("camera.fov_y", fmt::format("must be in (0, 180) degrees, got {}", cam.fov_y));
     c.range("camera.width", cam.width, kImageSideRange);
     c.range("camera.height", cam.height, kImageSideRange);
@@ -151,12 +163,10 @@ void check_environment(const Checker& c, const EnvironmentSettings& e) {
 }
 
 void check_material(const Checker& c, const MaterialSettings& m, const std::string& at) {
-    c.positive(at + ".ior", m.ior);
-    c.positive(at + ".ior_outside", m.ior_outside);
+    c.index(at + ".ior", m.ior);
+    c.index(at + ".ior_outside", m.ior_outside);
     if (m.dispersion)
-        for (int k = 0; k < 3; ++k)
-            if (!(std::isfinite((*m.dispersion)[k]) && (*m.dispersion)[k] > 0.0))
-                c.fail(at + ".dispersion.ior", fmt::format("every index must be > 0, got {}", (*m.dispersion)[k]));
+        for (int k = 0; k < 3; ++k) c.index(at + ".dispersion.ior", (*m.dispersion)[k]);
     for (int k = 0; k < 3; ++k)
         if (!(std::isfinite(m.absorption[k]) && m.absorption[k] >= 0.0))
             c.fail(at + ".absorption", fmt::format("every coefficient must be finite and >= 0, got {}", m.absorption[k]));
@@ -191,7 +201,75 @@ void check_raster(const Checker& c, const Scene& s) {
                                           s.camera.height, kImageSideRange.hi));
 }
 
+// The field a precision rule names for object i: a sphere's centre or radius, a mesh's transform.
+std::string bounds_field(const Scene& s, std::size_t i, const char* sphere_field) {
+    if (s.objects[i].shape == ShapeKind::mesh) return object_path(s, i, "transform");
+    return object_path(s, i, "sphere") + "." + sphere_field;
+}
+
+// Every object within kMaxCoordinate, and every size and eye gap at least the extent's
+// 1/kMaxExtentRatio and kMinLength: the lengths float must resolve at the scene's magnitude.
+void check_resolution(const Checker& c, const Scene& s, const std::vector<ObjectBounds>& bounds) {
+    const glm::dvec3 eye = orbited_eye(s.camera);
+    double extent = max_abs(eye);
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        if (!bounds[i].known) continue;
+        const double reach = max_abs(bounds[i].center) + bounds[i].radius;
+        if (reach > kMaxCoordinate)
+            c.fail(bounds_field(s, i, "center"), fmt::format("every coordinate must be within +-{:g} (float precision), got a reach of {:g} along an axis",
+                                                             kMaxCoordinate, reach));
+        extent = std::max(extent, reach);
+    }
+    const double least = std::max(kMinLength, extent / kMaxExtentRatio);
+    const std::string why = fmt::format("(1/{:g} of the scene's extent {:g}, and {:g} at least) for float to resolve it", kMaxExtentRatio,
+                                        extent, kMinLength);
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        if (!bounds[i].known) continue;
+        if (bounds[i].radius < least)
+            c.fail(bounds_field(s, i, "radius"), fmt::format("the object's size must be at least {:g} {}, got {:g}", least, why, bounds[i].radius));
+        if (bounds[i].eye_gap < least)
+            c.fail("camera.eye", fmt::format("must be at least {:g} from the surface of {} {}, got {:g}", least,
+                                             s.objects_listed ? fmt::format("objects[{}]", i) : std::string("the sphere"), why, bounds[i].eye_gap));
+    }
+}
+
+// The raster uploads every triangle as its own corner vertices: the scene's total within the budget.
+void check_triangles(const Checker& c, const Scene& s, long long mesh_triangles) {
+    long long total = mesh_triangles;
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const SphereSettings& sphere = s.objects[i].sphere;
+        if (s.objects[i].shape != ShapeKind::sphere) continue;
+        total += 2LL * sphere.segments * (sphere.rings - 1);
+        if (total > kMaxSceneTriangles)
+            c.fail(object_path(s, i, "sphere") + ".tessellation",
+                   fmt::format("{} segments x {} rings bring the scene to {} triangles; the raster draws at most {} (its vertex memory)",
+                               sphere.segments, sphere.rings, total, kMaxSceneTriangles));
+    }
+    if (total > kMaxSceneTriangles)
+        c.fail("objects", fmt::format("the meshes bring the scene to {} triangles; the raster draws at most {} (its vertex memory)", total,
+                                      kMaxSceneTriangles));
+}
+
+// The spheres' bounds; meshes are unknown until their files are loaded (check_scene_geometry).
+std::vector<ObjectBounds> sphere_bounds(const Scene& s) {
+    std::vector<ObjectBounds> bounds(s.objects.size());
+    const glm::dvec3 eye = orbited_eye(s.camera);
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const SphereSettings& sphere = s.objects[i].sphere;
+        if (s.objects[i].shape == ShapeKind::sphere)
+            bounds[i] = ObjectBounds{true, sphere.center, sphere.radius, glm::length(eye - sphere.center) - sphere.radius};
+    }
+    return bounds;
+}
+
 }  // namespace
+
+void check_precision(const Scene& scene, const std::vector<ObjectBounds>& bounds, long long mesh_triangles) {
+    if (bounds.size() != scene.objects.size()) throw Error("check_precision: one bounds slot per object is needed");
+    const Checker c(scene.source);
+    check_resolution(c, scene, bounds);
+    check_triangles(c, scene, mesh_triangles);
+}
 
 const std::vector<std::string>& raster_method_names() {
     static const std::vector<std::string> names = {"background", "normal", "reflect", "refract", "fresnel",
@@ -221,6 +299,7 @@ void validate_scene(const Scene& scene) {
         else check_mesh(c, scene, i);
         check_material(c, scene.objects[i].material, object_path(scene, i, "material"));
     }
+    check_precision(scene, sphere_bounds(scene), 0);
     check_sphere_overlaps(c, scene);
     check_objects_together(c, scene);
     check_environment(c, scene.environment);

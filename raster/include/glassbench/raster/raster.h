@@ -31,7 +31,7 @@ const std::vector<std::string>& raster_channels();
 // Per-frame counts of the flag channels (pixels with a value > 0).
 struct RasterStats {
     std::size_t object_pixels = 0;           // coverage > 0
-    std::size_t undefined_pixels = 0;        // undefined > 0
+    std::size_t undefined_pixels = 0;        // undefined > 0, or a colour that is NaN or infinite
     std::size_t tir_pixels = 0;              // tir > 0
     std::size_t fresnel_clamped_pixels = 0;  // fresnel_clamped > 0
 };

@@ -18,7 +18,10 @@ struct IntRange {
 inline constexpr IntRange kImageSideRange{1, 16384};   // camera.width/height, pixels (OpenGL 4.5's minimum texture limit)
 inline constexpr IntRange kSegmentsRange{3, 4096};     // sphere.tessellation.segments
 inline constexpr IntRange kRingsRange{2, 4096};        // sphere.tessellation.rings
-inline constexpr IntRange kFaceSizeRange{0, 4096};     // environment.face_size, texels; 0 = automatic
+// environment.face_size, texels; 0 = automatic. The raster holds the cube as RGBA32F, 96 bytes a
+// texel over the six faces, and llvmpipe refuses 4095 or 4096 (1.5 GiB, GL_OUT_OF_MEMORY) and draws
+// 4000 (1.43 GiB); given faces are held to it too (RasterRenderer::set_environment).
+inline constexpr IntRange kFaceSizeRange{0, 4000};
 inline constexpr IntRange kSppRange{1, 1 << 16};       // reference.spp, a perfect square
 inline constexpr IntRange kDepthRange{1, 1 << 16};     // reference.max_depth, interfaces
 inline constexpr IntRange kSeedRange{0, 1LL << 53};    // reference.seed (exact in a JSON double)
@@ -31,6 +34,29 @@ inline constexpr double kMaxNormalStrength = 16.0;     // material.normal_map.st
 inline constexpr double kMinWavelengthNm = 300.0;      // material.dispersion.wavelengths_nm
 inline constexpr double kMaxWavelengthNm = 2500.0;
 
+// Precision limits (docs/scene-format.md, "Precision limits"). The raster draws in float, Embree
+// traverses in float and the shaders square and multiply lengths, so a scene is refused where float
+// cannot hold or resolve it rather than rendered as a NaN, a crash or a vanished sphere.
+// Every coordinate magnitude (the eye, the target, the objects' reach along each axis): the float
+// shaders turn NaN near 1e14 and Embree refuses ray origins beyond 1.8e18; 1e9 keeps 1e5 below the first.
+inline constexpr double kMaxCoordinate = 1e9;
+// Every object's size and the eye's distance to every surface, at least: 1e-9 is the camera's
+// smallest eye-target distance, and lengths down to it render alike in both renderers.
+inline constexpr double kMinLength = 1e-9;
+// The scene's extent E (the largest coordinate magnitude of the eye and the objects) over each
+// object's size and over the eye's distance to each surface, at most: float resolves 6e-8 E, so
+// 1e4 keeps every size and gap above 1600 float steps; at 1e4 the raster's sphere covers the
+// reference's pixels exactly, at 1e5 it already differs (tests/integration/precision_limits_test).
+inline constexpr double kMaxExtentRatio = 1e4;
+// Every index of refraction (ior, ior_outside, dispersion.ior): ratios up to 1e12 and their
+// squares stay finite in every float program; physical indices lie far inside.
+inline constexpr double kMinIor = 1e-6;
+inline constexpr double kMaxIor = 1e6;
+// Triangles the raster draws for the whole scene (the UV spheres' 2 segments (rings - 1) and the
+// meshes'): 84 bytes a corner vertex, so 1.4 GB at this cap, a 4096 x 2048 sphere, which llvmpipe
+// draws; 4096 x 4094 exhausts it (a crash inside the driver after 7 GB).
+inline constexpr long long kMaxSceneTriangles = 2LL * 4096 * 2047;
+
 // The raster programs (docs/raster.md), in the order charts and tables list them: background (no
 // sphere), the seed's normal, reflect, refract, fresnel, dispersion, then fresnel-exact,
 // sphere-exact and the field's fix for a nearby environment, parallax.
@@ -40,6 +66,20 @@ const std::vector<std::string>& raster_method_names();
 inline constexpr const char* kReferenceMethod = "reference";
 // Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed.
 void check_raster_method(const std::string& method, const std::string& where);
+
+// One object's bounds as the precision rules see them: the sphere around it and the eye's distance
+// to its surface. known is false for a mesh whose file is not loaded yet.
+struct ObjectBounds {
+    bool known = false;
+    glm::dvec3 center{0.0};
+    double radius = 0.0;
+    double eye_gap = 0.0;
+};
+
+// The precision limits over every object (bounds[i] for objects[i]) and the triangle budget over
+// the spheres' tessellation plus mesh_triangles. validate_scene calls it with the spheres alone;
+// check_scene_geometry again once the meshes are loaded. Throws InputError naming the field.
+void check_precision(const Scene& scene, const std::vector<ObjectBounds>& bounds, long long mesh_triangles);
 
 // n for spp = n*n, or 0 if spp is not a perfect square in kSppRange.
 int spp_side(long long spp);
