@@ -307,10 +307,10 @@ void check_mesh_precision(const Scene& s, const std::vector<TriangleMesh>& meshe
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const bool mesh = s.objects[i].shape == ShapeKind::mesh;
         const SphereSettings& sphere = s.objects[i].sphere;
-        const glm::dvec3 center = mesh ? 0.5 * (boxes[i].lo + boxes[i].hi) : sphere.center;
-        const double radius = mesh ? 0.5 * glm::length(boxes[i].hi - boxes[i].lo) : sphere.radius;
-        const double gap = mesh ? distance_to_mesh(meshes[i], eye) : glm::length(eye - center) - radius;
-        all[i] = ObjectBounds{true, center, radius, gap};
+        const glm::dvec3 reach = glm::max(glm::abs(boxes[i].lo), glm::abs(boxes[i].hi));
+        const double size = mesh ? 0.5 * glm::length(boxes[i].hi - boxes[i].lo) : sphere.radius;
+        const double gap = mesh ? distance_to_mesh(meshes[i], eye) : glm::length(eye - sphere.center) - sphere.radius;
+        all[i] = ObjectBounds{true, std::max({reach.x, reach.y, reach.z}), size, gap};
         if (mesh) triangles += static_cast<long long>(meshes[i].triangles.size());
     }
     check_precision(s, all, triangles);

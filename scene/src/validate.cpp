@@ -214,7 +214,7 @@ void check_resolution(const Checker& c, const Scene& s, const std::vector<Object
     double extent = max_abs(eye);
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         if (!bounds[i].known) continue;
-        const double reach = max_abs(bounds[i].center) + bounds[i].radius;
+        const double reach = bounds[i].reach;
         if (reach > kMaxCoordinate)
             c.fail(bounds_field(s, i, "center"), fmt::format("every coordinate must be within +-{:g} (float precision), got a reach of {:g} along an axis",
                                                              kMaxCoordinate, reach));
@@ -225,8 +225,8 @@ void check_resolution(const Checker& c, const Scene& s, const std::vector<Object
                                         extent, kMinLength);
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         if (!bounds[i].known) continue;
-        if (bounds[i].radius < least)
-            c.fail(bounds_field(s, i, "radius"), fmt::format("the object's size must be at least {:g} {}, got {:g}", least, why, bounds[i].radius));
+        if (bounds[i].size < least)
+            c.fail(bounds_field(s, i, "radius"), fmt::format("the object's size must be at least {:g} {}, got {:g}", least, why, bounds[i].size));
         if (bounds[i].eye_gap < least)
             c.fail("camera.eye", fmt::format("must be at least {:g} from the surface of {} {}, got {:g}", least,
                                              s.objects_listed ? fmt::format("objects[{}]", i) : std::string("the sphere"), why, bounds[i].eye_gap));
@@ -257,7 +257,7 @@ std::vector<ObjectBounds> sphere_bounds(const Scene& s) {
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const SphereSettings& sphere = s.objects[i].sphere;
         if (s.objects[i].shape == ShapeKind::sphere)
-            bounds[i] = ObjectBounds{true, sphere.center, sphere.radius, glm::length(eye - sphere.center) - sphere.radius};
+            bounds[i] = ObjectBounds{true, max_abs(sphere.center) + sphere.radius, sphere.radius, glm::length(eye - sphere.center) - sphere.radius};
     }
     return bounds;
 }

@@ -216,3 +216,17 @@ TEST(FresnelExact, MatchesTheExactSingleInterfaceMix) {
 
 }  // namespace
 }  // namespace glassbench::test
+
+// A colour that overflowed to NaN or infinity is counted undefined even though no program flag
+// saw it coming, so the note's count never reads 0 over a NaN frame.
+TEST(RasterStats, ANonFiniteColourCountsAsUndefined) {
+    using namespace glassbench;
+    Image image(3, 1, raster_channels());
+    const int coverage = image.channel_index("coverage");
+    for (int x = 0; x < 3; ++x) image.at(x, 0, coverage) = 1.0f;
+    image.at(0, 0, 1) = std::nanf("");
+    image.at(1, 0, 2) = INFINITY;
+    const RasterStats st = raster_stats(image);
+    EXPECT_EQ(st.object_pixels, 3u);
+    EXPECT_EQ(st.undefined_pixels, 2u);
+}

@@ -67,12 +67,13 @@ inline constexpr const char* kReferenceMethod = "reference";
 // Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed.
 void check_raster_method(const std::string& method, const std::string& where);
 
-// One object's bounds as the precision rules see them: the sphere around it and the eye's distance
-// to its surface. known is false for a mesh whose file is not loaded yet.
+// One object's bounds as the precision rules see them: its largest coordinate magnitude, its size
+// (a sphere's radius, the radius of the sphere round a mesh's box) and the eye's distance to its
+// surface. known is false for a mesh whose file is not loaded yet.
 struct ObjectBounds {
     bool known = false;
-    glm::dvec3 center{0.0};
-    double radius = 0.0;
+    double reach = 0.0;
+    double size = 0.0;
     double eye_gap = 0.0;
 };
 
