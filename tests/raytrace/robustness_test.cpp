@@ -150,12 +150,13 @@ TEST(RobustRays, ImpossibleSettingsAreInputErrors) {
     EXPECT_THROW(ReferenceRenderer(scene, env), InputError);
 }
 
-// Eye 1e-4 above the surface, looking along it: nearly every hit is grazing.
+// Eye 2e-4 above the surface (twice the nearest validate.h allows), looking along it: nearly every
+// hit is grazing.
 Scene grazing_view(double ior) {
     Scene s = test::small_scene(16, 16);
     s.material().ior = ior;
-    s.camera.eye = glm::dvec3(0.0, 0.0, 1.0001);
-    s.camera.target = glm::dvec3(0.0, -1.0, 1.0001);
+    s.camera.eye = glm::dvec3(0.0, 0.0, 1.0002);
+    s.camera.target = glm::dvec3(0.0, -1.0, 1.0002);
     s.camera.up = glm::dvec3(0.0, 0.0, 1.0);
     s.camera.fov_y = 120.0;
     return s;

@@ -18,6 +18,7 @@
 #include "glassbench/scene/environment.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/raytrace/reference.h"
+#include "glassbench/scene/validate.h"
 
 using namespace glassbench;
 
@@ -89,9 +90,10 @@ struct View {
 
 std::vector<View> extreme_views() {
     std::vector<View> views;
-    Scene grazing = base_scene();  // eye 1e-4 above the surface, looking along it
-    grazing.camera.eye = {0.0, 0.0, 1.0001};
-    grazing.camera.target = {0.0, -1.0, 1.0001};
+    // Eye 2e-4 above the surface, looking along it: twice the nearest validate.h allows.
+    Scene grazing = base_scene();
+    grazing.camera.eye = {0.0, 0.0, 1.0002};
+    grazing.camera.target = {0.0, -1.0, 1.0002};
     grazing.camera.up = {0.0, 0.0, 1.0};
     grazing.camera.fov_y = 120.0;
     views.push_back({"grazing eye", grazing, 1.0, kSize * kSize});
@@ -105,12 +107,13 @@ std::vector<View> extreme_views() {
     Scene tiny = base_scene();
     tiny.sphere().radius = 0.0873;
     views.push_back({"sphere of two pixels", tiny, 1.0, 8.0});
-    // Eye 1e5 away with the fov narrowed so the sphere spans ~half the image (float positions and
-    // directions lose ~1e-2 of the eye distance's precision).
+    // Eye kMaxExtentRatio (1e4) radii away, the farthest validate.h allows, with the fov narrowed so
+    // the sphere spans ~half the image (float positions and directions lose ~1e-3 of the eye
+    // distance's precision).
     Scene far = base_scene();
-    far.camera.eye = {0.0, 0.0, 1e5};
-    far.camera.fov_y = glm::degrees(2.0 * std::atan(2.0 / 1e5));
-    views.push_back({"camera 1e5 away", far, 100.0, 400.0});
+    far.camera.eye = {0.0, 0.0, kMaxExtentRatio};
+    far.camera.fov_y = glm::degrees(2.0 * std::atan(2.0 / kMaxExtentRatio));
+    views.push_back({"camera 1e4 away", far, 100.0, 400.0});
     return views;
 }
 
