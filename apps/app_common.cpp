@@ -32,8 +32,9 @@ Environment load_environment_noted(const Scene& scene) {
 }
 
 SceneAssets load_assets_noted(const Scene& scene) {
-    std::vector<TriangleMesh> meshes = SceneAssets::load_meshes(scene);  // a bad mesh fails before the environment loads
-    return SceneAssets{load_environment_noted(scene), load_normal_map(scene), std::move(meshes)};
+    std::optional<UserShader> shader = load_user_shader(scene);  // a bad shader or mesh fails before the environment loads
+    std::vector<TriangleMesh> meshes = SceneAssets::load_meshes(scene);
+    return SceneAssets{load_environment_noted(scene), load_normal_map(scene), std::move(meshes), std::move(shader)};
 }
 
 }  // namespace glassbench::app

@@ -1,6 +1,7 @@
 // `glassbench raster`: draws the scene with one of the raster programs through OSMesa and writes
 // the float image with its coverage and failure-flag channels, or a tone-mapped PNG/JPEG
 // (docs/raster.md, docs/cli.md "Image outputs").
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "scene_options.h"
 #include "glassbench/core/atomic_file.h"
+#include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/provenance.h"
@@ -32,11 +34,20 @@ struct RasterOptions {
     std::optional<std::string> geometry;
     bool guard_tir = false;
     std::optional<int> bounces;
+    std::optional<std::string> shader;
     ImageOutputCli out;
 };
 
 void apply_overrides(const RasterOptions& o, RasterSettings& s) {
     if (o.method) s.method = *o.method;
+    // --shader FILE draws with it: a path typed on the command line is the working directory's, so
+    // it is made absolute before the scene's directory could resolve it.
+    if (o.shader) {
+        if (o.method && *o.method != kUserShaderMethod)
+            throw InputError(fmt::format("--shader draws with method {}; --method {} contradicts it", kUserShaderMethod, *o.method));
+        s.method = kUserShaderMethod;
+        s.shader = std::filesystem::absolute(*o.shader).lexically_normal().string();
+    }
     if (o.msaa) s.msaa = *o.msaa;
     if (o.ssaa) s.ssaa = *o.ssaa;
     if (o.geometry) s.geometry = *o.geometry == "mesh" ? GeometryMode::mesh : GeometryMode::analytic;
@@ -47,7 +58,7 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 void run_raster(const RasterOptions& o) {
     const ImageWriteOptions write = image_write_options(o.out, o.output);
     check_image_output_path(o.output);  // the extension and the directory, before the scene is read
-    check_outputs_are_not_inputs({o.output}, {o.scene.scene});
+    check_outputs_are_not_inputs({o.output}, {o.scene.scene, o.shader.value_or("")});
     Scene scene = load_scene_cli(o.scene);
     apply_overrides(o, scene.raster);
     validate_scene(scene);  // the method and the fields before any file is read
@@ -78,6 +89,9 @@ void add_raster_command(CLI::App& root) {
         ->check(CLI::IsMember({"mesh", "analytic"}));
     cmd->add_flag("--guard-tir", o->guard_tir, "Replace refract()'s zero vector at total internal reflection");
     cmd->add_option("--bounces", o->bounces, "sphere-exact: internal bounces followed at most");
+    cmd->add_option("--shader", o->shader, "Draw with your own GLSL function vec3 user_shade(Surface s) in FILE "
+                                           "(method shader; docs/raster.md \"Your own shader\")")
+        ->type_name("FILE");
     add_image_output_options(cmd, o->out);
     cmd->callback([o] { run_raster(*o); });
 }

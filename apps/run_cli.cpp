@@ -164,6 +164,9 @@ int run_cli(CLI::App& app, int argc, char** argv) {
         if (e.get_exit_code() == 0) return app.exit(e);
         fmt::print(stderr, "glassbench: usage error: {}; see {}\n", printable_message(e.what()), help);
         return static_cast<int>(ExitCode::usage);
+    } catch (const InputErrors& e) {
+        for (const auto& line : e.lines()) fmt::print(stderr, "glassbench: error: {}\n", line);
+        return static_cast<int>(e.code());
     } catch (const Error& e) {
         fmt::print(stderr, "glassbench: error: {}\n", e.what());
         return static_cast<int>(e.code());

@@ -23,6 +23,8 @@ set(GLASSBENCH_SHADERS
   method_dispersion.glsl
   method_fresnel_exact.glsl
   method_sphere_exact.glsl
+  user_interface.glsl
+  user_main.glsl
 )
 list(TRANSFORM GLASSBENCH_SHADERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ OUTPUT_VARIABLE _shader_paths)
 glassbench_embed_text_files(_embedded shader_sources FILES ${_shader_paths}

@@ -12,6 +12,7 @@ add_library(glassbench_scene STATIC
   src/triangle_mesh.cpp
   src/validate.cpp
   src/provenance.cpp
+  src/user_shader.cpp
 )
 add_library(glassbench::scene ALIAS glassbench_scene)
 target_include_directories(glassbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -83,7 +83,7 @@ Scene with_neighbour(const Scene& base, double gap);
 void check_options(const Scene& scene, const StabilityOptions& o) {
     if (scene.material().kind != MaterialKind::glass)
         throw InputError(scene.source + ": material.kind: the stability sweep needs glass");
-    for (const auto& m : o.methods) check_raster_method(m, "stability: --method");
+    for (const auto& m : o.methods) check_raster_method(m, scene, "stability: --method");
     for (double n : o.iors)
         if (!(n > 0) || !std::isfinite(n)) throw InputError(fmt::format("stability: --ior: {} is not a positive index", n));
     for (int s : o.segments)
@@ -241,8 +241,8 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
     check_options(scene, options);
     std::vector<std::string> methods = options.methods;
     if (methods.empty())
-        for (const auto& m : raster_method_names())
-            if (m != "background") methods.push_back(m);
+        for (const auto& m : raster_method_names())  // the user's shader when the scene names one
+            if (m != "background" && (m != kUserShaderMethod || !scene.raster.shader.empty())) methods.push_back(m);
     Scene base = scene;
     if (options.size > 0) base.camera.width = base.camera.height = options.size;
     std::vector<SweepPoint> points;

@@ -50,12 +50,21 @@ RenderAssets AssetCache::get(const Scene& scene) {
     auto& env = m_envs[key.dump()];
     if (!env) env = std::make_unique<Environment>(Environment::load(scene));
     const std::vector<TriangleMesh>* placed = meshes(scene, file, base_dir);
-    if (!scene.material().normal_map.enabled()) return {*env, nullptr, placed};
+    const UserShader* shader = user_shader(scene);
+    if (!scene.material().normal_map.enabled()) return {*env, nullptr, placed, shader};
     // The map's texels depend on its source only (the strength scales them in the shading).
     const NormalMapSettings& n = scene.material().normal_map;
     auto& map = m_normal_maps[nlohmann::json{{"name", n.builtin}, {"image", n.image}, {"base_dir", base_dir}}.dump()];
     if (!map) map = std::make_unique<NormalMap>(*load_normal_map(scene));
-    return {*env, map.get(), placed};
+    return {*env, map.get(), placed, shader};
+}
+
+// A shader file is read once per resolved path, however many points (or axis values) name it.
+const UserShader* AssetCache::user_shader(const Scene& scene) {
+    if (scene.raster.shader.empty()) return nullptr;
+    auto& shader = m_user_shaders[fs::absolute(resolve_path(scene, scene.raster.shader)).lexically_normal().string()];
+    if (!shader) shader = std::make_unique<UserShader>(*load_user_shader(scene));
+    return shader.get();
 }
 
 // The placed meshes depend on the objects' shapes and placements, and their checks on the camera
@@ -268,7 +277,7 @@ ojson run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     const auto points = shard_points(sweep_points(spec), options.shard, options.shards);
     for (const auto& p : points)
         if (p.scene.raster.method != reference_method())
-            check_raster_method(p.scene.raster.method, fmt::format("{}: point {}: raster.method", spec.source, p.index));
+            check_raster_method(p.scene.raster.method, p.scene, fmt::format("{}: point {}: raster.method", spec.source, p.index));
     const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds}, options.progress);
     ojson results{{"spec", spec_json(spec)}, {"shard", {{"index", options.shard}, {"count", options.shards}}}, {"rows", rows}};
     const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);

@@ -19,7 +19,8 @@
 namespace glassbench::sweep_detail {
 
 // Assets are loaded once and shared by every point that names the same ones: an environment by
-// every point with the same environment settings, a normal map by every point with the same map.
+// every point with the same environment settings, a normal map by every point with the same map, a
+// user shader by every point naming the same file.
 class AssetCache {
 public:
     RenderAssets get(const Scene& scene);
@@ -28,7 +29,9 @@ private:
     std::map<std::string, std::unique_ptr<Environment>> m_envs;
     std::map<std::string, std::unique_ptr<NormalMap>> m_normal_maps;
     std::map<std::string, std::unique_ptr<std::vector<TriangleMesh>>> m_meshes;
+    std::map<std::string, std::unique_ptr<UserShader>> m_user_shaders;
     const std::vector<TriangleMesh>* meshes(const Scene& scene, const nlohmann::json& file, const std::string& base_dir);
+    const UserShader* user_shader(const Scene& scene);
 };
 
 struct Rendered {

@@ -1,6 +1,7 @@
 #include "programs.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -12,11 +13,11 @@
 
 namespace glassbench {
 
-ShaderProgramSource raster_program_source_es300(const Scene& scene) {
+ShaderProgramSource raster_program_source_es300(const Scene& scene, const UserShader* user_shader) {
     using namespace raster_detail;
     if (scene.raster.method == "background")
         return {assemble(background_vertex(ShaderTarget::es300)), assemble(background_fragment(ShaderTarget::es300))};
-    return {assemble(sphere_vertex(ShaderTarget::es300)), assemble(sphere_fragment(scene, ShaderTarget::es300))};
+    return {assemble(sphere_vertex(ShaderTarget::es300)), assemble(sphere_fragment(scene, ShaderTarget::es300, 0, user_shader))};
 }
 
 }  // namespace glassbench
@@ -65,6 +66,51 @@ glm::dmat4 window_to_clip(int width, int height) {
     return m;
 }
 
+// The GLSL text with each comment replaced by a space (newlines kept), so that a commented-out
+// definition does not count. By hand, not std::regex: libstdc++'s matcher recurses per character
+// and a 1 MiB comment would overflow the stack.
+std::string without_comments(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text.compare(i, 2, "//") == 0) {
+            while (i < text.size() && text[i] != '\n') ++i;
+            out += '\n';
+        } else if (text.compare(i, 2, "/*") == 0) {
+            const std::size_t end = text.find("*/", i + 2);
+            i = end == std::string::npos ? text.size() : end + 1;
+            out += ' ';
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
+bool is_identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Whether `code` defines `type name(...) {`: the name as a whole word, the type the word before it,
+// parameters, then a body (a prototype alone is not a definition). A wrong parameter list passes
+// here and fails to compile at the call (gl_program.cpp names it).
+bool defines_function(const std::string& code, const std::string& type, const std::string& name) {
+    const auto skip_space = [&](std::size_t i) { while (i < code.size() && std::isspace(static_cast<unsigned char>(code[i]))) ++i; return i; };
+    for (std::size_t at = code.find(name); at != std::string::npos; at = code.find(name, at + 1)) {
+        const std::size_t end = at + name.size();
+        if ((at > 0 && is_identifier_char(code[at - 1])) || (end < code.size() && is_identifier_char(code[end]))) continue;
+        std::size_t b = at;
+        while (b > 0 && std::isspace(static_cast<unsigned char>(code[b - 1]))) --b;
+        if (b < type.size() || code.compare(b - type.size(), type.size(), type) != 0) continue;
+        if (b > type.size() && is_identifier_char(code[b - type.size() - 1])) continue;
+        std::size_t i = skip_space(end);
+        if (i >= code.size() || code[i] != '(') continue;
+        const std::size_t close = code.find(')', i);
+        if (close == std::string::npos) continue;
+        i = skip_space(close + 1);
+        if (i < code.size() && code[i] == '{') return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 }  // namespace glassbench::raster_detail
@@ -93,15 +139,32 @@ StageSource background_fragment(ShaderTarget target) { return stage(target, "", 
 
 StageSource sphere_vertex(ShaderTarget target) { return stage(target, "", {"sphere.vert"}); }
 
-StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object) {
+StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object, const UserShader* user) {
     check_raster_method(scene.raster.method, "raster.method");
     if (scene.raster.method == "background") throw Error("raster: the background method has no sphere program");
+    if (scene.raster.method == kUserShaderMethod) {
+        if (!user) throw Error("raster: method shader was given no user shader");
+        check_user_shade_defined(*user);
+        // The user's text goes where a method file would, between the interface and shade().
+        StageSource s = stage(target, defines(scene, object),
+                              {"sphere_common.glsl", "normal_map.glsl", "fresnel.glsl", "surface.glsl",
+                               "user_interface.glsl", "user_main.glsl", "sphere_main.glsl"});
+        s.user = user;
+        s.user_at = 5;
+        return s;
+    }
     // parallax is fresnel-exact with its lookups corrected (GB_PARALLAX, defines()).
     const std::string program = scene.raster.method == "parallax" ? "fresnel-exact" : scene.raster.method;
     std::string method = "method_" + program + ".glsl";
     std::replace(method.begin(), method.end(), '-', '_');
     return stage(target, defines(scene, object),
                  {"sphere_common.glsl", "normal_map.glsl", "fresnel.glsl", "surface.glsl", method, "sphere_main.glsl"});
+}
+
+void check_user_shade_defined(const UserShader& user) {
+    const std::string code = without_comments(user.text);
+    if (!defines_function(code, "vec3", "user_shade"))
+        throw InputError(user.path + ": defines no function vec3 user_shade(Surface s) (docs/raster.md, \"Your own shader\")");
 }
 
 void set_background_uniforms(const GlProgram& program, const CameraUniforms& camera, const glm::mat3& world_to_env) {

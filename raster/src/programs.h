@@ -23,7 +23,12 @@ StageSource background_fragment(ShaderTarget target);
 // The object pass's stages for scene.raster.method (not "background") and the switches of object
 // `object` (its material; the analytic silhouette only for a sphere).
 StageSource sphere_vertex(ShaderTarget target);
-StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object = 0);
+// For method "shader", `user` is the user's file (Error if null), checked by check_user_shade_defined.
+StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t object = 0,
+                            const UserShader* user = nullptr);
+// Throws InputError "FILE: defines no function vec3 user_shade(Surface s) ..." unless the text
+// (comments aside) defines a function of that name returning vec3.
+void check_user_shade_defined(const UserShader& user);
 
 // Texture units the programs sample: the environment cube map and the normal map.
 constexpr int kEnvUnit = 0;

@@ -47,7 +47,7 @@ void check_limits(const Scene& s, const GlLimits& l) {
 // The scene as the GL frame sees it: raster.ssaa times the pixels per side, the same frustum.
 Scene frame_scene(const Scene& scene) {
     validate_scene(scene);
-    check_raster_method(scene.raster.method, scene.source + ": raster.method");
+    check_raster_method(scene.raster.method, scene, scene.source + ": raster.method");
     Scene frame = scene;
     frame.camera.width *= scene.raster.ssaa;
     frame.camera.height *= scene.raster.ssaa;
@@ -121,6 +121,7 @@ struct RasterRenderer::Impl {
     GlContext context;
     const NormalMap* normal_map = nullptr;  // the caller's (RenderAssets)
     const std::vector<TriangleMesh>* meshes = nullptr;  // the caller's (RenderAssets)
+    const UserShader* user_shader = nullptr;            // the caller's (RenderAssets)
     std::unique_ptr<RenderTarget> target;
     std::unique_ptr<GlProgram> background;
     std::vector<ObjectPass> passes;  // one per object, in the scene's order (none for "background")
@@ -185,7 +186,7 @@ void RasterRenderer::Impl::build_programs() {
                                              background_fragment(ShaderTarget::gl45));
     for (ObjectPass& p : passes)
         p.program = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
-                                                sphere_fragment(scene, ShaderTarget::gl45, p.object));
+                                                sphere_fragment(scene, ShaderTarget::gl45, p.object, user_shader));
 }
 
 void RasterRenderer::Impl::set_uniforms() {
@@ -227,6 +228,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RenderAssets& assets) :
     check_limits(frame, m_impl->context.limits());
     m_impl->normal_map = assets.normal_map;
     m_impl->meshes = assets.meshes;
+    m_impl->user_shader = assets.user_shader;
     m_impl->upload_geometry();
     m_impl->upload_normal_map();
     m_impl->target = std::make_unique<RenderTarget>(frame.camera.width, frame.camera.height, frame.raster.msaa);

@@ -3,6 +3,7 @@
 #include "glassbench/core/error.h"
 #include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/validate.h"
 
 #include <algorithm>
 
@@ -22,8 +23,9 @@ std::vector<TriangleMesh> SceneAssets::load_meshes(const Scene& scene) {
 }
 
 SceneAssets SceneAssets::load(const Scene& scene) {
-    std::vector<TriangleMesh> meshes = load_meshes(scene);  // the cheaper checks fail before the environment loads
-    return SceneAssets{Environment::load(scene), load_normal_map(scene), std::move(meshes)};
+    std::optional<UserShader> shader = load_user_shader(scene);  // the cheaper checks fail before the environment loads
+    std::vector<TriangleMesh> meshes = load_meshes(scene);
+    return SceneAssets{Environment::load(scene), load_normal_map(scene), std::move(meshes), std::move(shader)};
 }
 
 void check_render_assets(const Scene& scene, const RenderAssets& assets) {
@@ -34,6 +36,8 @@ void check_render_assets(const Scene& scene, const RenderAssets& assets) {
         throw Error(scene.source + ": material.normal_map: the renderer was given a normal map the material does not name");
     if (has_mesh_objects(scene) && (!assets.meshes || assets.meshes->size() != scene.objects.size()))
         throw Error(scene.source + ": objects: the renderer was given no meshes for the mesh objects (load them with SceneAssets::load)");
+    if (scene.raster.method == kUserShaderMethod && !assets.user_shader)
+        throw Error(scene.source + ": raster.shader: the renderer was given no user shader (load it with SceneAssets::load)");
 }
 
 }  // namespace glassbench

@@ -226,6 +226,8 @@ void parse_raster(const JsonReader& r, RasterSettings& s) {
     s.geometry = parse_geometry(r, s.geometry);
     s.guard_tir = r.boolean("guard_tir", s.guard_tir);
     s.bounces = static_cast<int>(r.integer("bounces", s.bounces, kBouncesRange.lo, kBouncesRange.hi));
+    s.shader = r.string("shader", s.shader);
+    if (r.has("shader") && s.shader.empty()) r.fail("shader", "must be a GLSL file path");
     r.finish();
 }
 
@@ -338,6 +340,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"geometry", geometry(s.raster.geometry)},
                     {"guard_tir", s.raster.guard_tir}, {"bounces", s.raster.bounces}}},
     };
+    // Written only when set, so a scene without a shader keeps its JSON (and hash).
+    if (!s.raster.shader.empty()) j["raster"]["shader"] = s.raster.shader;
     // One sphere is written as the top-level sphere and material, so its JSON (and hash) is what it
     // was before scenes held several objects.
     if (s.single_sphere()) {

@@ -181,7 +181,7 @@ void check_reference(const Checker& c, const ReferenceSettings& r) {
 
 void check_raster(const Checker& c, const Scene& s) {
     const RasterSettings& r = s.raster;
-    if (r.method != kReferenceMethod) check_raster_method(r.method, s.source + ": raster.method");
+    if (r.method != kReferenceMethod) check_raster_method(r.method, s, s.source + ": raster.method");
     if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4) c.fail("raster.msaa", fmt::format("must be 1, 2 or 4, got {}", r.msaa));
     c.range("raster.ssaa", r.ssaa, kSsaaRange);
     c.range("raster.bounces", r.bounces, kBouncesRange);
@@ -195,7 +195,8 @@ void check_raster(const Checker& c, const Scene& s) {
 
 const std::vector<std::string>& raster_method_names() {
     static const std::vector<std::string> names = {"background", "normal", "reflect", "refract", "fresnel",
-                                                   "dispersion", "fresnel-exact", "sphere-exact", "parallax"};
+                                                   "dispersion", "fresnel-exact", "sphere-exact", "parallax",
+                                                   kUserShaderMethod};
     return names;
 }
 
@@ -203,6 +204,14 @@ void check_raster_method(const std::string& method, const std::string& where) {
     const auto& names = raster_method_names();
     if (std::find(names.begin(), names.end(), method) == names.end())
         throw InputError(fmt::format("{}: unknown raster method \"{}\" (valid: {})", where, method, fmt::join(names, ", ")));
+}
+
+void check_raster_method(const std::string& method, const Scene& scene, const std::string& where) {
+    check_raster_method(method, where);
+    if (method == kUserShaderMethod && scene.raster.shader.empty())
+        throw InputError(fmt::format("{}: \"{}\" draws with the user's GLSL file and the scene names none "
+                                     "(set raster.shader, or raster --shader FILE)",
+                                     where, kUserShaderMethod));
 }
 
 int spp_side(long long spp) {

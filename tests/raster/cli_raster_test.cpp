@@ -9,6 +9,7 @@
 
 #include "glassbench/core/image.h"
 #include "glassbench/raster/raster.h"
+#include "glassbench/scene/validate.h"
 #include "run_binary.h"
 
 namespace glassbench::test {
@@ -30,8 +31,11 @@ struct CliFixture : ::testing::Test {
 TEST_F(CliFixture, EveryMethodWritesTheDocumentedChannels) {
     for (const std::string& method : raster_method_names()) {
         const std::string out = dir + "/" + method + ".exr";
-        const RunResult r = run_glassbench({"raster", "--scene", scene, "--method", method, "-o", out, "--msaa", "2",
-                                            "--geometry", "analytic", "--bounces", "3"});
+        std::vector<std::string> args = {"raster", "--scene", scene, "--method", method, "-o", out, "--msaa", "2",
+                                         "--geometry", "analytic", "--bounces", "3"};
+        if (method == kUserShaderMethod)  // the docs' example, the seed's fresnel as a user shader
+            args.insert(args.end(), {"--shader", std::string(GLASSBENCH_SOURCE_DIR) + "/assets/shaders/fresnel.glsl"});
+        const RunResult r = run_glassbench(args);
         ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
         EXPECT_EQ(r.out, out + "\n");
         const Image image = read_image(out);
@@ -42,6 +46,22 @@ TEST_F(CliFixture, EveryMethodWritesTheDocumentedChannels) {
                   std::set<std::string>(raster_channels().begin(), raster_channels().end()))
             << method;
     }
+}
+
+// The docs' example through the command line on the shipped default scene: its pixels are the
+// built-in fresnel program's, bit for bit.
+TEST_F(CliFixture, TheUserFresnelShaderRendersTheDefaultSceneLikeTheBuiltIn) {
+    const std::string src = GLASSBENCH_SOURCE_DIR;
+    const std::string builtin = dir + "/builtin.exr", mine = dir + "/mine.exr";
+    const RunResult a = run_glassbench({"raster", "--scene", src + "/assets/scenes/default.json", "--size", "48",
+                                        "--method", "fresnel", "-o", builtin});
+    const RunResult b = run_glassbench({"raster", "--scene", src + "/assets/scenes/default.json", "--size", "48",
+                                        "--shader", src + "/assets/shaders/fresnel.glsl", "-o", mine});
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    const Image x = read_image(builtin), y = read_image(mine);
+    ASSERT_EQ(x.channels, y.channels);
+    EXPECT_TRUE(x.pixels == y.pixels);  // equal values (no NaN: require_finite); user_shader_test compares bits
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ TEST(ShaderSources, EveryProgramBuildsForGl45AndGlslEs300) {
     for (ShaderTarget target : {ShaderTarget::gl45, ShaderTarget::es300}) {
         EXPECT_NO_THROW(GlProgram("background", background_vertex(target), background_fragment(target)));
         for (const std::string& method : raster_method_names()) {
-            if (method == "background") continue;
+            if (method == "background" || method == kUserShaderMethod) continue;  // user_shader_test builds the user's
             for (int switches = 0; switches < 32; switches += 7) {  // a spread of define combinations
                 Scene s = test::small_scene(8, method);
                 if (switches & 1) s.material().normal_map.builtin = "waves";

@@ -149,6 +149,7 @@ TEST(RasterStability, EveryMethodIsFiniteInExtremeViews) {
     for (const View& v : extreme_views()) {
         const Environment env = Environment::load(v.scene);
         for (const auto& method : raster_method_names()) {
+            if (method == kUserShaderMethod) continue;  // needs a file: tests/raster/user_shader_test.cpp
             const Image image = raster(v.scene, method, env);
             EXPECT_EQ(nonfinite_channels(image), "") << method << ", " << v.name;
             if (method == "background") continue;
@@ -164,6 +165,7 @@ TEST(RasterStability, EveryMethodIsFiniteUnderHugeRadiance) {
     const Environment sun = sun_environment();
     const Environment brightest = constant_environment(kMaxRadiance);
     for (const auto& method : raster_method_names()) {
+        if (method == kUserShaderMethod) continue;  // needs a file: tests/raster/user_shader_test.cpp
         Scene m = s;
         m.raster.method = method;
         m.raster.bounces = method == "sphere-exact" ? 8 : 0;

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace glassbench {
 
@@ -54,6 +56,24 @@ private:
 class InputError : public Error {
 public:
     explicit InputError(const std::string& message) : Error(message, ExitCode::bad_input) {}
+};
+
+// Several errors of one input, one line each (a shader's compiler log): what() joins them with "; "
+// for callers that keep one line; apps print one line per error.
+class InputErrors : public InputError {
+public:
+    explicit InputErrors(std::vector<std::string> lines) : InputError(joined(lines)), m_lines(std::move(lines)) {
+        for (auto& line : m_lines) line = printable_message(line);
+    }
+    const std::vector<std::string>& lines() const noexcept { return m_lines; }
+
+private:
+    static std::string joined(const std::vector<std::string>& lines) {
+        std::string text;
+        for (const auto& line : lines) text += (text.empty() ? "" : "; ") + line;
+        return text;
+    }
+    std::vector<std::string> m_lines;
 };
 
 // An output file or directory could not be written.

@@ -63,8 +63,9 @@ struct ShaderProgramSource {
 };
 // The background pass for scene.raster.method "background", else the method's sphere program with
 // the scene's switches (normal map, analytic silhouette, guarded TIR, dispersion, polarisation).
-// Throws InputError for an unknown method.
-ShaderProgramSource raster_program_source_es300(const Scene& scene);
+// Method "shader" splices in `user_shader` (the scene's raster.shader file; Error if null). Throws
+// InputError for an unknown method or a shader without its user_shade().
+ShaderProgramSource raster_program_source_es300(const Scene& scene, const UserShader* user_shader = nullptr);
 
 class RasterRenderer {
 public:

@@ -143,6 +143,9 @@ struct RasterSettings {
     bool guard_tir = false;          // false: seed-faithful (refract() may return 0); true: guarded
     int bounces = 4096;              // sphere-exact: internal bounces followed at most, [0, kMaxBounces];
                                      // the shader stops earlier once the weight inside is below 5e-8
+    std::string shader;              // the user's GLSL file that method "shader" draws with (relative to
+                                     // the scene's directory); "" = none. Kept with another method, so
+                                     // a method list can hold "shader" beside the built-ins
 };
 
 struct Scene {

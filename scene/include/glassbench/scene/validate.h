@@ -33,13 +33,18 @@ inline constexpr double kMaxWavelengthNm = 2500.0;
 
 // The raster programs (docs/raster.md), in the order charts and tables list them: background (no
 // sphere), the seed's normal, reflect, refract, fresnel, dispersion, then fresnel-exact,
-// sphere-exact and the field's fix for a nearby environment, parallax.
+// sphere-exact, the field's fix for a nearby environment, parallax, and last the user's own shader.
 const std::vector<std::string>& raster_method_names();
+// The method that draws with the user's GLSL file, raster.shader (docs/raster.md "Your own shader").
+inline constexpr const char* kUserShaderMethod = "shader";
 // The method name that stands for the reference itself in sweeps (a point rendered by the
 // reference at its own settings, compared with the truth); a scene may name it, the raster not.
 inline constexpr const char* kReferenceMethod = "reference";
 // Throws InputError "<where>: unknown raster method "m" (valid: ...)" for a name not listed.
 void check_raster_method(const std::string& method, const std::string& where);
+// The same, and for kUserShaderMethod that `scene` names a file in raster.shader: what every
+// consumer that draws `scene` with `method` (the scene's own, or one of a --method list) calls.
+void check_raster_method(const std::string& method, const Scene& scene, const std::string& where);
 
 // n for spp = n*n, or 0 if spp is not a perfect square in kSppRange.
 int spp_side(long long spp);
