@@ -43,7 +43,7 @@ void add_stability_command(CLI::App& root) {
     CLI::App* cmd = root.add_subcommand("stability", command_description("stability"));
     add_scene_options(cmd, o->scene, "Scene file (JSON); a glass sphere");
     cmd->add_option("-o,--output", s.out_dir, "Output directory (created if missing)")->required();
-    cmd->add_option("--method", s.methods, "Raster methods (default: all but background)")->delimiter(',');
+    cmd->add_option("--method", s.methods, "Raster methods (default: all but background, and shader only when the scene names raster.shader)")->delimiter(',');
     cmd->add_option("--ior", s.iors, "material.ior values (default 0.5 ... 3)")->delimiter(',');
     cmd->add_option("--segments", s.segments, "Mesh tessellations, segments (rings = segments / 2)")->delimiter(',');
     cmd->add_flag("!--no-grazing", s.grazing, "Leave out the rim views");
