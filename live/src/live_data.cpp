@@ -72,6 +72,9 @@ nlohmann::json page_programs(const Scene& scene) {
     Scene s = scene;
     s.material().dispersion.reset();  // sphere-exact follows the glass references: one index
     for (const auto& method : raster_method_names()) {
+        // The user's shader needs their text, which the page does not load yet (the live shader
+        // editor of issue 19's item 3); the built-ins alone are listed.
+        if (method == kUserShaderMethod) continue;
         s.raster.method = method;
         if (method == "background") {
             programs[method] = to_json(raster_program_source_es300(s));
