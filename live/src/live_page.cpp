@@ -133,6 +133,11 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
     s.reference.sampling = PixelSampling::grid;  // at spp 1: the pixel centres the page draws
     if (!s.material().normal_map.image.empty())
         throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
+    // The page's shaders draw the one sphere of the scene's uniforms; several objects or a mesh
+    // would be missing from the page while its references show them.
+    if (!s.single_sphere())
+        throw InputError(fmt::format("{}: objects: the live page draws one sphere, and this scene has {} object(s){}", scene.source,
+                                     s.objects.size(), s.objects.front().shape == ShapeKind::mesh ? ", the first a mesh" : ""));
     return s;
 }
 
