@@ -140,28 +140,35 @@ Chart convergence(const ojson& rows) {
     return convergence_chart(std::move(series), slope, "object mean |error| vs truth (linear radiance)");
 }
 
-Chart tessellation(const ojson& rows) {
-    const auto mesh = [](const ojson& r) { return std::isfinite(number_at(r, "/scene/triangles")); };
-    const std::set<std::string> excluded{"sphere.tessellation.segments", "sphere.tessellation.rings", "raster.geometry"};
-    const XOf triangles = [](const ojson& r) { return number_at(r, "/scene/triangles"); };
-    std::vector<ChartSeries> series = grouped(rows, mesh, triangles, excluded, true);
+// Each series of the rows `keep` selects (a point without an x of its own) as a level line at its
+// mean error across the x range of `series`, titled "<series>, <suffix>".
+void add_level_lines(std::vector<ChartSeries>& series, const ojson& rows, const std::function<bool(const ojson&)>& keep,
+                     const std::set<std::string>& excluded, const std::string& suffix) {
     double lo = kNaN, hi = kNaN;
     for (const auto& s : series)
         for (const auto& p : s.points) {
             lo = std::isfinite(lo) ? std::min(lo, p.x) : p.x;
             hi = std::isfinite(hi) ? std::max(hi, p.x) : p.x;
         }
+    for (auto s : grouped(rows, keep, [&](const ojson&) { return lo; }, excluded, false)) {  // no range: no points
+        double sum = 0.0;
+        for (const auto& p : s.points) sum += p.y;
+        const double level = sum / static_cast<double>(s.points.size());
+        series.push_back({s.title + ", " + suffix, {{lo, level}, {hi, level}}, true});
+    }
+}
+
+Chart tessellation(const ojson& rows) {
+    const auto mesh = [](const ojson& r) { return std::isfinite(number_at(r, "/scene/triangles")); };
+    const std::set<std::string> excluded{"sphere.tessellation.segments", "sphere.tessellation.rings", "raster.geometry"};
+    const XOf triangles = [](const ojson& r) { return number_at(r, "/scene/triangles"); };
+    std::vector<ChartSeries> series = grouped(rows, mesh, triangles, excluded, true);
     // The analytic silhouette has no triangles to count: drawn as a level line across the mesh range.
     const auto analytic = [](const ojson& r) {
         const ojson::json_pointer geometry("/scene/geometry");
         return r.contains(geometry) && r[geometry] == "analytic" && r.value("method", std::string()) != "reference";
     };
-    for (auto s : grouped(rows, analytic, [&](const ojson&) { return lo; }, excluded, false)) {
-        double sum = 0.0;
-        for (const auto& p : s.points) sum += p.y;
-        const double level = sum / static_cast<double>(s.points.size());
-        series.push_back({s.title + ", analytic silhouette", {{lo, level}, {hi, level}}, true});
-    }
+    add_level_lines(series, rows, analytic, excluded, "analytic silhouette");
     return tessellation_chart(std::move(series), "object mean |error| (linear radiance)");
 }
 
@@ -174,15 +181,7 @@ std::vector<ChartSeries> against_parameter(const ojson& rows, const std::string&
     const XOf x = [&](const ojson& r) { return r[at].get<double>(); };
     const std::set<std::string> excluded{key, "environment.center", "axis"};
     std::vector<ChartSeries> series = grouped(rows, numeric, x, excluded, true);
-    double lo = kNaN, hi = kNaN;
-    for (const auto& s : series)
-        for (const auto& p : s.points) lo = std::isfinite(lo) ? std::min(lo, p.x) : p.x, hi = std::isfinite(hi) ? std::max(hi, p.x) : p.x;
-    if (!std::isfinite(lo)) return series;
-    for (auto s : grouped(rows, word, [&](const ojson&) { return lo; }, excluded, false)) {
-        double sum = 0.0;
-        for (const auto& p : s.points) sum += p.y;
-        series.push_back({s.title + ", " + baseline, {{lo, sum / static_cast<double>(s.points.size())}, {hi, sum / static_cast<double>(s.points.size())}}, true});
-    }
+    add_level_lines(series, rows, word, excluded, baseline);
     return series;
 }
 

@@ -96,11 +96,10 @@ std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<
             continue;
         }
         if (!meshes || meshes->size() <= i) throw Error(fmt::format("raster: objects[{}] is a mesh and no triangles were given for it", i));
-        glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-        for (const glm::dvec3& p : (*meshes)[i].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const MeshBounds box = mesh_bounds((*meshes)[i]);
         SphereSettings b;
-        b.center = 0.5 * (lo + hi);
-        b.radius = 0.5 * glm::length(hi - lo);
+        b.center = box.centre();
+        b.radius = glm::length(box.half_extent());
         bounds.push_back(b);
     }
     return bounds;

@@ -284,9 +284,8 @@ double largest_abs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::a
 
 // The offset scale of a placed mesh: its box centre's largest coordinate plus its largest half-extent.
 double mesh_extent(const TriangleMesh& mesh) {
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (const glm::dvec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    return largest_abs(0.5 * (lo + hi)) + largest_abs(0.5 * (hi - lo));
+    const MeshBounds b = mesh_bounds(mesh);
+    return largest_abs(b.centre()) + largest_abs(b.half_extent());
 }
 
 Scene one_sphere_scene(const SphereSettings& sphere) {

@@ -279,10 +279,9 @@ struct Box {
 };
 
 Box bounds(const ObjectSettings& o, const TriangleMesh& m) {
-    Box b;
     if (o.shape == ShapeKind::sphere) return Box{o.sphere.center - o.sphere.radius, o.sphere.center + o.sphere.radius};
-    for (const glm::dvec3& p : m.positions) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
-    return b;
+    const MeshBounds b = mesh_bounds(m);
+    return Box{b.lo, b.hi};
 }
 
 void check_pair(const Scene& s, const std::vector<TriangleMesh>& meshes, const std::vector<Box>& boxes, std::size_t i, std::size_t j) {

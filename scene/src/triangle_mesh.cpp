@@ -2,11 +2,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
 namespace glassbench {
+
+MeshBounds mesh_bounds(const TriangleMesh& mesh) {
+    MeshBounds b{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const glm::dvec3& p : mesh.positions) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
+    return b;
+}
 
 glm::dvec3 uv_sphere_normal(double u, double v) {
     const double pi = glm::pi<double>();

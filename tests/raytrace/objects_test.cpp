@@ -37,12 +37,34 @@ ObjectSettings mesh_object(const char* file) {
     return o;
 }
 
+// A ray through glass (n = 1.5) at normal incidence, every branch on one axis: at normal incidence
+// R = ((n - 1)/(n + 1))^2 = 0.04 for s and p alike, so what leaves along `forward` is
+// T^2 (1 + R^2 + R^4 ...) = T^2 / (1 - R^2), and the rest leaves along `back`; no leaf goes elsewhere.
+void expect_slab_split(const RayTree& tree, const glm::dvec3& forward, const glm::dvec3& back) {
+    const double r = 0.04, t = 1.0 - r, ahead = t * t / (1.0 - r * r);
+    glm::dvec3 along_forward(0.0), along_back(0.0);
+    int other = 0;
+    for (const PathLeaf& l : tree.leaves) {
+        if (glm::dot(l.direction, forward) > 1.0 - 1e-12) along_forward += l.weight();
+        else if (glm::dot(l.direction, back) > 1.0 - 1e-12) along_back += l.weight();
+        else ++other;
+    }
+    EXPECT_EQ(other, 0);
+    // The cut (min_weight 1e-7) drops at most the tail, which the tree reports; double rounding
+    // along a dozen interfaces is ~1e-15.
+    const double tail = detail::max_component(tree.tail);
+    EXPECT_LE(tail, 1e-6);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(along_forward[c], ahead, tail + 1e-12);
+        EXPECT_NEAR(along_back[c], 1.0 - ahead, tail + 1e-12);
+    }
+}
+
 // A mirror sphere at the origin and a glass sphere (n = 1.5) centred on the ray the mirror reflects
 // from P = (sin 45, 0, cos 45): a camera ray straight down onto P leaves along +x (r = d - 2 (d.n) n),
 // meets the glass at normal incidence and passes along its axis. Every branch stays on that axis:
 // what leaves the glass forward goes on along +x, what comes back meets the mirror at P again and
-// leaves along +z. At normal incidence R = ((n - 1)/(n + 1))^2 = 0.04 for s and p alike, so forward
-// is T^2 (1 + R^2 + R^4 ...) = T^2 / (1 - R^2) and back is the rest.
+// leaves along +z (expect_slab_split).
 TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
     Scene scene;
     scene.source = "<test>";
@@ -55,24 +77,7 @@ TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
     const ReferenceRenderer renderer(scene, env);
     const RayTree tree = renderer.trace(Ray{glm::dvec3(s, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
     EXPECT_EQ(tree.object, 0);
-    const double r = 0.04, t = 1.0 - r;
-    const double forward = t * t / (1.0 - r * r);
-    glm::dvec3 along_x(0.0), along_z(0.0);
-    int other = 0;
-    for (const PathLeaf& l : tree.leaves) {
-        if (glm::dot(l.direction, glm::dvec3(1, 0, 0)) > 1.0 - 1e-12) along_x += l.weight();
-        else if (glm::dot(l.direction, glm::dvec3(0, 0, 1)) > 1.0 - 1e-12) along_z += l.weight();
-        else ++other;
-    }
-    EXPECT_EQ(other, 0);
-    // The cut (min_weight 1e-7) drops at most the tail, which the tree reports; double rounding
-    // along a dozen interfaces is ~1e-15.
-    const double tail = detail::max_component(tree.tail);
-    EXPECT_LE(tail, 1e-6);
-    for (int c = 0; c < 3; ++c) {
-        EXPECT_NEAR(along_x[c], forward, tail + 1e-12);
-        EXPECT_NEAR(along_z[c], 1.0 - forward, tail + 1e-12);
-    }
+    expect_slab_split(tree, glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1));
 }
 
 // The same UV sphere drawn as a mesh object and by the reference's mesh mode: both hold it as
@@ -140,8 +145,8 @@ TEST(Objects, WhiteFurnaceHoldsForNonConvexMeshesBesideASphere) {
 }
 
 // A glass plate 2 x 2 and 1e-4 thick (a box of 12 triangles): a ray at normal incidence through
-// its middle leaves forward with T^2 / (1 - R^2) and backward with the rest, as through the sphere
-// above. The plate is 100 times thicker than the offset off a leaving triangle (1e-6 of the mesh's
+// its middle leaves forward with T^2 / (1 - R^2) and backward with the rest (expect_slab_split).
+// The plate is 100 times thicker than the offset off a leaving triangle (1e-6 of the mesh's
 // extent), so a self-hit or a missed exit would break these sums.
 TEST(Objects, ThinPlateTransmitsAsTheParallelSlabFormula) {
     TriangleMesh plate;
@@ -160,14 +165,7 @@ TEST(Objects, ThinPlateTransmitsAsTheParallelSlabFormula) {
     const Environment env = Environment::load(scene);
     const ReferenceRenderer renderer(scene, RenderAssets(env, nullptr, &meshes));
     const RayTree tree = renderer.trace(Ray{glm::dvec3(0.1, 0.2, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
-    const double r = 0.04, t = 1.0 - r, forward = t * t / (1.0 - r * r);
-    glm::dvec3 down(0.0), up(0.0);
-    for (const PathLeaf& l : tree.leaves) (l.direction.z < 0.0 ? down : up) += l.weight();
-    const double tail = detail::max_component(tree.tail);
-    for (int c = 0; c < 3; ++c) {
-        EXPECT_NEAR(down[c], forward, tail + 1e-12);
-        EXPECT_NEAR(up[c], 1.0 - forward, tail + 1e-12);
-    }
+    expect_slab_split(tree, glm::dvec3(0, 0, -1), glm::dvec3(0, 0, 1));
 }
 
 TEST(Objects, ObjectIdNamesTheFirstObjectHitAndImagesIgnoreThreads) {

@@ -21,6 +21,14 @@ struct TriangleMesh {
     std::vector<std::array<unsigned, 3>> triangles;  // vertex indices, counter-clockwise seen from outside
 };
 
+// The axis-aligned box of a mesh's positions: lo and hi per axis (lo > hi for no positions).
+struct MeshBounds {
+    glm::dvec3 lo, hi;
+    glm::dvec3 centre() const { return 0.5 * (lo + hi); }
+    glm::dvec3 half_extent() const { return 0.5 * (hi - lo); }
+};
+MeshBounds mesh_bounds(const TriangleMesh& mesh);
+
 // The unit normal at u, v of the sphere's UV convention (normal_map.h, the inverse of sphere_frame):
 // theta = pi v, phi = 2 pi (u - 0.5), n = (sin theta cos phi, cos theta, sin theta sin phi).
 glm::dvec3 uv_sphere_normal(double u, double v);
