@@ -29,6 +29,7 @@ set_source_files_properties(src/environment.cpp PROPERTIES COMPILE_OPTIONS -fno-
 # branch-free face selection vectorises (GCC keeps floor out of vector loops otherwise).
 set_source_files_properties(src/cube_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 # The equirect lookup's sample_many is cloned per vector width (simd_clones.h): without contraction
-# every clone gives the same bits; sqrt without errno and selects without traps let it vectorise.
-set_source_files_properties(src/equirect_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-fno-math-errno")
+# every clone gives the same bits; sqrt without errno and selects without traps let it vectorise,
+# and 512-bit vectors (its AVX-512 clone, measured faster) take 8 doubles at a time.
+set_source_files_properties(src/equirect_map.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math;-fno-math-errno;-mprefer-vector-width=512")
 target_compile_definitions(glassbench_scene PRIVATE GLASSBENCH_VERSION="${PROJECT_VERSION}")

@@ -163,6 +163,12 @@ void Environment::source_radiance_many(const glm::dvec3* directions, std::size_t
         for (std::size_t k = 0; k < n; ++k) out[k] = source_radiance(directions[k]);
         return;
     }
+    // No rotation: the identity's products and sums return each component unchanged (a signed
+    // zero aside, which the lookup reads as +0), so the directions go to the lookup as they are.
+    if (m_world_to_env_exact == glm::dmat3(1.0)) {
+        src.equirect.sample_many(directions, n, out);
+        return;
+    }
     constexpr std::size_t kChunk = 256;
     glm::dvec3 rotated[kChunk];
     for (std::size_t first = 0; first < n; first += kChunk) {

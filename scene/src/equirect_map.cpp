@@ -45,23 +45,33 @@ inline double atan2_inline(double y, double x) {
     return y < 0.0 ? -half : half;
 }
 
+// The bilinear cell of texel coordinates (u, v) on a w x h map: the two columns (u wraps), the
+// two rows (v clamps) and the weights. Selects and min/max only, so that a loop over it vectorises.
+struct Cell {
+    int i0, i1, j0, j1;
+    float a, b;
+};
+
+inline Cell cell(double u, double v, int w, int h) {
+    const double x = u * w - 0.5, y = v * h - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+    const int i0 = i < 0 ? w - 1 : (i >= w ? i - w : i);
+    const int i1 = i0 + 1 >= w ? 0 : i0 + 1;
+    return {i0, i1, std::clamp(j, 0, h - 1), std::clamp(j + 1, 0, h - 1), static_cast<float>(x - fx),
+            static_cast<float>(y - fy)};
+}
+
 // Where a lookup reads: the first float of the four texels and the bilinear weights.
 struct Footprint {
     std::int64_t t00, t10, t01, t11;
     float a, b;
 };
 
-// The bilinear footprint of texel coordinates (u, v) on a w x h map of `stride` floats per texel:
-// u wraps, v clamps.
-inline Footprint footprint(double u, double v, int w, int h, std::int64_t stride) {
-    const double x = u * w - 0.5, y = v * h - 0.5;
-    const double fx = std::floor(x), fy = std::floor(y);
-    const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
-    const std::int64_t i0 = i < 0 ? w - 1 : (i >= w ? i - w : i);
-    const std::int64_t i1 = i0 + 1 >= w ? 0 : i0 + 1;
-    const std::int64_t j0 = std::clamp<std::int64_t>(j, 0, h - 1), j1 = std::clamp<std::int64_t>(j + 1, 0, h - 1);
-    return {(j0 * w + i0) * stride, (j0 * w + i1) * stride, (j1 * w + i0) * stride, (j1 * w + i1) * stride,
-            static_cast<float>(x - fx), static_cast<float>(y - fy)};
+// The footprint of a cell on a w-texel-wide map of `stride` floats per texel.
+inline Footprint footprint(const Cell& c, int w, std::int64_t stride) {
+    const std::int64_t r0 = std::int64_t{c.j0} * w, r1 = std::int64_t{c.j1} * w;
+    return {(r0 + c.i0) * stride, (r0 + c.i1) * stride, (r1 + c.i0) * stride, (r1 + c.i1) * stride, c.a, c.b};
 }
 
 // glm::mix(x, y, a) = x (1 - a) + y a, per channel, across then down.
@@ -101,7 +111,7 @@ EquirectMap::EquirectMap(const Image& image) : m_width(image.width), m_height(im
 glm::vec3 equirect_bilinear(const float* texels, int stride, int width, int height, double u, double v) {
     // footprint() wraps one period and clamps; any finite (u, v) is first brought into [0, 1].
     if (!std::isfinite(u) || !std::isfinite(v)) u = v = 0.5;
-    return blend(texels, footprint(u - std::floor(u), std::clamp(v, 0.0, 1.0), width, height, stride));
+    return blend(texels, footprint(cell(u - std::floor(u), std::clamp(v, 0.0, 1.0), width, height), width, stride));
 }
 
 glm::vec3 EquirectMap::sample(const glm::dvec3& direction) const {
@@ -109,13 +119,14 @@ glm::vec3 EquirectMap::sample(const glm::dvec3& direction) const {
     return equirect_bilinear(m_texels.data(), 3, m_width, m_height, uv.x, uv.y);
 }
 
-// Passes over blocks of plain arrays, the first two loops without branches (they vectorise: the
-// directions deinterleaved, then both polynomial atan2 per direction), then the footprints with
-// their texels prefetched, then the blends, which wait on memory.
-GLASSBENCH_SIMD_CLONES void EquirectMap::sample_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const {
-    constexpr std::size_t kBlock = 64;
+// Passes over blocks of plain arrays, the first three loops without branches (they vectorise: the
+// directions deinterleaved, both polynomial atan2 per direction, the bilinear cells), then the
+// footprints with their texels prefetched, then the blends, which wait on memory.
+GLASSBENCH_SIMD_CLONES_WIDE void EquirectMap::sample_many(const glm::dvec3* directions, std::size_t n, glm::vec3* out) const {
+    constexpr std::size_t kBlock = 256;
     double x[kBlock], y[kBlock], z[kBlock], u[kBlock], v[kBlock];
-    Footprint fp[kBlock];
+    int i0[kBlock], i1[kBlock], j0[kBlock], j1[kBlock];
+    float a[kBlock], b[kBlock];
     const float* texels = m_texels.data();
     for (std::size_t first = 0; first < n; first += kBlock) {
         const std::size_t count = std::min(kBlock, n - first);
@@ -128,11 +139,16 @@ GLASSBENCH_SIMD_CLONES void EquirectMap::sample_many(const glm::dvec3* direction
             v[k] = atan2_inline(std::sqrt(x[k] * x[k] + z[k] * z[k]), y[k]) / kPi;
         }
         for (std::size_t k = 0; k < count; ++k) {
-            fp[k] = footprint(u[k], v[k], m_width, m_height, 3);
-            __builtin_prefetch(texels + fp[k].t00);
-            __builtin_prefetch(texels + fp[k].t01);
+            const Cell c = cell(u[k], v[k], m_width, m_height);
+            i0[k] = c.i0, i1[k] = c.i1, j0[k] = c.j0, j1[k] = c.j1, a[k] = c.a, b[k] = c.b;
         }
-        for (std::size_t k = 0; k < count; ++k) out[first + k] = blend(texels, fp[k]);
+        for (std::size_t k = 0; k < count; ++k) {
+            const Footprint f = footprint(Cell{i0[k], i1[k], j0[k], j1[k], a[k], b[k]}, m_width, 3);
+            __builtin_prefetch(texels + f.t00);
+            __builtin_prefetch(texels + f.t01);
+        }
+        for (std::size_t k = 0; k < count; ++k)
+            out[first + k] = blend(texels, footprint(Cell{i0[k], i1[k], j0[k], j1[k], a[k], b[k]}, m_width, 3));
     }
 }
 
