@@ -27,11 +27,11 @@ void run_budget_command(const BudgetCliOptions& o) {
     CreatedDirectory dir(o.budget.out_dir);  // removed again if the budget fails
     const auto budget = run_budget(scene, o.budget);
     dir.keep();
-    fmt::print("{:<28} {:>12} {:>10}\n", "step", "error", "share %");
+    fmt::print("{:<40} {:>12} {:>10}\n", "step", "error", "share %");
     for (const auto& step : budget["steps"])
-        fmt::print("{:<28} {:>12.5g} {:>10}\n", step["step"].get<std::string>(), step["error"].get<double>(),
+        fmt::print("{:<40} {:>12.5g} {:>10}\n", step["step"].get<std::string>(), step["error"].get<double>(),
                    step["share_percent"].is_null() ? std::string("-") : fmt::format("{:.1f}", step["share_percent"].get<double>()));
-    fmt::print("{:<28} {:>12.5g} {:>10.1f}\n", "residual", budget["residual"]["error"].get<double>(),
+    fmt::print("{:<40} {:>12.5g} {:>10.1f}\n", "residual", budget["residual"]["error"].get<double>(),
                budget["residual"]["share_percent"].get<double>());
     fmt::print("{}/budget.json\n", o.budget.out_dir);
 }

@@ -61,6 +61,9 @@ ojson write_order_images(const std::string& work_dir, const std::string& truth_r
     return files;
 }
 
+// What is left when every rung's physics is in: the best rung's error beyond the cube map's floor.
+constexpr const char* kResidualCause = "beyond the cube map (best rung)";
+
 std::string resampling_step(int face_size) { return fmt::format("environment resampling (face_size {})", face_size); }
 
 double rung_error(const ojson& row) {
@@ -102,6 +105,13 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
         match_footprints(t, s);
         ladder.push_back(rung_point(ladder.size(), label, std::move(s), t));
     };
+    // The first rung is the floor of every cube-map method: the truth itself reading the raster's
+    // cube map, so its error is the environment's resampling and no method's.
+    Scene cube_truth = truth;
+    cube_truth.raster.method = reference_method();
+    cube_truth.reference.sampling = PixelSampling::grid;
+    cube_truth.reference.environment = EnvironmentLookup::cube;
+    add(resampling_step(Environment::load(sized).face_size()), cube_truth);
     // The silhouette rung needs a sphere to draw analytically, the closed-form rungs (sphere-exact)
     // need every object to be one; on other scenes what they would remove stays in the residual.
     const auto spheres = std::count_if(scene.objects.begin(), scene.objects.end(),
@@ -119,21 +129,17 @@ std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& o
         dispersed.raster.msaa = 1;
         add("per-channel paths", with(dispersed, "sphere-exact", GeometryMode::analytic, options.bounces));
     }
-    // The floor of every cube-map method: the truth itself reading the raster's cube map. What is
-    // left at this rung is the environment's resampling, not any method's.
-    Scene cube_truth = truth;
-    cube_truth.raster.method = reference_method();
-    cube_truth.reference.sampling = PixelSampling::grid;
-    cube_truth.reference.environment = EnvironmentLookup::cube;
-    add(resampling_step(Environment::load(sized).face_size()), cube_truth);
     return ladder;
 }
 
-std::vector<double> budget_shares(const std::vector<double>& errors) {
-    if (errors.empty() || !(errors.front() > 0)) throw InputError("budget: the seed rung's error must be > 0 to share it out");
-    std::vector<double> shares;
-    for (std::size_t k = 1; k < errors.size(); ++k) shares.push_back(100.0 * (errors[k - 1] - errors[k]) / errors.front());
-    shares.push_back(100.0 * errors.back() / errors.front());
+BudgetShares budget_shares(const std::vector<double>& errors) {
+    if (errors.size() < 2) throw InputError("budget: the ladder needs the resampling floor and the seed's rung");
+    const double seed = errors[1];
+    if (!(seed > 0)) throw InputError("budget: the seed rung's error must be > 0 to share it out");
+    BudgetShares shares;
+    shares.resampling = 100.0 * errors[0] / seed;
+    for (std::size_t k = 2; k < errors.size(); ++k) shares.steps.push_back(100.0 * (errors[k - 1] - errors[k]) / seed);
+    shares.residual = 100.0 * (errors.back() - errors[0]) / seed;
     return shares;
 }
 
@@ -148,26 +154,26 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     const ojson rows = evaluate_points(ladder, work, settings);
     std::vector<double> errors;
     for (const auto& row : rows) errors.push_back(rung_error(row));
-    const std::vector<double> shares = budget_shares(errors);
-    ojson steps = ojson::array();
-    std::vector<Bar> bars;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        const std::string label = rows[k]["params"]["step"];
-        steps.push_back({{"step", label}, {"method", rows[k]["method"]}, {"error", errors[k]},
-                         {"removed", k ? ojson(errors[k - 1] - errors[k]) : ojson(nullptr)},
-                         {"share_percent", k ? ojson(shares[k - 1]) : ojson(nullptr)}});
-        if (k) bars.push_back({label, shares[k - 1]});
+    const BudgetShares shares = budget_shares(errors);
+    const auto step_row = [&](std::size_t k, ojson removed, ojson share) {
+        return ojson{{"step", rows[k]["params"]["step"]}, {"method", rows[k]["method"]}, {"error", errors[k]},
+                     {"removed", std::move(removed)}, {"share_percent", std::move(share)}};
+    };
+    ojson steps = ojson::array({step_row(0, nullptr, shares.resampling), step_row(1, nullptr, nullptr)});
+    std::vector<Bar> bars{{rows[0]["params"]["step"].get<std::string>(), shares.resampling}};
+    for (std::size_t k = 2; k < rows.size(); ++k) {
+        steps.push_back(step_row(k, errors[k - 1] - errors[k], shares.steps[k - 2]));
+        bars.push_back({rows[k]["params"]["step"].get<std::string>(), shares.steps[k - 2]});
     }
-    // The last rung reads the cube map: what remains below it is the environment's resampling.
-    bars.push_back({rows.back()["params"]["step"].get<std::string>(), shares.back()});
+    bars.push_back({kResidualCause, shares.residual});
     ojson budget{{"scene", scene.source},
                  {"metric", "object region mean |error| of linear R, G, B (stats.object.abs.mean)"},
                  {"truth_spp", options.truth_spp},
-                 {"total_error", errors.front()},
-                 {"residual", {{"error", errors.back()}, {"share_percent", shares.back()},
-                               {"cause", rows.back()["params"]["step"]}}},
+                 {"total_error", errors[1]},
+                 {"residual", {{"error", errors.back() - errors[0]}, {"share_percent", shares.residual},
+                               {"cause", kResidualCause}}},
                  {"steps", steps},
-                 {"orders", write_order_images(work, rows[0]["images"]["reference"], options.out_dir)}};
+                 {"orders", write_order_images(work, rows[1]["images"]["reference"], options.out_dir)}};
     const ojson results{{"spec", {{"source", scene.source}, {"budget", true}}}, {"rows", rows}};
     write_text_file(work + "/results.json", results.dump(2) + "\n");
     CreatedDirectory charts_dir(options.out_dir + "/charts");

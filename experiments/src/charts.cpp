@@ -373,7 +373,7 @@ Chart error_vs_gap_chart(std::vector<ChartSeries> series, const std::string& err
 BarChart error_budget_chart(std::vector<Bar> steps) {
     BarChart c;
     c.title = "Error budget";
-    c.y_label = "share of the total error (%)";
+    c.y_label = "share of the seed program's error (%)";
     c.bars = std::move(steps);
     return c;
 }

@@ -25,16 +25,19 @@ BudgetOptions cheap_budget(const std::string& dir) {
 
 }  // namespace
 
-TEST(BudgetShares, StepsAndResidualSumToOneHundred) {
-    const std::vector<double> errors{0.08, 0.05, 0.06, 0.02, 0.01};  // one step makes it worse
+TEST(BudgetShares, FloorStepsAndResidualSumToOneHundred) {
+    // floor 0.004, seed 0.08, then steps; one makes it worse
+    const std::vector<double> errors{0.004, 0.08, 0.05, 0.06, 0.02, 0.01};
     const auto shares = budget_shares(errors);
-    ASSERT_EQ(shares.size(), 5u);
-    double sum = 0;
-    for (double s : shares) sum += s;
+    ASSERT_EQ(shares.steps.size(), 4u);
+    double sum = shares.resampling + shares.residual;
+    for (double s : shares.steps) sum += s;
     EXPECT_NEAR(sum, 100.0, 1e-9);  // telescoping: exact up to rounding
-    EXPECT_NEAR(shares[1], -12.5, 1e-9);
-    EXPECT_NEAR(shares.back(), 12.5, 1e-9);
+    EXPECT_NEAR(shares.resampling, 5.0, 1e-9);
+    EXPECT_NEAR(shares.steps[1], -12.5, 1e-9);
+    EXPECT_NEAR(shares.residual, 7.5, 1e-9);  // (0.01 - 0.004) / 0.08
     EXPECT_THROW(budget_shares({0.0, 0.0}), InputError);
+    EXPECT_THROW(budget_shares({0.01}), InputError);
 }
 
 TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
@@ -42,22 +45,22 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     BudgetOptions options;
     const auto plain = budget_ladder(scene, options);
     ASSERT_EQ(plain.size(), 6u);
-    // The last rung is the truth itself read through the raster's cube map (the resampling floor).
-    EXPECT_EQ(plain[5].scene.raster.method, "reference");
-    EXPECT_EQ(plain[5].scene.reference.environment, EnvironmentLookup::cube);
-    EXPECT_EQ(plain[5].truth.reference.environment, EnvironmentLookup::source);
-    EXPECT_EQ(plain[0].truth.reference.sampling, PixelSampling::grid);  // matched footprints
-    EXPECT_EQ(plain[0].scene.raster.ssaa * plain[0].scene.raster.ssaa, plain[0].truth.reference.spp);
-    EXPECT_EQ(plain[0].scene.raster.method, "fresnel");
-    EXPECT_EQ(plain[0].scene.raster.geometry, GeometryMode::mesh);
-    EXPECT_EQ(plain[4].scene.raster.bounces, options.bounces);
+    // The first rung is the truth itself read through the raster's cube map (the resampling floor).
+    EXPECT_EQ(plain[0].scene.raster.method, "reference");
+    EXPECT_EQ(plain[0].scene.reference.environment, EnvironmentLookup::cube);
+    EXPECT_EQ(plain[0].truth.reference.environment, EnvironmentLookup::source);
+    EXPECT_EQ(plain[1].truth.reference.sampling, PixelSampling::grid);  // matched footprints
+    EXPECT_EQ(plain[1].scene.raster.ssaa * plain[1].scene.raster.ssaa, plain[1].truth.reference.spp);
+    EXPECT_EQ(plain[1].scene.raster.method, "fresnel");
+    EXPECT_EQ(plain[1].scene.raster.geometry, GeometryMode::mesh);
+    EXPECT_EQ(plain[5].scene.raster.bounces, options.bounces);
     scene.material().dispersion = glm::dvec3(1.51, 1.52, 1.53);
     const auto dispersed = budget_ladder(scene, options);
     ASSERT_EQ(dispersed.size(), 7u);
-    EXPECT_FALSE(dispersed[4].scene.material().dispersion.has_value());
-    EXPECT_DOUBLE_EQ(dispersed[4].scene.material().ior, 1.52);  // the middle channel's index
-    EXPECT_TRUE(dispersed[5].scene.material().dispersion.has_value());
-    EXPECT_TRUE(dispersed[0].truth.material().dispersion.has_value());  // the truth keeps dispersion
+    EXPECT_FALSE(dispersed[5].scene.material().dispersion.has_value());
+    EXPECT_DOUBLE_EQ(dispersed[5].scene.material().ior, 1.52);  // the middle channel's index
+    EXPECT_TRUE(dispersed[6].scene.material().dispersion.has_value());
+    EXPECT_TRUE(dispersed[1].truth.material().dispersion.has_value());  // the truth keeps dispersion
 }
 
 // A scene with a mesh keeps the rungs every object can take: no analytic silhouette without a
@@ -69,9 +72,9 @@ TEST(BudgetLadder, LeavesOutTheRungsAMeshCannotTake) {
     scene.objects_listed = true;
     const auto mesh_only = budget_ladder(scene, {});
     ASSERT_EQ(mesh_only.size(), 3u);
-    EXPECT_EQ(mesh_only[0].scene.raster.method, "fresnel");
-    EXPECT_EQ(mesh_only[1].scene.raster.method, "fresnel-exact");
-    EXPECT_EQ(mesh_only[2].scene.raster.method, "reference");
+    EXPECT_EQ(mesh_only[0].scene.raster.method, "reference");
+    EXPECT_EQ(mesh_only[1].scene.raster.method, "fresnel");
+    EXPECT_EQ(mesh_only[2].scene.raster.method, "fresnel-exact");
     ObjectSettings ball;
     ball.sphere.center = glm::dvec3(3.0, 0.0, 0.0);
     scene.objects.push_back(ball);
@@ -104,6 +107,10 @@ TEST(RunBudget, SharesSumToTheWholeAndFilesAreWritten) {
     EXPECT_GT(budget["total_error"].get<double>(), 0.0);
     // The exact sphere with bounces must beat the seed's program: the ladder's point.
     EXPECT_LT(budget["residual"]["error"].get<double>(), budget["total_error"].get<double>());
+    // The report reads the floor first: the resampling rung heads the steps with its share.
+    EXPECT_EQ(budget["steps"][0]["method"], "reference");
+    EXPECT_GT(budget["steps"][0]["share_percent"].get<double>(), 0.0);
+    EXPECT_TRUE(budget["steps"][1]["share_percent"].is_null());  // the seed: the whole
     for (const char* f : {"budget.json", "charts/05_error_budget.svg", "orders/R.png", "orders/TT.png", "orders/TRT.png",
                           "orders/3plus.png", "budget/results.json"})
         EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
@@ -132,7 +139,7 @@ nlohmann::ordered_json dispersion_budget(const glm::dvec3& channel_ior) {
 TEST(RunBudget, PerChannelStepRemovesErrorForADispersiveSphere) {
     const auto budget = dispersion_budget({1.60, 1.62, 1.64});
     ASSERT_EQ(budget["steps"].size(), 7u);
-    const auto& step = budget["steps"][5];
+    const auto& step = budget["steps"][6];
     EXPECT_EQ(step["step"], "per-channel paths");
     EXPECT_GT(step["share_percent"].get<double>(), 0.0);
 }
@@ -142,6 +149,6 @@ TEST(RunBudget, PerChannelStepRemovesErrorForADispersiveSphere) {
 TEST(RunBudget, PerChannelStepIsExactlyZeroWithoutDispersion) {
     const auto budget = dispersion_budget({1.52, 1.52, 1.52});
     ASSERT_EQ(budget["steps"].size(), 7u);
-    EXPECT_EQ(budget["steps"][5]["error"].get<double>(), budget["steps"][4]["error"].get<double>());
-    EXPECT_EQ(budget["steps"][5]["share_percent"].get<double>(), 0.0);
+    EXPECT_EQ(budget["steps"][6]["error"].get<double>(), budget["steps"][5]["error"].get<double>());
+    EXPECT_EQ(budget["steps"][6]["share_percent"].get<double>(), 0.0);
 }

@@ -1,7 +1,8 @@
-// The error budget: a ladder of raster methods from the seed's `fresnel` program to the exact
-// sphere, each rung adding one piece of physics (analytic silhouette, exact Fresnel, the second
-// refraction, internal bounces, per-channel dispersion), evaluated against the reference like
-// sweep points; each step's error reduction is its share of the seed's total error.
+// The error budget: first the floor every cube-map method shares (the truth read through the
+// raster's cube map: environment resampling), then a ladder of raster methods from the seed's
+// `fresnel` program to the exact sphere, each rung adding one piece of physics (analytic
+// silhouette, exact Fresnel, the second refraction, internal bounces, per-channel dispersion),
+// evaluated against the reference like sweep points; each part is a share of the seed's error.
 // Depends on sweep.h (evaluation), charts.h and the scene library.
 #pragma once
 
@@ -23,14 +24,22 @@ struct BudgetOptions {
     int size = 0;          // image width and height, pixels, [0, 4096] (0: the scene's)
 };
 
-// The rungs, in order (index = rung), each a point with params {"step": label} and its truth: the
+// The rungs, in order (index = rung): 0 the resampling floor, 1 the seed's fresnel, then the
+// physics steps, each a point with params {"step": label} and its truth: the
 // scene (at `size`) with the analytic reference at truth_spp. Throws InputError for a mirror (nothing
 // refracts), bounces outside [1, 16] or a size outside [0, 4096].
 std::vector<SweepPoint> budget_ladder(const Scene& scene, const BudgetOptions& options);
 
-// Shares (percent) of the total error E_0 from the rung errors E_0..E_n: step k removes
-// E_{k-1} - E_k (negative if the step makes it worse), the residual E_n remains; they sum to 100.
-std::vector<double> budget_shares(const std::vector<double>& errors);
+// Shares (percent) of the seed's error E_1 from the rung errors E_0..E_n (E_0 the resampling floor,
+// E_1 the seed's program, E_2..E_n the physics steps); the three parts sum to 100.
+struct BudgetShares {
+    double resampling = 0.0;     // E_0 / E_1: the cube map's own share
+    std::vector<double> steps;   // step k = 2..n removes E_{k-1} - E_k (negative: it made it worse)
+    double residual = 0.0;       // (E_n - E_0) / E_1: what the best rung misses beyond the cube map
+};
+
+// Throws InputError with fewer than two rungs or a seed error that is not > 0.
+BudgetShares budget_shares(const std::vector<double>& errors);
 
 // Evaluates the ladder as a sweep in out_dir/budget/ (results.json, points/, ref/: `glassbench
 // report out_dir/budget` shows the rungs), then writes out_dir/budget.json, the bar chart
