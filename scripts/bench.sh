@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make bench: runs every benchmark binary once and writes their tables, then the ratios issue 7
 # asks for (reference vs bare Embree, each raster program vs the bare GL program at the same size
-# and MSAA, each compare metric vs the 0.5 s budget), and whole-command times (bench_cli.sh), to
+# and MSAA, each compare metric vs the 0.5 s budget), whole-command times (bench_cli.sh) and the
+# reference's error against its render time per sampling choice (OUT/time_to_accuracy), to
 # OUT/bench.md.
 # Usage: scripts/bench.sh BUILD_DIR OUT_DIR. Numbers from one run on this machine; compare ratios
 # within the run, not absolute times across runs (the machine is shared and noisy).
@@ -46,6 +47,19 @@ for bench in "$build"/bench/*_bench; do
     fi
   } >> "$tmp/bench.md"
 done
+echo "bench: reference time to accuracy (assets/sweeps/convergence.json)" >&2
+{
+  echo "## Reference time to accuracy (assets/sweeps/convergence.json)"
+  echo
+  echo "256², courtyard, glass n = 1.5, against a 4096-spp grid truth; chart: time_to_accuracy/charts/09_time_to_accuracy.png"
+  echo
+  "$build/apps/glassbench" sweep assets/sweeps/convergence.json -o "$out/time_to_accuracy" --quiet > /dev/null
+  echo "| sampling | spp | render time (s) | image mean abs error |"
+  echo "|---|---:|---:|---:|"
+  jq -r '.rows[] | "| \(.params["reference.sampling"]) | \(.params["reference.spp"]) | \(.timings.approx_ms / 1000 * 1000 | round / 1000) | \(.stats.image.abs.mean) |"' \
+    "$out/time_to_accuracy/results.json"
+  echo
+} >> "$tmp/bench.md"
 {
   echo "## Ratios (this run)"
   echo

@@ -370,6 +370,10 @@ Chart error_vs_gap_chart(std::vector<ChartSeries> series, const std::string& err
     return preset("Error vs neighbour gap", "gap to the chrome neighbour (sphere radii)", error_label, true, std::move(series));
 }
 
+Chart time_to_accuracy_chart(std::vector<ChartSeries> series, const std::string& error_label) {
+    return preset("Reference time to accuracy", "render time (s)", error_label, true, std::move(series));
+}
+
 BarChart error_budget_chart(std::vector<Bar> steps) {
     BarChart c;
     c.title = "Error budget";

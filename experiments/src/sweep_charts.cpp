@@ -43,12 +43,12 @@ std::string series_title(const ojson& row, const std::set<std::string>& excluded
 }
 
 std::vector<ChartSeries> grouped(const ojson& rows, const std::function<bool(const ojson&)>& keep, const XOf& x_of,
-                                 const std::set<std::string>& excluded, bool lines) {
+                                 const std::set<std::string>& excluded, bool lines, const XOf& y_of = error_of) {
     std::vector<ChartSeries> out;
     std::map<std::string, std::size_t> slot;
     for (const auto& row : rows) {
         if (!keep(row)) continue;
-        const ChartPoint p{x_of(row), error_of(row)};
+        const ChartPoint p{x_of(row), y_of(row)};
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
         const std::string title = series_title(row, excluded);
         auto it = slot.find(title);
@@ -140,6 +140,16 @@ Chart convergence(const ojson& rows) {
     return convergence_chart(std::move(series), slope, "object mean |error| vs truth (linear radiance)");
 }
 
+// The reference's error over the whole image (the pixel footprint's noise is everywhere, not only
+// on the object) against its render time, one series per sampling choice and other axis.
+Chart time_to_accuracy(const ojson& rows) {
+    const auto reference = [](const ojson& r) { return r.value("method", std::string()) == "reference"; };
+    const XOf seconds = [](const ojson& r) { return number_at(r, "/timings/approx_ms") / 1e3; };
+    const XOf image_error = [](const ojson& r) { return number_at(r, "/stats/image/abs/mean"); };
+    return time_to_accuracy_chart(grouped(rows, reference, seconds, {"reference.spp"}, true, image_error),
+                                  "image mean |error| vs truth (linear radiance)");
+}
+
 // Each series of the rows `keep` selects (a point without an x of its own) as a level line at its
 // mean error across the x range of `series`, titled "<series>, <suffix>".
 void add_level_lines(std::vector<ChartSeries>& series, const ojson& rows, const std::function<bool(const ojson&)>& keep,
@@ -220,7 +230,10 @@ std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     const auto reference_spp = [](const ojson& r) {
         return r.value("method", std::string()) == "reference" ? number_at(r, "/params/reference.spp") : kNaN;
     };
-    if (varies(rows, reference_spp)) charts.emplace_back("03_convergence", convergence(rows));
+    if (varies(rows, reference_spp)) {
+        charts.emplace_back("03_convergence", convergence(rows));
+        charts.emplace_back("09_time_to_accuracy", time_to_accuracy(rows));
+    }
     if (varies(rows, [](const ojson& r) { return number_at(r, "/scene/triangles"); }))
         charts.emplace_back("04_tessellation", tessellation(rows));
     const std::string error_label = "object mean |error| (linear radiance)";

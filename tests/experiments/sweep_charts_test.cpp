@@ -88,6 +88,30 @@ TEST(SweepCharts, ConvergenceForReferenceSppWithTheJitteredSlope) {
     EXPECT_EQ(find_chart(charts, "04_tessellation"), nullptr);
 }
 
+// Time to accuracy reads the whole image's error (not the object's) against the render time in
+// seconds, one series per sampling choice, each sorted by time.
+TEST(SweepCharts, TimeToAccuracyPerSamplingFromTheImageRegion) {
+    ojson rows = ojson::array();
+    for (const char* sampling : {"stratified", "grid"})
+        for (int spp : {16, 1, 4}) {
+            ojson r = row("reference", {{"raster.method", "reference"}, {"reference.spp", spp}, {"reference.sampling", sampling}},
+                          spp * 10.0, 0.1 / spp, glass(1.5));
+            r["stats"]["image"]["abs"]["mean"] = 0.05 / spp;
+            rows.push_back(r);
+        }
+    const auto charts = sweep_charts(ojson{{"rows", rows}});
+    const Chart* chart = find_chart(charts, "09_time_to_accuracy");
+    ASSERT_NE(chart, nullptr);
+    EXPECT_TRUE(chart->options.log_x && chart->options.log_y);
+    ASSERT_EQ(chart->series.size(), 2u);
+    const ChartSeries* grid = find_series(*chart, "reference (reference.sampling=grid)");
+    ASSERT_NE(grid, nullptr);
+    ASSERT_EQ(grid->points.size(), 3u);
+    EXPECT_DOUBLE_EQ(grid->points.front().x, 0.01);   // 1 spp: 10 ms
+    EXPECT_DOUBLE_EQ(grid->points.front().y, 0.05);   // the image region's error
+    EXPECT_DOUBLE_EQ(grid->points.back().x, 0.16);
+}
+
 TEST(SweepCharts, TessellationAgainstTrianglesWithTheAnalyticLevel) {
     ojson rows = ojson::array();
     for (int tris : {500, 2000, 8000}) {

@@ -161,3 +161,21 @@ TEST(SweepSpec, VariantAxesSetSeveralPathsTogether) {
     EXPECT_THROW(spec_of(R"({"scene": {}, "axes": [{"variants": [3]}]})"), InputError);
     EXPECT_THROW(spec_of(R"({"scene": {}, "axes": [{"variants": [{"a": 1}], "path": "b", "values": [1]}]})"), InputError);
 }
+
+// Every shipped spec loads and expands (a typo in a path or value fails here, not in make bench).
+// The convergence spec times the reference alone: its truth is a grid, which no point shares, and
+// its points are the two sampling choices over the same spp ladder.
+TEST(SweepSpec, ShippedSpecsLoadAndTheConvergenceSpecTimesTheReferenceAlone) {
+    for (const char* name : {"convergence", "demo", "speed_accuracy", "tessellation"})
+        EXPECT_FALSE(sweep_points(load_sweep_spec(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/sweeps/" + name + ".json")).empty()) << name;
+    const auto points = sweep_points(load_sweep_spec(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/sweeps/convergence.json"));
+    ASSERT_EQ(points.size(), 20u);
+    for (const auto& p : points) {
+        EXPECT_EQ(p.scene.raster.method, "reference");
+        EXPECT_EQ(p.truth.reference.sampling, PixelSampling::grid);
+        EXPECT_EQ(p.truth.reference.spp, 4096);
+        EXPECT_LT(p.scene.reference.spp, p.truth.reference.spp);
+    }
+    EXPECT_EQ(points.front().scene.reference.sampling, PixelSampling::stratified);
+    EXPECT_EQ(points.back().scene.reference.sampling, PixelSampling::grid);
+}

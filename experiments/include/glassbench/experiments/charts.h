@@ -126,6 +126,9 @@ Chart error_vs_distance_chart(std::vector<ChartSeries> series, const std::string
 // Error against the gap to a chrome neighbour (log x) per method, the scene without it as a level
 // line: what inter-object reflection adds.
 Chart error_vs_gap_chart(std::vector<ChartSeries> series, const std::string& error_label);
+// Reference time to accuracy: error (log) against render time in seconds (log), one series per
+// sampling choice: how long the truth takes to come within a given distance of a converged render.
+Chart time_to_accuracy_chart(std::vector<ChartSeries> series, const std::string& error_label);
 // The error budget: each step's share of the total error, in percent.
 BarChart error_budget_chart(std::vector<Bar> steps);
 
