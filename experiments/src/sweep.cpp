@@ -166,6 +166,7 @@ void match_footprints(Scene& truth, Scene& approx) {
     const int n = spp_side(truth.reference.spp);
     truth.reference.sampling = PixelSampling::grid;
     if (approx.raster.method == reference_method() || n < 1) return;
+    approx.raster.background = BackgroundRays::exact;
     if (static_cast<long long>(std::max(approx.camera.width, approx.camera.height)) * n <= kImageSideRange.hi)
         approx.raster.ssaa = n;
 }

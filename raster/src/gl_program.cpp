@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #include <fmt/format.h>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -140,6 +141,33 @@ void GlProgram::set(const char* uniform, const glm::vec3& value) const {
 
 void GlProgram::set(const char* uniform, const glm::mat3& value) const {
     glProgramUniformMatrix3fv(m_id, location(uniform), 1, GL_FALSE, glm::value_ptr(value));
+}
+
+namespace {
+
+// libOSMesa exports the GL entry points up to the float uniforms; the double ones (GL 4.1,
+// ARB_gpu_shader_fp64) are reached through OSMesaGetProcAddress.
+template <class Function>
+Function gl_function(const char* name) {
+    const auto f = reinterpret_cast<Function>(OSMesaGetProcAddress(name));
+    if (!f) throw Error(fmt::format("OSMesa: {} is not available", name));
+    return f;
+}
+
+}  // namespace
+
+void GlProgram::set(const char* uniform, double value) const {
+    static const auto uniform_1d = gl_function<PFNGLPROGRAMUNIFORM1DPROC>("glProgramUniform1d");
+    uniform_1d(m_id, location(uniform), value);
+}
+
+void GlProgram::set(const char* uniform, const glm::dvec3& value) const {
+    static const auto uniform_3dv = gl_function<PFNGLPROGRAMUNIFORM3DVPROC>("glProgramUniform3dv");
+    uniform_3dv(m_id, location(uniform), 1, glm::value_ptr(value));
+}
+
+void GlProgram::set(const char* uniform, const glm::ivec2& value) const {
+    glProgramUniform2iv(m_id, location(uniform), 1, glm::value_ptr(value));
 }
 
 void GlProgram::set(const char* uniform, const glm::mat4& value) const {

@@ -8,6 +8,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "glassbench/scene/user_shader.h"
@@ -57,6 +58,9 @@ public:
     void set(const char* uniform, const glm::vec3& value) const;
     void set(const char* uniform, const glm::mat3& value) const;
     void set(const char* uniform, const glm::mat4& value) const;
+    void set(const char* uniform, double value) const;
+    void set(const char* uniform, const glm::dvec3& value) const;
+    void set(const char* uniform, const glm::ivec2& value) const;
 
 private:
     int location(const char* uniform) const;

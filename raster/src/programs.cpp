@@ -135,7 +135,11 @@ namespace glassbench::raster_detail {
 
 StageSource background_vertex(ShaderTarget target) { return stage(target, "", {"background.vert"}); }
 
-StageSource background_fragment(ShaderTarget target) { return stage(target, "", {"background.frag"}); }
+StageSource background_fragment(ShaderTarget target, BackgroundRays rays) {
+    if (rays == BackgroundRays::seed) return stage(target, "", {"background.frag"});
+    if (target != ShaderTarget::gl45) throw Error("raster: the exact background needs double precision (GL 4.5)");
+    return stage(target, "#define GB_EXACT_BACKGROUND\n", {"background.frag"});
+}
 
 StageSource sphere_vertex(ShaderTarget target) { return stage(target, "", {"sphere.vert"}); }
 
@@ -171,6 +175,15 @@ void set_background_uniforms(const GlProgram& program, const CameraUniforms& cam
     program.set("u_tex", camera.tex);
     program.set("u_world_to_env", world_to_env);
     program.set("u_env", kEnvUnit);
+}
+
+void set_exact_background_uniforms(const GlProgram& program, const Camera& frame, int ssaa) {
+    program.set("u_forward", frame.forward());
+    program.set("u_right", frame.right());
+    program.set("u_up", frame.up());
+    program.set("u_tan_half_fov", frame.tan_half_fov());
+    program.set("u_image_size", glm::ivec2(frame.width() / ssaa, frame.height() / ssaa));
+    program.set("u_ssaa", ssaa);
 }
 
 void set_sphere_uniforms(const GlProgram& program, const Scene& scene, std::size_t object, const CameraUniforms& c,

@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "gl_program.h"
+#include "glassbench/scene/camera.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/scene.h"
 
@@ -19,7 +20,9 @@ enum class ShaderTarget { gl45, es300 };
 
 // The background pass's stages.
 StageSource background_vertex(ShaderTarget target);
-StageSource background_fragment(ShaderTarget target);
+// `rays` exact: directions per fragment in double, as the reference's camera (GL 4.5 only: Error
+// for ES 3.00, which has no doubles).
+StageSource background_fragment(ShaderTarget target, BackgroundRays rays = BackgroundRays::seed);
 // The object pass's stages for scene.raster.method (not "background") and the switches of object
 // `object` (its material; the analytic silhouette only for a sphere).
 StageSource sphere_vertex(ShaderTarget target);
@@ -37,6 +40,9 @@ constexpr int kNormalMapUnit = 1;
 // Sets the background program's uniforms for the scene's camera (u_tex = seed section 2.2's
 // M_tex, from raster_camera_uniforms) and the environment rotation.
 void set_background_uniforms(const GlProgram& program, const CameraUniforms& camera, const glm::mat3& world_to_env);
+// The exact background's uniforms: the camera's basis (`frame`: the GL frame's camera, ssaa times
+// the image per side) and the image's size and ssaa, so each fragment finds its sub-pixel.
+void set_exact_background_uniforms(const GlProgram& program, const Camera& frame, int ssaa);
 // Sets every uniform an object's program reads, from the scene's camera (`camera`, whose depth range
 // spans every object), object `object`'s sphere and material, the raster settings and the
 // environment rotation.

@@ -183,7 +183,7 @@ void RasterRenderer::Impl::upload_normal_map() {
 
 void RasterRenderer::Impl::build_programs() {
     background = std::make_unique<GlProgram>("background", background_vertex(ShaderTarget::gl45),
-                                             background_fragment(ShaderTarget::gl45));
+                                             background_fragment(ShaderTarget::gl45, scene.raster.background));
     for (ObjectPass& p : passes)
         p.program = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
                                                 sphere_fragment(scene, ShaderTarget::gl45, p.object, user_shader));
@@ -192,6 +192,7 @@ void RasterRenderer::Impl::build_programs() {
 void RasterRenderer::Impl::set_uniforms() {
     const CameraUniforms c = raster_camera_uniforms(scene, meshes);
     set_background_uniforms(*background, c, world_to_env);
+    if (scene.raster.background == BackgroundRays::exact) set_exact_background_uniforms(*background, camera, ssaa);
     for (const ObjectPass& p : passes) set_sphere_uniforms(*p.program, scene, p.object, c, world_to_env);
 }
 

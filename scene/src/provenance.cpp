@@ -60,6 +60,7 @@ Attributes raster_provenance(const Scene& scene, int face_size) {
     a.insert(a.end(), {{"method", r.method},
                        {"msaa", std::to_string(r.msaa)},
                        {"ssaa", std::to_string(r.ssaa)},
+                       {"background", r.background == BackgroundRays::exact ? "exact" : "seed"},
                        {"footprint", "grid " + grid(r.ssaa) + (r.msaa > 1 ? fmt::format(", msaa {}", r.msaa) : "")},
                        {"environment", environment_name(scene, EnvironmentLookup::cube, face_size)}});
     return a;

@@ -224,6 +224,7 @@ void parse_raster(const JsonReader& r, RasterSettings& s) {
     if (s.msaa == 3) r.fail("msaa", "must be 1, 2 or 4, got 3");
     s.ssaa = static_cast<int>(r.integer("ssaa", s.ssaa, kSsaaRange.lo, kSsaaRange.hi));
     s.geometry = parse_geometry(r, s.geometry);
+    s.background = r.choice("background", s.background == BackgroundRays::exact ? "exact" : "seed", {"seed", "exact"}) == "exact" ? BackgroundRays::exact : BackgroundRays::seed;
     s.guard_tir = r.boolean("guard_tir", s.guard_tir);
     s.bounces = static_cast<int>(r.integer("bounces", s.bounces, kBouncesRange.lo, kBouncesRange.hi));
     s.shader = r.string("shader", s.shader);
@@ -342,6 +343,7 @@ nlohmann::json scene_to_json(const Scene& s) {
     };
     // Written only when set, so a scene without a shader keeps its JSON (and hash).
     if (!s.raster.shader.empty()) j["raster"]["shader"] = s.raster.shader;
+    if (s.raster.background == BackgroundRays::exact) j["raster"]["background"] = "exact";
     // One sphere is written as the top-level sphere and material, so its JSON (and hash) is what it
     // was before scenes held several objects.
     if (s.single_sphere()) {

@@ -51,6 +51,7 @@ TEST(BudgetLadder, AddsPerChannelPathsOnlyWithDispersion) {
     EXPECT_EQ(plain[0].truth.reference.environment, EnvironmentLookup::source);
     EXPECT_EQ(plain[1].truth.reference.sampling, PixelSampling::grid);  // matched footprints
     EXPECT_EQ(plain[1].scene.raster.ssaa * plain[1].scene.raster.ssaa, plain[1].truth.reference.spp);
+    EXPECT_EQ(plain[1].scene.raster.background, BackgroundRays::exact);  // the reference camera's directions
     EXPECT_EQ(plain[1].scene.raster.method, "fresnel");
     EXPECT_EQ(plain[1].scene.raster.geometry, GeometryMode::mesh);
     EXPECT_EQ(plain[5].scene.raster.bounces, options.bounces);

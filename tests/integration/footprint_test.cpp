@@ -28,6 +28,7 @@ Scene courtyard_scene(int size, int n) {
     scene.reference.spp = n * n;
     scene.reference.sampling = PixelSampling::grid;
     scene.raster.ssaa = n;
+    scene.raster.background = BackgroundRays::exact;
     return scene;
 }
 
@@ -36,18 +37,14 @@ bool background(const Image& ref, const Image& raster, int x, int y) {
     return ref.at(x, y, ref.channel_index("coverage")) == 0.0f && raster.at(x, y, raster.channel_index("coverage")) == 0.0f;
 }
 
-class MatchedFootprint : public ::testing::TestWithParam<int> {};
-
-TEST_P(MatchedFootprint, CubeReferenceAndSupersampledRasterShareTheirBackground) {
-    const int n = GetParam();
-    Scene scene = courtyard_scene(32, n);
-    scene.reference.environment = EnvironmentLookup::cube;
+// Per background pixel, the largest channel's |ref - raster| / max(|ref|, 1), sorted.
+std::vector<double> background_differences(const Scene& scene) {
     const Environment env = Environment::load(scene);
     const Image ref = ReferenceRenderer(scene, env).render().image;
     const Image raster = render_raster(scene, env);
     std::vector<double> relative;
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) {
+    for (int y = 0; y < ref.height; ++y)
+        for (int x = 0; x < ref.width; ++x) {
             if (!background(ref, raster, x, y)) continue;
             double worst = 0.0;
             for (int c = 0; c < 3; ++c) {
@@ -56,14 +53,38 @@ TEST_P(MatchedFootprint, CubeReferenceAndSupersampledRasterShareTheirBackground)
             }
             relative.push_back(worst);
         }
-    ASSERT_GT(relative.size(), 300u);
     std::sort(relative.begin(), relative.end());
-    // The same directions through the same texels: what differs is the seed's skybox direction,
-    // M_tex times the quad's corners interpolated across the screen in float (a few float ulps,
-    // ~2e-7 rad), against the reference's double ray rounded to float. On the courtyard's detail
-    // (about 0.5 per 3e-3 rad texel at face size 512) that moves a pixel by ~3e-5 of
-    // max(|ref|, 1), on the sun's rim (20 per texel) by up to ~1.5e-4; the n x n box filter averages
-    // the independent roundings down. Measured p99 1.8e-5 at n = 1 and below 1e-5 from n = 2.
+    return relative;
+}
+
+class MatchedFootprint : public ::testing::TestWithParam<int> {};
+
+TEST_P(MatchedFootprint, CubeReferenceAndSupersampledRasterShareTheirBackground) {
+    const int n = GetParam();
+    Scene scene = courtyard_scene(32, n);
+    scene.reference.environment = EnvironmentLookup::cube;
+    const std::vector<double> relative = background_differences(scene);
+    ASSERT_GT(relative.size(), 300u);
+    // The exact background computes each fragment's direction with the reference camera's double
+    // operations and rounds it to float as the reference does, so both samplers get the same float
+    // direction and the same texels; what may differ is the samplers' float texel arithmetic
+    // (cube_sampler_test: within 1e-5 on [0, 1] texels). Measured: 0 on every pixel, n = 1 ... 8.
+    EXPECT_LE(relative.back(), 1e-5) << "ssaa " << n;
+}
+
+// The seed's skybox (raster.background "seed", the default of `glassbench raster`) interpolates
+// M_tex times the quad's corners across the screen in float: a few float ulps (~2e-7 rad) off the
+// reference's direction. On the courtyard's detail (about 0.5 per 3e-3 rad texel at face size 512)
+// that moves a pixel by ~3e-5 of max(|ref|, 1), on the sun's rim (20 per texel) by up to ~1.5e-4;
+// the n x n box filter averages the independent roundings down. Measured p99 1.8e-5 at n = 1 and
+// below 1e-5 from n = 2, max below 2e-4: why matched footprints draw the exact background.
+TEST_P(MatchedFootprint, SeedSkyboxBackgroundIsWithinFloatRoundingOfTheReference) {
+    const int n = GetParam();
+    Scene scene = courtyard_scene(32, n);
+    scene.reference.environment = EnvironmentLookup::cube;
+    scene.raster.background = BackgroundRays::seed;
+    const std::vector<double> relative = background_differences(scene);
+    ASSERT_GT(relative.size(), 300u);
     EXPECT_LE(relative[relative.size() * 99 / 100], n == 1 ? 4e-5 : 1e-5) << "ssaa " << n;
     EXPECT_LE(relative.back(), 2e-4) << "ssaa " << n;
 }

@@ -6,12 +6,21 @@
 
 #include "gl_context.h"
 #include "gl_program.h"
+#include "glassbench/core/error.h"
 #include "glassbench/raster/raster.h"
 #include "programs.h"
 #include "raster_test_support.h"
 
 namespace glassbench::raster_detail {
 namespace {
+
+// The exact background needs doubles: it builds for GL 4.5 and is refused for WebGL2's ES 3.00.
+TEST(ShaderSources, ExactBackgroundBuildsForGl45Only) {
+    GlContext context;
+    EXPECT_NO_THROW(GlProgram("background", background_vertex(ShaderTarget::gl45),
+                              background_fragment(ShaderTarget::gl45, BackgroundRays::exact)));
+    EXPECT_THROW(background_fragment(ShaderTarget::es300, BackgroundRays::exact), Error);
+}
 
 TEST(ShaderSources, EveryProgramBuildsForGl45AndGlslEs300) {
     GlContext context;

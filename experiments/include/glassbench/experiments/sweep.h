@@ -29,9 +29,10 @@ struct SweepOptions {
 inline const char* reference_method() { return kReferenceMethod; }
 
 // Matched footprints: the truth samples the n x n sub-pixel centres (reference.sampling "grid") and
-// a raster approximation draws at raster.ssaa n, where n * n is the truth's spp, so that a
-// background error is the cube map's and nothing else (docs/experiments.md). A raster frame that
-// would exceed kImageSideRange keeps its ssaa.
+// a raster approximation draws at raster.ssaa n, where n * n is the truth's spp, with its
+// background's directions computed as the reference's camera computes them (raster.background
+// "exact"), so that a background error is the cube map's and nothing else (docs/experiments.md).
+// A raster frame that would exceed kImageSideRange keeps its ssaa.
 void match_footprints(Scene& truth, Scene& approx);
 
 // What an evaluation measures besides the images.

@@ -29,6 +29,7 @@ public:
     glm::dvec3 forward() const { return m_forward; }  // unit, towards the target
     glm::dvec3 right() const { return m_right; }      // unit, image +x
     glm::dvec3 up() const { return m_up; }            // unit, image -y (rows grow downwards)
+    double tan_half_fov() const { return m_tan_half_fov; }
 
     // The ray through continuous pixel coordinates (x, y): (0, 0) is the top-left image corner and
     // the centre of pixel (i, j) is (i + 0.5, j + 0.5).

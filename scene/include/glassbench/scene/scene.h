@@ -121,6 +121,10 @@ enum class EnvironmentLookup { source, cube };
 // How the reference places a pixel's n*n samples: jittered within their cells, or at the cells'
 // centres (the same points as a raster at raster.ssaa = n).
 enum class PixelSampling { stratified, grid };
+// How the raster's background pass finds a pixel's direction: the seed's quad (M_tex times the
+// clip corners, interpolated across the screen in float) or per fragment in double precision as
+// the reference's camera does (GL 4.5 only; the live page's WebGL2 has no doubles).
+enum class BackgroundRays { seed, exact };
 
 // Settings of the reference renderer (raytrace/); the CLI may override them.
 struct ReferenceSettings {
@@ -140,6 +144,7 @@ struct RasterSettings {
     int msaa = 1;                    // samples per pixel: 1, 2 or 4
     int ssaa = 1;                    // supersampling: n*W x n*H rendered, box-filtered to W x H, [1, kMaxSsaa]
     GeometryMode geometry = GeometryMode::mesh;  // UV-sphere mesh, or analytic silhouette
+    BackgroundRays background = BackgroundRays::seed;  // the background pass's directions: "seed" or "exact"
     bool guard_tir = false;          // false: seed-faithful (refract() may return 0); true: guarded
     int bounces = 4096;              // sphere-exact: internal bounces followed at most, [0, kMaxBounces];
                                      // the shader stops earlier once the weight inside is below 5e-8
