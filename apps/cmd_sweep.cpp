@@ -1,6 +1,8 @@
 // `glassbench sweep`: renders, times and compares every point of a sweep spec (or one shard of
 // it), and `--merge` joins the shards' result files.
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +14,9 @@
 #include "commands.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/json_file.h"
 #include "glassbench/experiments/sweep.h"
+#include "glassbench/scene/scene_overrides.h"
 
 namespace glassbench::app {
 
@@ -23,11 +27,30 @@ struct SweepCliOptions {
     std::string out_dir;
     std::string shard = "0/1";
     std::vector<std::string> merge;
+    std::string size;               // --size WxH or N: every point's camera
+    std::optional<int> truth_spp;   // --spp: the truth's samples per pixel (the spec's truth.spp)
+    std::vector<std::string> sets;  // --set PATH=VALUE: every point's scene, before the axes
 };
+
+// The spec with the command line's overrides: --spp becomes the spec's truth.spp (checked as the
+// spec's own would be), --size and --set patch every point's scene before its axes.
+SweepSpec load_spec_cli(const SweepCliOptions& o) {
+    std::vector<SceneOverride> overrides;
+    if (!o.size.empty()) overrides = size_overrides(o.size);
+    for (const auto& text : o.sets) overrides.push_back(parse_set_override(text));
+    if (!o.truth_spp) return load_sweep_spec(o.spec, overrides);
+    nlohmann::json document = read_json_file(o.spec);
+    if (document.is_object() && (!document.contains("truth") || document["truth"].is_object()))
+        document["truth"]["spp"] = *o.truth_spp;
+    const std::string dir = std::filesystem::path(o.spec).parent_path().string();
+    return parse_sweep_spec(document, o.spec, dir.empty() ? "." : dir, overrides);
+}
 
 void run_sweep_command(const SweepCliOptions& o) {
     if (!o.merge.empty() && !o.spec.empty()) throw InputError("sweep: give either a spec or --merge shard files, not both");
     if (o.merge.empty() && o.spec.empty()) throw InputError("sweep: give a spec file (or --merge shard files)");
+    if (!o.merge.empty() && (!o.sets.empty() || !o.size.empty() || o.truth_spp))
+        throw InputError("sweep: --set, --size and --spp change a spec's points; --merge joins finished shards and takes none");
     check_output_directory(o.out_dir);
     if (!o.merge.empty()) {
         CreatedDirectory dir(o.out_dir);  // removed again if the shards cannot be merged
@@ -39,7 +62,7 @@ void run_sweep_command(const SweepCliOptions& o) {
     SweepOptions options;
     options.out_dir = o.out_dir;
     parse_shard(o.shard, options.shard, options.shards);
-    const SweepSpec spec = load_sweep_spec(o.spec);
+    const SweepSpec spec = load_spec_cli(o);
     const auto bar = progress_bar("sweep");
     options.progress = [&](std::size_t done, std::size_t total, const std::string&) {
         if (bar) bar(static_cast<int>(done), static_cast<int>(total));
@@ -60,6 +83,11 @@ void add_sweep_command(CLI::App& root) {
     cmd->add_option("-o,--output", o->out_dir, "Output directory (created if missing)")->required();
     cmd->add_option("--shard", o->shard, "Run shard i of N (i/N, 0-based): the points with index % N == i");
     cmd->add_option("--merge", o->merge, "Join these shard result files into OUTPUT/results.json");
+    cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT or N (N x N) of every point, replacing the spec scene's");
+    cmd->add_option("--spp,--truth-spp", o->truth_spp, "The truth's samples per pixel, a perfect square (the spec's truth.spp)");
+    cmd->add_option("--set", o->sets, "Set a scene field of every point, PATH=VALUE (material.ior=1.6), before the axes; repeatable")
+        ->type_name("PATH=VALUE")
+        ->allow_extra_args(false);
     cmd->callback([o] { run_sweep_command(*o); });
 }
 

@@ -85,9 +85,11 @@ void parse_axes(const JsonReader& top, const std::string& spec_dir, SweepSpec& s
 
 }  // namespace
 
-SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir) {
+SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir,
+                           const std::vector<SceneOverride>& overrides) {
     SweepSpec spec;
     spec.source = source;
+    spec.overrides = overrides;
     const JsonReader top(document, source, "");
     if (!top.has("scene")) top.fail("scene", "missing: a scene file path or an inline scene object");
     spec.base_scene = base_scene_document(top, base_dir, spec.base_dir);
@@ -116,14 +118,15 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
     std::string scenes = spec.base_scene.dump();
     for (const auto& a : spec.axes)
         for (const auto& s : a.scenes) scenes += s.dump();
+    for (const auto& o : overrides) scenes += o.path + "=" + o.value.dump() + "\n";
     spec.hash = fnv1a64(document.dump() + scenes);
     sweep_points(spec);  // validates every point's scene up front
     return spec;
 }
 
-SweepSpec load_sweep_spec(const std::string& path) {
+SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverride>& overrides) {
     const std::string dir = fs::path(path).parent_path().string();
-    return parse_sweep_spec(read_json_file(path), path, dir.empty() ? "." : dir);
+    return parse_sweep_spec(read_json_file(path), path, dir.empty() ? "." : dir, overrides);
 }
 
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
@@ -149,6 +152,11 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
                 base_dir = spec.axes[k].scene_dirs[pick[k]];
                 p.params["scene"] = spec.axes[k].values[pick[k]];
             }
+        try {
+            apply_scene_overrides(doc, spec.overrides);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: {}", spec.source, e.what()));
+        }
         for (std::size_t k = 0; k < spec.axes.size(); ++k) {
             if (!spec.axes[k].scenes.empty()) continue;
             const auto& value = spec.axes[k].values[pick[k]];

@@ -179,3 +179,21 @@ TEST(SweepSpec, ShippedSpecsLoadAndTheConvergenceSpecTimesTheReferenceAlone) {
     EXPECT_EQ(points.front().scene.reference.sampling, PixelSampling::stratified);
     EXPECT_EQ(points.back().scene.reference.sampling, PixelSampling::grid);
 }
+
+// The command line's overrides patch every point's scene before the axes: a field no axis sets
+// takes the override, a field an axis sets keeps the axis's value, and the hash tells the runs apart.
+TEST(SweepSpec, OverridesPatchEveryPointBeforeTheAxes) {
+    const auto document = json::parse(kTwoAxes);
+    const std::vector<SceneOverride> overrides{parse_set_override("camera.width=24"), parse_set_override("material.ior=2.0")};
+    const SweepSpec plain = parse_sweep_spec(document, "sweep.json", ".");
+    const SweepSpec patched = parse_sweep_spec(document, "sweep.json", ".", overrides);
+    const auto points = sweep_points(patched);
+    ASSERT_EQ(points.size(), 6u);
+    for (const auto& p : points) {
+        EXPECT_EQ(p.scene.camera.width, 24);
+        EXPECT_EQ(p.truth.camera.width, 24);
+        EXPECT_NE(p.scene.material().ior, 2.0);  // the ior axis has the last word
+    }
+    EXPECT_NE(plain.hash, patched.hash);
+    EXPECT_THROW(parse_sweep_spec(document, "sweep.json", ".", {parse_set_override("camera.width=0")}), InputError);
+}

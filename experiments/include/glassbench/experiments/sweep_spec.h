@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/scene_overrides.h"
 
 namespace glassbench {
 
@@ -33,6 +34,7 @@ struct SweepSpec {
     int raster_frames = 5;              // frames timed per raster point (median reported), [1, 1000]
     std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
     nlohmann::json truth = nlohmann::json::object();  // reference settings of the ground truth, over the scene's
+    std::vector<SceneOverride> overrides;  // the command line's --set/--size: every point's scene, before the axes
     std::uint64_t hash = 0;             // hash of the whole spec: shards of one sweep share it
 };
 
@@ -44,9 +46,12 @@ struct SweepPoint {
 };
 
 // Reads and validates a sweep spec; every axis value must yield a valid scene (errors name the
-// spec, the axis and the value).
-SweepSpec load_sweep_spec(const std::string& path);
-SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir);
+// spec, the axis and the value). `overrides` patch every point's scene document (the base scene or
+// a scene axis's file) before the axes set their values, so an axis has the last word on its path;
+// they are part of the spec's hash, so shards run with different overrides do not merge.
+SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverride>& overrides = {});
+SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir,
+                           const std::vector<SceneOverride>& overrides = {});
 
 // Every point of the sweep, in index order.
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
