@@ -12,6 +12,7 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "output_options.h"
 #include "scene_options.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/atomic_file.h"
@@ -32,6 +33,7 @@ struct EnvOptions {
     bool error = false;    // print the resampling error on stdout
     int width = 2048;
     int directions = 1 << 20;
+    ImageOutputCli out;    // --exposure/--tonemap of PNG/JPEG exports, --half/--compression of EXR
 };
 
 std::string face_path(const std::string& pattern, const char* suffix) {
@@ -87,6 +89,9 @@ void run_env(const EnvOptions& o) {
         throw InputError("env: give --faces, --equirect, --error and/or --json");
     if (!o.json.empty()) check_output_path(o.json);
     if (o.width < 2 || o.width > 32768) throw InputError(fmt::format("--width: must be in [2, 32768], got {}", o.width));
+    // The encoding of each export, checked against its format before any work (exit 3).
+    const ImageWriteOptions face_write = o.faces.empty() ? ImageWriteOptions{} : image_write_options(o.out, o.faces);
+    const ImageWriteOptions equirect_write = o.equirect.empty() ? ImageWriteOptions{} : image_write_options(o.out, o.equirect);
     if (!o.faces.empty())
         for (const char* s : face_suffixes()) check_image_output_path(face_path(o.faces, s));
     if (!o.equirect.empty()) {
@@ -106,14 +111,14 @@ void run_env(const EnvOptions& o) {
         for (int f = 0; f < 6; ++f) {
             written.push_back(face_path(o.faces, face_suffixes()[f]));
             require_finite(faces[f], "env: face " + written.back());
-            stage_image(batch, written.back(), faces[f]);
+            stage_image(batch, written.back(), faces[f], face_write.display, face_write.exr);
             if (progress) progress(static_cast<int>(written.size()), outputs);
         }
     }
     if (!o.equirect.empty()) {
         const Image equirect = cube_to_equirect(env.cube(), o.width);
         require_finite(equirect, "env: equirect " + o.equirect);
-        stage_image(batch, o.equirect, equirect);
+        stage_image(batch, o.equirect, equirect, equirect_write.display, equirect_write.exr);
         written.push_back(o.equirect);
         if (progress) progress(outputs, outputs);
     }
@@ -141,6 +146,7 @@ void add_env_command(CLI::App& root) {
     cmd->add_option("--json", o->json, "Write the resampling report (face size, memory, error) as JSON (- for stdout)");
     cmd->add_option("--directions", o->directions, "Directions over the sphere for the error, [1024, 2^26]")
         ->check(CLI::Range(1024, 1 << 26));
+    add_image_output_options(cmd, o->out);
     cmd->callback([o] { run_env(*o); });
 }
 

@@ -47,3 +47,22 @@ TEST(EnvCli, NonTwoToOneEquirectIsNoted) {
     fs::remove_all(dir);
 }
 
+
+// PNG exports are tone-mapped like the renderers' (core/image.h): one stop darker halves every
+// linear value before the sRGB encoding, so each 8-bit texel is at most its undimmed value and
+// the brightest ones drop; an EXR export keeps linear floats and may be half.
+TEST(EnvCli, FaceExportsTakeTheExposureAndTheExrChoices) {
+    const std::string dir = make_temp_dir("envcli_tone");
+    const std::string scene = small_scene(dir, R"({"procedural": "direction", "face_size": 16})");
+    ASSERT_EQ(run_glassbench({"env", "--scene", scene, "--faces", dir + "/a.png"}).exit_code, 0);
+    const RunResult dim = run_glassbench({"env", "--scene", scene, "--faces", dir + "/b.png", "--exposure", "-1", "--tonemap", "aces"});
+    ASSERT_EQ(dim.exit_code, 0) << dim.err;
+    const Image a = read_image(dir + "/a_px.png"), b = read_image(dir + "/b_px.png");
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    double sum_a = 0, sum_b = 0;
+    for (std::size_t k = 0; k < a.pixels.size(); ++k) sum_a += a.pixels[k], sum_b += b.pixels[k];
+    EXPECT_LT(sum_b, sum_a);
+    ASSERT_EQ(run_glassbench({"env", "--scene", scene, "--equirect", dir + "/eq.exr", "--width", "32", "--half"}).exit_code, 0);
+    EXPECT_EQ(read_image(dir + "/eq.exr").width, 32);
+    fs::remove_all(dir);
+}
