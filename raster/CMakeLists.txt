@@ -36,6 +36,7 @@ add_library(glassbench_raster STATIC
   src/gl_program.cpp
   src/gl_resources.cpp
   src/cube_probe.cpp
+  src/dynamic_cubes.cpp
   src/render_target.cpp
   src/sphere_geometry.cpp
   src/programs.cpp

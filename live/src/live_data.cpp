@@ -75,6 +75,8 @@ nlohmann::json page_programs(const Scene& scene) {
         // The user's shader needs their text, which the page does not load yet (the live shader
         // editor of issue 19's item 3); the built-ins alone are listed.
         if (method == kUserShaderMethod) continue;
+        // dynamic-cube draws each object's cube map before the frame, which the page does not.
+        if (method == kDynamicCubeMethod) continue;
         s.raster.method = method;
         if (method == "background") {
             programs[method] = to_json(raster_program_source_es300(s));

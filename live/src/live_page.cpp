@@ -133,6 +133,10 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
     s.reference.sampling = PixelSampling::grid;  // at spp 1: the pixel centres the page draws
     if (!s.material().normal_map.image.empty())
         throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
+    // The page draws one pass per frame; dynamic-cube needs six more per object before it.
+    if (s.raster.method == kDynamicCubeMethod)
+        throw InputError(fmt::format("{}: raster.method: the live page cannot draw {} (it renders no cube maps per frame)", scene.source,
+                                     kDynamicCubeMethod));
     // The page's shaders draw the one sphere of the scene's uniforms; several objects or a mesh
     // would be missing from the page while its references show them.
     if (!s.single_sphere())

@@ -3,7 +3,8 @@
 // colour = F cReflected + (1 - F) cRefracted, still one refraction (the exit is ignored). Each
 // channel uses its own index (u_channel_ior). A mirror material reflects everything.
 // --method parallax is this program with GB_PARALLAX: both lookups corrected for a nearby
-// environment (env_from, sphere_common.glsl).
+// environment (env_from, sphere_common.glsl). --method dynamic-cube is it with GB_DYNAMIC_CUBE:
+// both lookups in the object's own cube map of the other objects.
 uniform vec3 u_channel_ior;
 uniform float u_ior_outside;
 uniform int u_mirror;

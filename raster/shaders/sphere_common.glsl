@@ -22,12 +22,23 @@ vec3 env(vec3 d) {
 uniform vec3 u_env_center;
 uniform float u_env_distance;
 
+#ifdef GB_DYNAMIC_CUBE
+// The object's own cube map (method dynamic-cube): the rest of the scene rendered this frame from
+// the object's centre along world axes, so it is looked up without the environment's rotation.
+uniform samplerCube u_dynamic_cube;
+#endif
+
 // Radiance arriving along the unit d at the surface point p. The seed's programs and every method
 // but parallax look up d alone, as if the environment were infinitely distant. GB_PARALLAX (Bjorke,
 // "Image-Based Lighting", GPU Gems ch. 19, 2004) intersects the ray with the environment's sphere
 // and looks up the direction from its centre to that point: environment_direction of the scene
 // library (the reference's lookup), in float, with the same cancellation-free root.
+// GB_DYNAMIC_CUBE looks d up in the object's own cube map, which holds the other objects as seen
+// from the object's centre, not from p (the method's projection error, docs/raster.md).
 vec3 env_from(vec3 p, vec3 d) {
+#ifdef GB_DYNAMIC_CUBE
+    return texture(u_dynamic_cube, d).rgb;
+#endif
 #ifdef GB_PARALLAX
     if (u_env_distance > 0.0) {
         vec3 f = p - u_env_center;

@@ -33,20 +33,30 @@ void upload_vec3_mesh(const std::vector<float>& vertices, int floats, const std:
     glBindVertexArray(0);
 }
 
-}  // namespace
-
-unsigned upload_cube_map(const CubeMap& cube, unsigned texture, int unit) {
+// Defines the six size x size faces of `texture` (a new name if 0) from face(f), RGB floats or null,
+// with the renderer's cube sampling; bound to `unit`.
+template <typename Face>
+unsigned define_cube_map(int size, Face&& face, unsigned texture, int unit) {
     if (!texture) glGenTextures(1, &texture);
     glActiveTexture(GL_TEXTURE0 + unit);
     glBindTexture(GL_TEXTURE_CUBE_MAP, texture);
     for (int f = 0; f < 6; ++f)
-        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, cube.size(), cube.size(), 0, GL_RGB, GL_FLOAT,
-                     cube.face_data(f).data());
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA32F, size, size, 0, GL_RGB, GL_FLOAT, face(f));
     set_filtering(GL_TEXTURE_CUBE_MAP, Filter::linear);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     return texture;
+}
+
+}  // namespace
+
+unsigned upload_cube_map(const CubeMap& cube, unsigned texture, int unit) {
+    return define_cube_map(cube.size(), [&](int f) { return cube.face_data(f).data(); }, texture, unit);
+}
+
+unsigned empty_cube_map(int size, int unit) {
+    return define_cube_map(size, [](int) { return static_cast<const float*>(nullptr); }, 0, unit);
 }
 
 unsigned upload_texture_2d(int width, int height, const float* rgb, Filter filter, bool repeat_s, int unit) {

@@ -12,6 +12,9 @@ namespace glassbench::raster_detail {
 // GL_TEXTURE_CUBE_MAP_SEAMLESS. Texel row 0 of a face (t = 0, cube_map.h) is the first row GL
 // reads. Returns `texture`, or a new texture name if it is 0; binds it to texture unit `unit`.
 unsigned upload_cube_map(const CubeMap& cube, unsigned texture, int unit);
+// A new cube map of six size x size RGBA32F faces, undefined until drawn into, sampled as above;
+// bound to `unit`.
+unsigned empty_cube_map(int size, int unit);
 
 enum class Filter { linear, nearest };
 

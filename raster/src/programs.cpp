@@ -41,6 +41,7 @@ std::string defines(const Scene& scene, std::size_t object) {
     add(o.material.dispersion.has_value(), "GB_DISPERSION");
     add(o.material.polarization == Polarization::average, "GB_POLARIZATION_AVERAGE");
     add(scene.raster.method == "parallax", "GB_PARALLAX");
+    add(scene.raster.method == kDynamicCubeMethod, "GB_DYNAMIC_CUBE");
     return d;
 }
 
@@ -50,10 +51,6 @@ glm::dmat4 m_tex(const Camera& camera, const glm::dmat4& projection) {
     return glm::dmat4(glm::transpose(glm::dmat3(camera.view()))) * glm::inverse(projection);
 }
 
-glm::dmat4 projection(const Scene& scene, const std::vector<TriangleMesh>* meshes, const Camera& camera) {
-    const DepthRange depth = depth_range(object_bounds(scene, meshes), camera.eye());
-    return camera.projection(depth.near_plane, depth.far_plane);
-}
 
 // Window coordinates (gl_FragCoord: pixel centres at half-integers, row 0 at the bottom) to clip
 // coordinates, so u_fragcoord_to_ray = M_tex * this turns a fragment position into its eye ray.
@@ -120,7 +117,15 @@ namespace glassbench {
 CameraUniforms raster_camera_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     using namespace raster_detail;
     const Camera camera(scene.camera);
-    const glm::dmat4 proj = projection(scene, meshes, camera);
+    return camera_uniforms(camera, depth_range(object_bounds(scene, meshes), camera.eye()));
+}
+
+}  // namespace glassbench
+
+namespace glassbench::raster_detail {
+
+CameraUniforms camera_uniforms(const Camera& camera, const DepthRange& depth) {
+    const glm::dmat4 proj = camera.projection(depth.near_plane, depth.far_plane);
     CameraUniforms c;
     c.tex = glm::mat4(m_tex(camera, proj));
     c.view_projection = glm::mat4(proj * camera.view());
@@ -128,10 +133,6 @@ CameraUniforms raster_camera_uniforms(const Scene& scene, const std::vector<Tria
     c.eye = glm::vec3(camera.eye());
     return c;
 }
-
-}  // namespace glassbench
-
-namespace glassbench::raster_detail {
 
 StageSource background_vertex(ShaderTarget target) { return stage(target, "", {"background.vert"}); }
 
@@ -153,8 +154,10 @@ StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t
         s.user_at = 5;
         return s;
     }
-    // parallax is fresnel-exact with its lookups corrected (GB_PARALLAX, defines()).
-    const std::string program = scene.raster.method == "parallax" ? "fresnel-exact" : scene.raster.method;
+    // parallax and dynamic-cube are fresnel-exact with their lookups replaced (GB_PARALLAX,
+    // GB_DYNAMIC_CUBE, defines()).
+    const bool variant = scene.raster.method == "parallax" || scene.raster.method == kDynamicCubeMethod;
+    const std::string program = variant ? "fresnel-exact" : scene.raster.method;
     std::string method = "method_" + program + ".glsl";
     std::replace(method.begin(), method.end(), '-', '_');
     return stage(target, defines(scene, object),
@@ -173,14 +176,18 @@ void set_background_uniforms(const GlProgram& program, const CameraUniforms& cam
     program.set("u_env", kEnvUnit);
 }
 
+void set_camera_uniforms(const GlProgram& program, const CameraUniforms& c) {
+    program.set("u_view_projection", c.view_projection);
+    program.set("u_fragcoord_to_ray", c.fragcoord_to_ray);
+    program.set("u_eye", c.eye);
+}
+
 void set_sphere_uniforms(const GlProgram& program, const Scene& scene, std::size_t object, const CameraUniforms& c,
                          const glm::mat3& world_to_env) {
     const ObjectSettings& o = scene.objects.at(object);
     const auto& m = o.material;
     const glm::dvec3 ior = m.channel_ior();
-    program.set("u_view_projection", c.view_projection);
-    program.set("u_fragcoord_to_ray", c.fragcoord_to_ray);
-    program.set("u_eye", c.eye);
+    set_camera_uniforms(program, c);
     program.set("u_center", glm::vec3(o.sphere.center));  // read by sphere programs only
     program.set("u_radius", static_cast<float>(o.sphere.radius));
     program.set("u_world_to_env", world_to_env);
@@ -188,6 +195,7 @@ void set_sphere_uniforms(const GlProgram& program, const Scene& scene, std::size
     program.set("u_env_center", glm::vec3(scene.environment.center));
     program.set("u_env_distance", scene.environment.finite() ? static_cast<float>(scene.environment.distance) : 0.0f);
     program.set("u_normal_map", kNormalMapUnit);
+    program.set("u_dynamic_cube", kDynamicCubeUnit);
     program.set("u_normal_strength", static_cast<float>(m.normal_map.strength));
     program.set("u_fresnel_approx", glm::vec3(m.fresnel_approx.bias, m.fresnel_approx.scale, m.fresnel_approx.power));
     program.set("u_eta_ratio", static_cast<float>(m.ior_outside / m.ior));

@@ -10,7 +10,9 @@
 
 #include "gl_program.h"
 #include "glassbench/raster/raster.h"
+#include "glassbench/scene/camera.h"
 #include "glassbench/scene/scene.h"
+#include "sphere_geometry.h"
 
 namespace glassbench::raster_detail {
 
@@ -30,13 +32,22 @@ StageSource sphere_fragment(const Scene& scene, ShaderTarget target, std::size_t
 // (comments aside) defines a function of that name returning vec3.
 void check_user_shade_defined(const UserShader& user);
 
-// Texture units the programs sample: the environment cube map and the normal map.
+// Texture units the programs sample: the environment cube map, the normal map and method
+// dynamic-cube's cube map of the drawn object.
 constexpr int kEnvUnit = 0;
 constexpr int kNormalMapUnit = 1;
+constexpr int kDynamicCubeUnit = 2;
+
+// The camera uniforms of `camera` with the given near and far planes (raster_camera_uniforms, and
+// the views from an object's centre that fill its dynamic cube).
+CameraUniforms camera_uniforms(const Camera& camera, const DepthRange& depth);
 
 // Sets the background program's uniforms for the scene's camera (u_tex = seed section 2.2's
 // M_tex, from raster_camera_uniforms) and the environment rotation.
 void set_background_uniforms(const GlProgram& program, const CameraUniforms& camera, const glm::mat3& world_to_env);
+// Sets the uniforms of a sphere program that depend on the view: u_view_projection,
+// u_fragcoord_to_ray and u_eye.
+void set_camera_uniforms(const GlProgram& program, const CameraUniforms& camera);
 // Sets every uniform an object's program reads, from the scene's camera (`camera`, whose depth range
 // spans every object), object `object`'s sphere and material, the raster settings and the
 // environment rotation.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "dynamic_cubes.h"
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gl_resources.h"
@@ -95,14 +96,6 @@ void unpack_frame(const std::vector<float>& rgba, int samples, Image& image) {
 
 }  // namespace
 
-// One object's pass: its program and geometry.
-struct ObjectPass {
-    std::size_t object = 0;
-    std::unique_ptr<GlProgram> program;
-    unsigned vao = 0, buffers[2] = {0, 0};
-    int indices = 0;
-};
-
 // sphere-exact follows its chords through the sphere in closed form: it has no mesh to follow.
 void check_methods(const Scene& scene) {
     if (scene.raster.method != "sphere-exact") return;
@@ -125,6 +118,8 @@ struct RasterRenderer::Impl {
     std::unique_ptr<RenderTarget> target;
     std::unique_ptr<GlProgram> background;
     std::vector<ObjectPass> passes;  // one per object, in the scene's order (none for "background")
+    std::unique_ptr<DynamicCubes> dynamic;  // method dynamic-cube's cube maps, drawn before each frame
+    CameraUniforms frame_camera;            // the frame's view, as set_uniforms last set it
     unsigned bg_vao = 0, bg_vbo = 0;
     unsigned env_texture = 0, normal_texture = 0;
     glm::mat3 world_to_env{1.0f};
@@ -142,6 +137,7 @@ struct RasterRenderer::Impl {
 
 RasterRenderer::Impl::~Impl() {
     context.make_current();
+    dynamic.reset();
     background.reset();
     for (ObjectPass& p : passes) {
         p.program.reset();
@@ -187,12 +183,14 @@ void RasterRenderer::Impl::build_programs() {
     for (ObjectPass& p : passes)
         p.program = std::make_unique<GlProgram>(scene.raster.method, sphere_vertex(ShaderTarget::gl45),
                                                 sphere_fragment(scene, ShaderTarget::gl45, p.object, user_shader));
+    if (dynamic) dynamic->build_programs(scene);
 }
 
 void RasterRenderer::Impl::set_uniforms() {
-    const CameraUniforms c = raster_camera_uniforms(scene, meshes);
-    set_background_uniforms(*background, c, world_to_env);
-    for (const ObjectPass& p : passes) set_sphere_uniforms(*p.program, scene, p.object, c, world_to_env);
+    frame_camera = raster_camera_uniforms(scene, meshes);
+    set_background_uniforms(*background, frame_camera, world_to_env);
+    for (const ObjectPass& p : passes) set_sphere_uniforms(*p.program, scene, p.object, frame_camera, world_to_env);
+    if (dynamic) dynamic->set_uniforms(scene, world_to_env);
 }
 
 void RasterRenderer::Impl::draw_objects() {
@@ -210,6 +208,10 @@ void RasterRenderer::Impl::draw_objects() {
         if (per_sample) {
             glEnable(GL_SAMPLE_SHADING);
             glMinSampleShading(1.0f);
+        }
+        if (dynamic) {
+            glActiveTexture(GL_TEXTURE0 + kDynamicCubeUnit);
+            glBindTexture(GL_TEXTURE_CUBE_MAP, dynamic->texture(p.object));
         }
         p.program->use();
         glBindVertexArray(p.vao);
@@ -231,6 +233,8 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RenderAssets& assets) :
     m_impl->user_shader = assets.user_shader;
     m_impl->upload_geometry();
     m_impl->upload_normal_map();
+    if (frame.raster.method == kDynamicCubeMethod)
+        m_impl->dynamic = std::make_unique<DynamicCubes>(frame, assets.meshes, m_impl->passes, m_impl->context.limits().max_cube_map_size);
     m_impl->target = std::make_unique<RenderTarget>(frame.camera.width, frame.camera.height, frame.raster.msaa);
     set_environment(assets.environment);
 }
@@ -278,6 +282,7 @@ void RasterRenderer::render_into(Image& image) {
         impl.set_uniforms();
         impl.uniforms_stale = false;
     }
+    if (impl.dynamic) impl.dynamic->render(impl.passes, *impl.background, impl.bg_vao, impl.frame_camera);
     impl.target->begin();
     glDisable(GL_DEPTH_TEST);
     impl.background->use();

@@ -228,6 +228,11 @@ void parse_raster(const JsonReader& r, RasterSettings& s) {
     s.bounces = static_cast<int>(r.integer("bounces", s.bounces, kBouncesRange.lo, kBouncesRange.hi));
     s.shader = r.string("shader", s.shader);
     if (r.has("shader") && s.shader.empty()) r.fail("shader", "must be a GLSL file path");
+    const JsonReader cube = r.object("dynamic_cube");
+    DynamicCubeSettings& d = s.dynamic_cube;
+    d.size = static_cast<int>(cube.integer("size", d.size, kDynamicCubeSizeRange.lo, kDynamicCubeSizeRange.hi));
+    d.depth = static_cast<int>(cube.integer("depth", d.depth, kDynamicCubeDepthRange.lo, kDynamicCubeDepthRange.hi));
+    cube.finish();
     r.finish();
 }
 
@@ -340,8 +345,10 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"geometry", geometry(s.raster.geometry)},
                     {"guard_tir", s.raster.guard_tir}, {"bounces", s.raster.bounces}}},
     };
-    // Written only when set, so a scene without a shader keeps its JSON (and hash).
+    // Written only when set (or not the default), so a scene without them keeps its JSON (and hash).
     if (!s.raster.shader.empty()) j["raster"]["shader"] = s.raster.shader;
+    if (!(s.raster.dynamic_cube == DynamicCubeSettings{}))
+        j["raster"]["dynamic_cube"] = {{"size", s.raster.dynamic_cube.size}, {"depth", s.raster.dynamic_cube.depth}};
     // One sphere is written as the top-level sphere and material, so its JSON (and hash) is what it
     // was before scenes held several objects.
     if (s.single_sphere()) {

@@ -195,6 +195,8 @@ void check_raster(const Checker& c, const Scene& s) {
     if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4) c.fail("raster.msaa", fmt::format("must be 1, 2 or 4, got {}", r.msaa));
     c.range("raster.ssaa", r.ssaa, kSsaaRange);
     c.range("raster.bounces", r.bounces, kBouncesRange);
+    c.range("raster.dynamic_cube.size", r.dynamic_cube.size, kDynamicCubeSizeRange);
+    c.range("raster.dynamic_cube.depth", r.dynamic_cube.depth, kDynamicCubeDepthRange);
     const long long side = std::max(s.camera.width, s.camera.height) * static_cast<long long>(r.ssaa);
     if (side > kImageSideRange.hi)
         c.fail("raster.ssaa", fmt::format("{} x {}x{} pixels exceeds {} pixels per side", r.ssaa, s.camera.width,
@@ -274,7 +276,7 @@ void check_precision(const Scene& scene, const std::vector<ObjectBounds>& bounds
 const std::vector<std::string>& raster_method_names() {
     static const std::vector<std::string> names = {"background", "normal", "reflect", "refract", "fresnel",
                                                    "dispersion", "fresnel-exact", "sphere-exact", "parallax",
-                                                   kUserShaderMethod};
+                                                   kDynamicCubeMethod, kUserShaderMethod};
     return names;
 }
 

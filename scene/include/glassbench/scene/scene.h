@@ -134,6 +134,15 @@ struct ReferenceSettings {
     unsigned long long seed = 0;   // RNG key for jitter and path sampling
 };
 
+// Settings of method dynamic-cube (docs/raster.md): each object's own cube map of the rest of the
+// scene, rendered from its centre every frame. Limits: kDynamicCubeSizeRange, kDynamicCubeDepthRange.
+struct DynamicCubeSettings {
+    int size = 256;  // texels per side of each face, [1, 2048]
+    int depth = 1;   // cube levels, [1, 8]: 1 = the other objects in a cube shade with the environment,
+                     // k = with their own cubes of level k - 1
+    bool operator==(const DynamicCubeSettings& o) const { return size == o.size && depth == o.depth; }
+};
+
 // Settings of the raster approximation (raster/); the CLI may override them.
 struct RasterSettings {
     std::string method = "fresnel";  // program name, see docs/raster.md
@@ -146,6 +155,7 @@ struct RasterSettings {
     std::string shader;              // the user's GLSL file that method "shader" draws with (relative to
                                      // the scene's directory); "" = none. Kept with another method, so
                                      // a method list can hold "shader" beside the built-ins
+    DynamicCubeSettings dynamic_cube;  // method dynamic-cube's cube maps; kept with another method
 };
 
 struct Scene {

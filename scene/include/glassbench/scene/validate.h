@@ -28,6 +28,10 @@ inline constexpr IntRange kSeedRange{0, 1LL << 53};    // reference.seed (exact 
 inline constexpr IntRange kMsaaRange{1, 4};            // raster.msaa: 1, 2 or 4
 inline constexpr IntRange kSsaaRange{1, 16};           // raster.ssaa, per side
 inline constexpr IntRange kBouncesRange{0, 4096};      // raster.bounces
+// raster.dynamic_cube.size, texels per face side: a 2048 cube is 384 MiB as RGBA32F, and the raster
+// holds one per object (two from depth 2 on) within its 4 GiB of render targets.
+inline constexpr IntRange kDynamicCubeSizeRange{1, 2048};
+inline constexpr IntRange kDynamicCubeDepthRange{1, 8};  // raster.dynamic_cube.depth, cube levels
 inline constexpr int kMaxObjects = 64;                 // objects in a scene
 inline constexpr double kMaxEnvironmentDistance = 1e12;  // environment.distance, scene units
 inline constexpr double kMaxNormalStrength = 16.0;     // material.normal_map.strength, [0, 16]
@@ -59,10 +63,13 @@ inline constexpr long long kMaxSceneTriangles = 2LL * 4096 * 2047;
 
 // The raster programs (docs/raster.md), in the order charts and tables list them: background (no
 // sphere), the seed's normal, reflect, refract, fresnel, dispersion, then fresnel-exact,
-// sphere-exact, the field's fix for a nearby environment, parallax, and last the user's own shader.
+// sphere-exact, the field's fix for a nearby environment, parallax, its fix for the other objects,
+// dynamic-cube, and last the user's own shader.
 const std::vector<std::string>& raster_method_names();
 // The method that draws with the user's GLSL file, raster.shader (docs/raster.md "Your own shader").
 inline constexpr const char* kUserShaderMethod = "shader";
+// The method that shades each object from its own cube map of the rest of the scene (raster.dynamic_cube).
+inline constexpr const char* kDynamicCubeMethod = "dynamic-cube";
 // The method name that stands for the reference itself in sweeps (a point rendered by the
 // reference at its own settings, compared with the truth); a scene may name it, the raster not.
 inline constexpr const char* kReferenceMethod = "reference";
