@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -15,13 +16,16 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include "dynamic_cubes.h"
 #include "gl_context.h"
 #include "gl_program.h"
 #include "gl_resources.h"
+#include "glassbench/core/error.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/triangle_mesh.h"
+#include "glassbench/scene/validate.h"
 #include "programs.h"
 #include "shader_sources.h"
 #include "sphere_geometry.h"
@@ -85,8 +89,8 @@ layout(location = 0) out vec4 o_colour;
 void main() { o_colour = vec4(shade(v_position, normalize(v_normal)), 1.0); }
 )";
 
-std::string bare_sphere_fragment(const Scene& scene) {
-    StageSource stage = sphere_fragment(scene, ShaderTarget::gl45);
+std::string bare_sphere_fragment(const Scene& scene, std::size_t object) {
+    StageSource stage = sphere_fragment(scene, ShaderTarget::gl45, object);
     // Everything but the raster's surface reconstruction and its two-output main().
     stage.files.erase(std::remove_if(stage.files.begin(), stage.files.end(),
                                      [](const std::string& f) { return f == "surface.glsl" || f == "sphere_main.glsl"; }),
@@ -94,44 +98,54 @@ std::string bare_sphere_fragment(const Scene& scene) {
     return assemble(stage) + kBareSphereMain;
 }
 
+// One object of the bare frame: an indexed mesh, position and normal interleaved, the normal
+// interpolated by the rasteriser, and the method's program. For dynamic-cube also the fresnel-exact
+// program that the cubes draw it with and its cube map.
+struct BareObject {
+    unsigned vao = 0, buffers[2] = {0, 0};
+    GLsizei indices = 0;
+    std::unique_ptr<GlProgram> program, level1;
+    unsigned cube = 0;
+    std::array<CameraUniforms, 6> faces;  // the views from its centre
+};
+
 // A plain GL program drawing the raster's frame for `scene`: one RGBA32F colour attachment (alpha =
 // coverage) and a depth buffer, multisampled as the scene asks and resolved by one blit, cleared,
-// background quad, indexed sphere mesh (no sphere for the background method), one glReadPixels as
-// float. Set-up uses glassbench's helpers; frame() is GL calls only.
+// background quad, each object's indexed mesh (none for the background method), one glReadPixels as
+// float. For dynamic-cube (depth 1) first each object's cube: per face, a depth clear, the
+// background quad and the other objects with fresnel-exact. Set-up uses glassbench's helpers;
+// frame() is GL calls only.
 class BareFrame {
 public:
-    // `triangles`: what the object pass draws (the scene's UV sphere when null).
+    // `triangles`: what a one-object scene's pass draws (the scene's UV spheres when null).
     BareFrame(const Scene& scene, const Environment& env, const TriangleMesh* triangles = nullptr)
-        : m_size(scene.camera.width), m_samples(scene.raster.msaa) {
-        const GpuMesh mesh = gpu_mesh(triangles ? *triangles : uv_sphere_mesh(scene.sphere()));
-        m_indices = static_cast<GLsizei>(mesh.indices.size());
+        : m_size(scene.camera.width), m_samples(scene.raster.msaa), m_cube_size(scene.raster.dynamic_cube.size) {
         upload_background_quad(m_bg_vao, m_bg_vbo);
-        // Indexed, position and normal interleaved, the normal interpolated by the rasteriser.
-        upload_indexed_mesh(mesh, m_vao, m_buffers);
-        upload_cube_map(env.cube(), 0, 0);
+        upload_cube_map(env.cube(), 0, kEnvUnit);
         m_background = std::make_unique<GlProgram>("bare background", assemble(background_vertex(ShaderTarget::gl45)),
                                                    std::string(shader_source("prelude_gl45.glsl")) + kBareBackgroundFragment);
-        set_background_uniforms(*m_background, raster_camera_uniforms(scene, m_meshes(triangles)), env.world_to_env());
-        if (scene.raster.method != "background") {
-            m_sphere = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene));
-            set_sphere_uniforms(*m_sphere, scene, 0, raster_camera_uniforms(scene, m_meshes(triangles)), env.world_to_env());
-        }
+        m_camera = raster_camera_uniforms(scene, m_meshes(triangles));
+        set_background_uniforms(*m_background, m_camera, env.world_to_env());
+        if (scene.raster.method != "background")
+            for (std::size_t i = 0; i < scene.objects.size(); ++i) add_object(scene, i, triangles, env);
+        if (scene.raster.method == kDynamicCubeMethod) make_cubes(scene);
         make_targets();
         m_pixels.resize(static_cast<std::size_t>(m_size) * m_size * 4);
         check_gl("bare program set-up");
     }
     ~BareFrame() {
         m_context.make_current();
-        glDeleteFramebuffers(2, m_fbo);
-        glDeleteRenderbuffers(3, m_rb);
+        glDeleteFramebuffers(3, m_fbo);
+        glDeleteRenderbuffers(4, m_rb);
         m_background.reset();
-        m_sphere.reset();
+        m_objects.clear();
     }
     BareFrame(const BareFrame&) = delete;
     BareFrame& operator=(const BareFrame&) = delete;
 
     void frame() {
         m_context.make_current();
+        if (m_cube_fbo_used) cube_passes();
         glBindFramebuffer(GL_FRAMEBUFFER, m_fbo[0]);
         glViewport(0, 0, m_size, m_size);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -139,11 +153,13 @@ public:
         m_background->use();
         glBindVertexArray(m_bg_vao);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-        if (m_sphere) {
-            glEnable(GL_DEPTH_TEST);
-            m_sphere->use();
-            glBindVertexArray(m_vao);
-            glDrawElements(GL_TRIANGLES, m_indices, GL_UNSIGNED_INT, nullptr);
+        glEnable(GL_DEPTH_TEST);
+        glActiveTexture(GL_TEXTURE0 + kDynamicCubeUnit);
+        for (const BareObject& o : m_objects) {
+            if (o.cube) glBindTexture(GL_TEXTURE_CUBE_MAP, o.cube);
+            o.program->use();
+            glBindVertexArray(o.vao);
+            glDrawElements(GL_TRIANGLES, o.indices, GL_UNSIGNED_INT, nullptr);
         }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo[0]);
         if (m_samples > 1) {
@@ -156,6 +172,60 @@ public:
     }
 
 private:
+    void add_object(const Scene& scene, std::size_t i, const TriangleMesh* triangles, const Environment& env) {
+        BareObject& o = m_objects.emplace_back();
+        const GpuMesh mesh = gpu_mesh(triangles ? *triangles : uv_sphere_mesh(scene.objects[i].sphere));
+        o.indices = static_cast<GLsizei>(mesh.indices.size());
+        upload_indexed_mesh(mesh, o.vao, o.buffers);
+        o.program = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene, i));
+        set_sphere_uniforms(*o.program, scene, i, m_camera, env.world_to_env());
+        if (scene.raster.method != kDynamicCubeMethod) return;
+        Scene exact = scene;
+        exact.raster.method = "fresnel-exact";
+        o.level1 = std::make_unique<GlProgram>("bare level 1", kBareSphereVertex, bare_sphere_fragment(exact, i));
+        set_sphere_uniforms(*o.level1, exact, i, m_camera, env.world_to_env());
+        std::vector<SphereSettings> others;
+        for (std::size_t j = 0; j < scene.objects.size(); ++j)
+            if (j != i) others.push_back(scene.objects[j].sphere);
+        o.faces = cube_face_uniforms(scene.objects[i].sphere.center, m_cube_size, others);
+        o.cube = empty_cube_map(m_cube_size, kDynamicCubeUnit);
+    }
+
+    void make_cubes(const Scene& scene) {
+        if (scene.raster.dynamic_cube.depth != 1) throw Error("bench: the bare dynamic-cube frame draws depth 1 only");
+        glGenFramebuffers(1, &m_fbo[2]);
+        glGenRenderbuffers(1, &m_rb[3]);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_fbo[2]);
+        glBindRenderbuffer(GL_RENDERBUFFER, m_rb[3]);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, m_cube_size, m_cube_size);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_rb[3]);
+        m_cube_fbo_used = true;
+    }
+
+    void cube_passes() {
+        glBindFramebuffer(GL_FRAMEBUFFER, m_fbo[2]);
+        glViewport(0, 0, m_cube_size, m_cube_size);
+        for (const BareObject& viewer : m_objects)
+            for (int f = 0; f < 6; ++f) {
+                glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, viewer.cube, 0);
+                glClear(GL_DEPTH_BUFFER_BIT);
+                glDisable(GL_DEPTH_TEST);
+                m_background->set("u_tex", viewer.faces[f].tex);
+                m_background->use();
+                glBindVertexArray(m_bg_vao);
+                glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+                glEnable(GL_DEPTH_TEST);
+                for (const BareObject& o : m_objects) {
+                    if (&o == &viewer) continue;
+                    set_camera_uniforms(*o.level1, viewer.faces[f]);
+                    o.level1->use();
+                    glBindVertexArray(o.vao);
+                    glDrawElements(GL_TRIANGLES, o.indices, GL_UNSIGNED_INT, nullptr);
+                }
+            }
+        m_background->set("u_tex", m_camera.tex);
+    }
+
     void make_targets() {
         glGenFramebuffers(2, m_fbo);
         glGenRenderbuffers(3, m_rb);
@@ -183,11 +253,13 @@ private:
 
     GlContext m_context;
     std::vector<TriangleMesh> m_mesh_list;
-    int m_size, m_samples;
-    GLsizei m_indices = 0;
-    unsigned m_bg_vao = 0, m_bg_vbo = 0, m_vao = 0, m_buffers[2] = {0, 0};
-    std::unique_ptr<GlProgram> m_background, m_sphere;
-    GLuint m_fbo[2] = {0, 0}, m_rb[3] = {0, 0, 0};
+    int m_size, m_samples, m_cube_size;
+    bool m_cube_fbo_used = false;
+    CameraUniforms m_camera;
+    unsigned m_bg_vao = 0, m_bg_vbo = 0;
+    std::unique_ptr<GlProgram> m_background;
+    std::vector<BareObject> m_objects;
+    GLuint m_fbo[3] = {0, 0, 0}, m_rb[4] = {0, 0, 0, 0};  // frame, resolve, cube face
     std::vector<float> m_pixels;
 };
 
@@ -240,6 +312,21 @@ void BM_RasterTorus100k(benchmark::State& state, const std::string& method) {
     time_pairs(state, renderer, bare);
 }
 
+// glass_beside_chrome (a glass and a mirror sphere side by side) with fresnel-exact or
+// dynamic-cube at cube size `cube` (depth 1), against a bare program doing the same passes.
+void BM_RasterPair(benchmark::State& state, const std::string& method) {
+    static const Scene pair = load_scene(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes/glass_beside_chrome.json");
+    static const Environment env = Environment::load(pair);
+    Scene s = pair;
+    s.camera.width = s.camera.height = static_cast<int>(state.range(0));
+    s.raster.msaa = static_cast<int>(state.range(1));
+    s.raster.method = method;
+    s.raster.dynamic_cube.size = static_cast<int>(state.range(2));
+    RasterRenderer renderer(s, env);
+    BareFrame bare(s, env);
+    time_pairs(state, renderer, bare);
+}
+
 void time_pairs(benchmark::State& state, RasterRenderer& renderer, BareFrame& bare) {
     Image image;
     const auto raster_frame = [&] { renderer.render_into(image); benchmark::DoNotOptimize(image.pixels.data()); };
@@ -283,6 +370,13 @@ GLASSBENCH_RASTER_FRAME(fresnel, "fresnel");
 GLASSBENCH_RASTER_FRAME(dispersion, "dispersion");
 GLASSBENCH_RASTER_FRAME(fresnel_exact, "fresnel-exact");
 GLASSBENCH_RASTER_FRAME(sphere_exact, "sphere-exact");
+void pair_args(benchmark::internal::Benchmark* b, const std::vector<int>& cubes) {
+    b->ArgNames({"size", "msaa", "cube"});
+    for (const int cube : cubes) b->Args({512, 1, cube})->Args({512, 4, cube});
+    b->Unit(benchmark::kMillisecond)->Iterations(kPairs512)->UseManualTime();
+}
+BENCHMARK_CAPTURE(BM_RasterPair, fresnel_exact, std::string("fresnel-exact"))->Apply([](auto* b) { pair_args(b, {256}); });
+BENCHMARK_CAPTURE(BM_RasterPair, dynamic_cube, std::string("dynamic-cube"))->Apply([](auto* b) { pair_args(b, {128, 256, 512}); });
 BENCHMARK_CAPTURE(BM_RasterTorus100k, fresnel, std::string("fresnel"))->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
 BENCHMARK_CAPTURE(BM_RasterTorus100k, fresnel_exact, std::string("fresnel-exact"))->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
 
