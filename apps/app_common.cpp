@@ -17,17 +17,7 @@ void require_finite(const Image& image, const std::string& what) {
 
 Environment load_environment_noted(const Scene& scene) {
     Environment env = Environment::load(scene);
-    const auto& r = env.report();
-    const EnvironmentSettings& e = scene.environment;
-    // The file the notes are about: the equirect, or the first face (faces are loaded as one set).
-    const std::string& given = e.kind == EnvironmentKind::faces ? e.faces[0] : e.equirect;
-    const std::string file = resolve_path(scene, given);
-    if (r.clamped_negative > 0)
-        note_once(file, fmt::format("environment: {}: {} negative texel value(s) (down to {}) clamped to 0", given,
-                                    r.clamped_negative, r.min_value));
-    if (r.equirect_width > 0 && r.equirect_width != 2 * r.equirect_height)
-        note_once(file, fmt::format("environment: {} is {}x{}, not 2:1; it is stretched over the whole sphere as a lat-long map",
-                                    given, r.equirect_width, r.equirect_height));
+    for (const EnvironmentNote& n : environment_notes(scene, env)) note_once(n.file, n.message);
     return env;
 }
 

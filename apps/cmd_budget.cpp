@@ -8,6 +8,7 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "diagnostics.h"
 #include "scene_options.h"
 #include "glassbench/experiments/budget.h"
 #include "glassbench/core/atomic_file.h"
@@ -25,7 +26,9 @@ void run_budget_command(const BudgetCliOptions& o) {
     check_output_directory(o.budget.out_dir);
     const Scene scene = load_scene_cli(o.scene);
     CreatedDirectory dir(o.budget.out_dir);  // removed again if the budget fails
-    const auto budget = run_budget(scene, o.budget);
+    BudgetOptions options = o.budget;
+    options.note = note_once;
+    const auto budget = run_budget(scene, options);
     dir.keep();
     fmt::print("{:<40} {:>12} {:>10}\n", "step", "error", "share %");
     for (const auto& step : budget["steps"])

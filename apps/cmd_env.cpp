@@ -89,11 +89,11 @@ void run_env(const EnvOptions& o) {
         throw InputError("env: give --faces, --equirect, --error and/or --json");
     if (!o.json.empty()) check_output_path(o.json);
     if (o.width < 2 || o.width > 32768) throw InputError(fmt::format("--width: must be in [2, 32768], got {}", o.width));
-    // The encoding of each export, checked against its format before any work (exit 3).
-    const ImageWriteOptions face_write = o.faces.empty() ? ImageWriteOptions{} : image_write_options(o.out, o.faces);
-    const ImageWriteOptions equirect_write = o.equirect.empty() ? ImageWriteOptions{} : image_write_options(o.out, o.equirect);
     if (!o.faces.empty())
         for (const char* s : face_suffixes()) check_image_output_path(face_path(o.faces, s));
+    // The encoding of each export, checked against its format before any work (exit 3).
+    const ImageWriteOptions face_write = o.faces.empty() ? ImageWriteOptions{} : image_write_options(o.out, face_path(o.faces, "px"));
+    const ImageWriteOptions equirect_write = o.equirect.empty() ? ImageWriteOptions{} : image_write_options(o.out, o.equirect);
     if (!o.equirect.empty()) {
         check_image_output_path(o.equirect);
         check_memory_budget(static_cast<std::uint64_t>(o.width) * (o.width / 2), 3 * sizeof(float),

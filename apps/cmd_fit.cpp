@@ -8,6 +8,7 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "diagnostics.h"
 #include "scene_options.h"
 #include "glassbench/experiments/fit.h"
 #include "glassbench/core/atomic_file.h"
@@ -25,7 +26,9 @@ void run_fit_command(const FitCliOptions& o) {
     check_output_directory(o.fit.out_dir);
     const Scene scene = load_scene_cli(o.scene);
     CreatedDirectory dir(o.fit.out_dir);  // removed again if the fit fails
-    const auto fit = run_fit(scene, o.fit);
+    FitOptions options = o.fit;
+    options.note = note_once;
+    const auto fit = run_fit(scene, options);
     dir.keep();
     fmt::print("| IOR | seed error | Schlick error | fitted error | bias | scale | power |\n|---|---|---|---|---|---|---|\n");
     for (const auto& row : fit["fits"]) {

@@ -12,6 +12,7 @@
 #include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
+#include "diagnostics.h"
 #include "glassbench/core/atomic_file.h"
 #include "glassbench/core/error.h"
 #include "glassbench/core/json_file.h"
@@ -62,6 +63,7 @@ void run_sweep_command(const SweepCliOptions& o) {
     SweepOptions options;
     options.out_dir = o.out_dir;
     parse_shard(o.shard, options.shard, options.shards);
+    options.note = note_once;
     const SweepSpec spec = load_spec_cli(o);
     const auto bar = progress_bar("sweep");
     options.progress = [&](std::size_t done, std::size_t total, const std::string&) {

@@ -148,6 +148,7 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     const std::vector<SweepPoint> ladder = budget_ladder(scene, options);
     EvaluationSettings settings;
     settings.raster_frames = options.raster_frames;
+    settings.note = options.note;
     // The rungs are a sweep of their own in out_dir/budget, so a sweep in out_dir keeps its points.
     const std::string work = options.out_dir + "/budget";
     CreatedDirectory work_dir(work);  // a first run that fails leaves no budget/points behind

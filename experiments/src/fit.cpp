@@ -96,7 +96,7 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
     check_options(scene, options);
     const std::string work = options.out_dir + "/fit";  // the references, apart from a sweep's in out_dir
     fs::create_directories(work + "/ref");
-    sweep_detail::AssetCache assets_cache;
+    sweep_detail::AssetCache assets_cache(options.note);
     ojson table = ojson::array();
     for (double ior : options.iors) {
         Scene s = scene;

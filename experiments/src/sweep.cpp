@@ -48,7 +48,11 @@ RenderAssets AssetCache::get(const Scene& scene) {
     key.erase("center");
     key["base_dir"] = base_dir;
     auto& env = m_envs[key.dump()];
-    if (!env) env = std::make_unique<Environment>(Environment::load(scene));
+    if (!env) {
+        env = std::make_unique<Environment>(Environment::load(scene));
+        if (m_note)
+            for (const EnvironmentNote& n : environment_notes(scene, *env)) m_note(n.file, n.message);
+    }
     const std::vector<TriangleMesh>* placed = meshes(scene, file, base_dir);
     const UserShader* shader = user_shader(scene);
     if (!scene.material().normal_map.enabled()) return {*env, nullptr, placed, shader};
@@ -262,7 +266,7 @@ void write_results(const ojson& results, const std::string& out_dir, const std::
 ojson evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir, const EvaluationSettings& settings,
                       const std::function<void(std::size_t, std::size_t, const std::string&)>& progress) {
     fs::create_directories(out_dir + "/ref");
-    AssetCache assets;
+    AssetCache assets(settings.note);
     ojson rows = ojson::array();
     for (std::size_t k = 0; k < points.size(); ++k) {
         rows.push_back(run_point(settings, points[k], out_dir, assets));
@@ -279,7 +283,7 @@ ojson run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     for (const auto& p : points)
         if (p.scene.raster.method != reference_method())
             check_raster_method(p.scene.raster.method, p.scene, fmt::format("{}: point {}: raster.method", spec.source, p.index));
-    const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds}, options.progress);
+    const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds, options.note}, options.progress);
     ojson results{{"spec", spec_json(spec)}, {"shard", {{"index", options.shard}, {"count", options.shards}}}, {"rows", rows}};
     const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
     write_results(results, options.out_dir, stem);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/compare/comparison.h"
+#include "glassbench/experiments/sweep.h"
 #include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/core/image.h"
@@ -23,6 +24,8 @@ namespace glassbench::sweep_detail {
 // user shader by every point naming the same file.
 class AssetCache {
 public:
+    // `note` receives each environment's notes when it is first loaded (null: dropped).
+    explicit AssetCache(NoteSink note = {}) : m_note(std::move(note)) {}
     RenderAssets get(const Scene& scene);
 
 private:
@@ -30,6 +33,7 @@ private:
     std::map<std::string, std::unique_ptr<NormalMap>> m_normal_maps;
     std::map<std::string, std::unique_ptr<std::vector<TriangleMesh>>> m_meshes;
     std::map<std::string, std::unique_ptr<UserShader>> m_user_shaders;
+    NoteSink m_note;
     const std::vector<TriangleMesh>* meshes(const Scene& scene, const nlohmann::json& file, const std::string& base_dir);
     const UserShader* user_shader(const Scene& scene);
 };

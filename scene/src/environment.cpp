@@ -389,3 +389,23 @@ ResamplingError resampling_error(const Environment& environment, std::size_t cou
 }
 
 }  // namespace glassbench
+
+namespace glassbench {
+
+std::vector<EnvironmentNote> environment_notes(const Scene& scene, const Environment& env) {
+    const EnvironmentReport& r = env.report();
+    const EnvironmentSettings& e = scene.environment;
+    // The file the notes are about: the equirect, or the first face (faces are loaded as one set).
+    const std::string& given = e.kind == EnvironmentKind::faces ? e.faces[0] : e.equirect;
+    const std::string file = given.empty() ? std::string() : resolve_path(scene, given);
+    std::vector<EnvironmentNote> notes;
+    if (r.clamped_negative > 0)
+        notes.push_back({file, fmt::format("environment: {}: {} negative texel value(s) (down to {}) clamped to 0", given,
+                                           r.clamped_negative, r.min_value)});
+    if (r.equirect_width > 0 && r.equirect_width != 2 * r.equirect_height)
+        notes.push_back({file, fmt::format("environment: {} is {}x{}, not 2:1; it is stretched over the whole sphere as a lat-long map",
+                                           given, r.equirect_width, r.equirect_height)});
+    return notes;
+}
+
+}  // namespace glassbench

@@ -81,3 +81,24 @@ TEST(CliHabits, SceneFromStdinWithOverridesRendersAsTheEditedFile) {
     EXPECT_EQ(ia.pixels, ib.pixels);
     fs::remove_all(dir);
 }
+
+// A sweep loads the environment through the experiments library, which hands its notes to the app:
+// the courtyard's clamped negative texels are told once, though both points (two indices, one
+// environment file) read it.
+TEST(CliHabits, SweepTellsAnEnvironmentsNoteOncePerFile) {
+    const std::string dir = make_temp_dir("habits_sweep");
+    const nlohmann::json spec = {
+        {"scene", {{"camera", {{"width", 8}, {"height", 8}}},
+                   {"environment", {{"equirect", GLASSBENCH_SOURCE_DIR "/assets/env/courtyard.exr"}, {"face_size", 16}}}}},
+        {"truth", {{"spp", 1}}},
+        {"raster_frames", 1},
+        {"axes", {{{"path", "material.ior"}, {"values", {1.3, 1.5}}}}}};
+    write_file(dir + "/spec.json", spec.dump());
+    const RunResult r = run_glassbench({"sweep", dir + "/spec.json", "-o", dir + "/out"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string note = "negative texel value(s)";
+    const auto first = r.err.find(note);
+    ASSERT_NE(first, std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(note, first + 1), std::string::npos) << r.err;
+    fs::remove_all(dir);
+}

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/scene/scene.h"
+#include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_spec.h"
 
 namespace glassbench {
@@ -22,6 +23,7 @@ struct BudgetOptions {
     int truth_spp = 16;    // samples per pixel of the reference (a perfect square)
     int raster_frames = 3; // timed frames per rung (median), >= 1
     int size = 0;          // image width and height, pixels, [0, 4096] (0: the scene's)
+    NoteSink note;         // the environment's notes (sweep.h), once it is loaded
 };
 
 // The rungs, in order (index = rung): 0 the resampling floor, 1 the seed's fresnel, then the

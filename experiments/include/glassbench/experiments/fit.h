@@ -12,6 +12,7 @@
 
 #include "glassbench/scene/assets.h"
 #include "glassbench/core/image.h"
+#include "glassbench/experiments/sweep.h"
 #include "glassbench/scene/scene.h"
 
 namespace glassbench {
@@ -21,6 +22,7 @@ struct FitOptions {
     std::vector<double> iors{1.1, 1.2, 1.33, 1.45, 1.52, 1.6, 1.8, 2.0, 2.2, 2.4};  // sphere indices fitted
     int truth_spp = 16;         // reference samples per pixel (a perfect square)
     int max_evaluations = 120;  // Nelder–Mead objective calls per IOR (each renders one frame)
+    NoteSink note;              // the environment's notes (sweep.h), once it is loaded
 };
 
 // Schlick's approximation (Schlick, Computer Graphics Forum 13(3), 1994): R0 = ((n1 − n2)/(n1 + n2))²,

@@ -16,12 +16,17 @@
 
 namespace glassbench {
 
+// Where the experiments hand what their inputs' loading found (environment_notes): the app prints
+// each once per file; null drops them.
+using NoteSink = std::function<void(const std::string& file, const std::string& message)>;
+
 struct SweepOptions {
     std::string out_dir;   // results, images and the reference cache go here; must exist
     int shard = 0;         // this process runs the points with index % shards == shard
     int shards = 1;        // number of shards, >= 1
     // Called after each point with (points done, points in this shard, a short description).
     std::function<void(std::size_t, std::size_t, const std::string&)> progress;
+    NoteSink note;  // each loaded environment's notes (EvaluationSettings::note)
 };
 
 // Name of the pseudo-method that measures the reference itself (at the point's reference settings)
@@ -39,6 +44,7 @@ void match_footprints(Scene& truth, Scene& approx);
 struct EvaluationSettings {
     int raster_frames = 5;                            // timed frames per raster point (median), >= 1
     std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
+    NoteSink note;                                    // each loaded environment's notes
 };
 
 // Renders, times and compares each point as a sweep does and returns one row per point (the row

@@ -30,6 +30,17 @@ struct EnvironmentReport {
     int equirect_height = 0;           // warns unless it is 2:1, the lat-long aspect
 };
 
+// One thing worth telling the user about a loaded environment, and the input file it is about (the
+// equirect, or the first of six faces), so an app prints it once per file however often it loads.
+struct EnvironmentNote {
+    std::string file;     // the resolved path of the input
+    std::string message;  // one line, naming the file as the scene gives it
+};
+
+class Environment;
+// The notes of `env` as loaded for `scene`: negative texels clamped, an equirect that is not 2:1.
+std::vector<EnvironmentNote> environment_notes(const Scene& scene, const Environment& env);
+
 class Environment {
 public:
     // Reads the scene's source (an equirect image, six faces, a procedural or a constant). The cube
