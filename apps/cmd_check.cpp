@@ -105,7 +105,7 @@ void add_threshold_options(CLI::App* cmd, InlineThresholds& t) {
         ->check(finite_number());
     cmd->add_option("--warnpercent", t.warn_percent, "Percentage of pixels allowed over --warn (default 0)")->check(finite_number());
     cmd->add_option("--metric", t.map, "Map of --fail/--warn and of the artifacts' heatmaps (default abs: mean |d| of R, G, B)");
-    cmd->add_option("--region", t.region, "Region of --fail/--warn: image (default), object, background, silhouette");
+    cmd->add_option("--region", t.region, "Region of --fail/--warn: image (default), object, background, silhouette, object.<k> (several objects)");
 }
 
 }  // namespace

@@ -40,7 +40,11 @@ Bound read_bound(const nlohmann::json& j, const std::string& source, const std::
     b.where = where;
     if (!r.has("region")) r.fail("region", "missing");
     if (!r.has("quantity")) r.fail("quantity", "missing");
-    b.region = r.choice("region", "", region_names());
+    b.region = r.string("region", "");
+    // Which objects an image has is known only once it is read: check_bounds refuses an object
+    // region the image lacks.
+    if (!is_region_name(b.region))
+        r.fail("region", fmt::format("must be one of {}, got \"{}\"", region_name_list(), b.region));
     b.quantity = r.string("quantity", "");
     if (!is_quantity_name(b.quantity))
         r.fail("quantity", "unknown quantity \"" + b.quantity + "\" (see docs/compare.md)");
@@ -83,9 +87,8 @@ void check_percent(const char* option, double p) {
 
 std::vector<Bound> inline_bounds(const InlineThresholds& t) {
     map_index(t.map);
-    const auto& regions = region_names();
-    if (std::find(regions.begin(), regions.end(), t.region) == regions.end())
-        throw InputError(fmt::format("--region: unknown region '{}' (one of: {})", t.region, fmt::join(regions, ", ")));
+    if (!is_region_name(t.region))
+        throw InputError(fmt::format("--region: unknown region '{}' (one of: {})", t.region, region_name_list()));
     check_threshold("--fail", t.fail);
     check_threshold("--warn", t.warn);
     check_percent("--failpercent", t.fail_percent);
@@ -167,9 +170,7 @@ CheckResult check_bounds(const Bounds& bounds, const Comparison& c) {
         const RegionStats* rs = c.find_region(b.region);
         // A file's bound is named by its place in the file; a command-line threshold by its option.
         const std::string where = b.over ? b.where + " --region" : bounds.path + ": " + b.where + ".region";
-        if (!rs)
-            throw InputError(fmt::format("{}: \"{}\" needs a coverage channel or --mask ({} has none)", where, b.region,
-                                         c.reference.path));
+        if (!rs) throw InputError(fmt::format("{}: \"{}\" {}", where, b.region, c.regions.absence(b.region, c.reference.path)));
         if (rs->pixels == 0) throw InputError(fmt::format("{}: \"{}\" has no pixels in {}", where, b.region, c.reference.path));
         result.results.push_back(evaluate(b, bound_value(b, c, *rs)));
         result.verdict = worst(result.verdict, result.results.back().verdict);

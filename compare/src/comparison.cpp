@@ -68,7 +68,7 @@ float max_luminance(const ColourPlanes& p) {
     return y.empty() ? 0.0f : *std::max_element(y.begin(), y.end());
 }
 
-Regions find_regions(const Image& ref, const Image& test, const Image* mask, const CompareOptions& options) {
+Regions coverage_regions(const Image& ref, const Image& test, const Image* mask, const CompareOptions& options) {
     const int w = ref.width, h = ref.height;
     if (mask) {
         if (mask->width != w || mask->height != h)
@@ -81,7 +81,16 @@ Regions find_regions(const Image& ref, const Image& test, const Image* mask, con
         const Image cov = image->select({"coverage"});
         return regions_from_coverage(cov.pixels, w, h, options.regions, std::string(name) + " channel coverage");
     }
-    return Regions{w, h, {}, "none"};
+    return Regions{w, h, {}, "none", {}, {}};
+}
+
+// The coverage regions, and on a reference of several objects one region per object: the
+// object_id channel is the reference's, the renderer that knows which object a ray hit.
+Regions find_regions(const Image& ref, const Image& test, const Image* mask, const CompareOptions& options,
+                     const std::string& ref_path) {
+    Regions r = coverage_regions(ref, test, mask, options);
+    if (ref.channel_index("object_id") >= 0) add_object_regions(r, ref.select({"object_id"}).pixels, ref_path);
+    return r;
 }
 
 void compute_maps(Comparison& c) {
@@ -102,8 +111,7 @@ void compute_maps(Comparison& c) {
 }
 
 void compute_stats(Comparison& c) {
-    std::vector<std::string> regions{"image"};
-    if (c.regions.available()) regions = region_names();
+    const std::vector<std::string> regions = c.regions.names();
     c.stats.resize(regions.size());
     const std::size_t nmaps = c.maps.maps.size();
     for (std::size_t r = 0; r < regions.size(); ++r) {
@@ -198,10 +206,7 @@ const RegionStats* Comparison::find_region(const std::string& region) const {
 double Comparison::quantity(const std::string& region, const std::string& name) const {
     if (!is_quantity_name(name)) throw InputError("unknown quantity '" + name + "'");
     const RegionStats* rs = find_region(region);
-    if (!rs) {
-        if (!contains(region_names(), region)) throw InputError("unknown region '" + region + "'");
-        throw InputError("region '" + region + "' needs a coverage channel or a mask image");
-    }
+    if (!rs) throw InputError("region '" + region + "' " + regions.absence(region));
     const auto [head, tail] = split_quantity(name);
     if (head == "psnr" || head == "rmse") {
         const double mse = rs->maps[map_index(tail.empty() ? "sq" : "sq." + tail)].mean;
@@ -230,7 +235,7 @@ Comparison compare_images(const Image& reference, const Image& test, InputInfo r
     check_comparable(c.reference, c.test);
     check_finite(c.reference, options);
     check_finite(c.test, options);
-    c.regions = find_regions(reference, test, mask, options);
+    c.regions = find_regions(reference, test, mask, options, c.reference.path);
     c.reference_colour = colour_planes(reference, c.reference.path);
     c.test_colour = colour_planes(test, c.test.path);
     c.excluded_pixels = sanitise(c.reference_colour, c.test_colour, c.valid);

@@ -1,6 +1,11 @@
 #include "glassbench/compare/regions.h"
 
 #include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "glassbench/core/error.h"
 
@@ -11,15 +16,61 @@ const std::vector<std::string>& region_names() {
     return names;
 }
 
+namespace {
+
+constexpr const char* kObjectRegionPrefix = "object.";
+
+std::string object_region_name_pattern() { return std::string(kObjectRegionPrefix) + "<k>"; }
+
+}  // namespace
+
+std::string object_region_name(int id) { return fmt::format("{}{}", kObjectRegionPrefix, id); }
+
+int object_region_id(const std::string& region) {
+    const std::string prefix = kObjectRegionPrefix;
+    if (region.rfind(prefix, 0) != 0) return -1;
+    const std::string digits = region.substr(prefix.size());
+    // One spelling per object, so a bound names a region exactly as the report does.
+    if (digits.empty() || digits.size() > 6 || (digits.size() > 1 && digits[0] == '0')) return -1;
+    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) return -1;
+    return std::stoi(digits);
+}
+
+bool is_region_name(const std::string& region) {
+    const auto& names = region_names();
+    return std::find(names.begin(), names.end(), region) != names.end() || object_region_id(region) >= 0;
+}
+
+std::string region_name_list() { return fmt::format("{}, {}", fmt::join(region_names(), ", "), object_region_name_pattern()); }
+
+std::vector<std::string> Regions::names() const {
+    if (!available()) return {"image"};
+    std::vector<std::string> out{"image", "object"};
+    for (int id : objects) out.push_back(object_region_name(id));
+    out.insert(out.end(), region_names().begin() + 2, region_names().end());
+    return out;
+}
+
+std::string Regions::absence(const std::string& region, const std::string& image) const {
+    if (!is_region_name(region)) return "is not a region name";
+    if (!available()) return fmt::format("needs a coverage channel or --mask ({} has none)", image);
+    return fmt::format("is not a region of {} (its regions: {})", image, fmt::join(names(), ", "));
+}
+
 std::vector<unsigned char> Regions::mask(const std::string& region) const {
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (region == "image") return std::vector<unsigned char>(n, 1);
-    if (!available()) throw InputError("region '" + region + "' needs a coverage channel or a mask image");
-    const auto& names = region_names();
-    const auto it = std::find(names.begin() + 1, names.end(), region);
-    if (it == names.end()) throw InputError("unknown region '" + region + "'");
-    const auto wanted = static_cast<Region>(it - names.begin() - 1);
+    const auto& fixed = region_names();
+    const auto it = std::find(fixed.begin() + 1, fixed.end(), region);
+    const int id = object_region_id(region);
+    const bool has = available() && (it != fixed.end() || std::count(objects.begin(), objects.end(), id) > 0);
+    if (!has) throw InputError("region '" + region + "' " + absence(region));
     std::vector<unsigned char> m(n);
+    if (id >= 0) {
+        for (std::size_t i = 0; i < n; ++i) m[i] = object_ids[i] == id;
+        return m;
+    }
+    const auto wanted = static_cast<Region>(it - fixed.begin() - 1);
     for (std::size_t i = 0; i < n; ++i) m[i] = labels[i] == wanted;
     return m;
 }
@@ -74,10 +125,50 @@ Regions regions_from_coverage(const std::vector<float>& coverage, int width, int
     if (options.silhouette_radius < 0) throw InputError("silhouette radius must be >= 0");
     const auto cls = classify(coverage, options.coverage_epsilon);
     const auto band = dilate(edge_pixels(cls, width, height), width, height, options.silhouette_radius);
-    Regions r{width, height, std::vector<Region>(coverage.size()), std::move(source)};
+    Regions r{width, height, std::vector<Region>(coverage.size()), std::move(source), {}, {}};
     for (std::size_t i = 0; i < coverage.size(); ++i)
         r.labels[i] = band[i] ? Region::silhouette : cls[i] == 2 ? Region::object : Region::background;
     return r;
+}
+
+namespace {
+
+// The ids as integers; -1 for none.
+std::vector<int> object_indices(const std::vector<float>& object_id, int width, const std::string& source) {
+    std::vector<int> ids(object_id.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const float v = object_id[i];
+        if (!(v >= -1.0f && v < 1e6f && v == std::floor(v)))
+            throw InputError(fmt::format("{}: channel object_id: pixel ({}, {}) holds {}, not an object index (an integer >= -1)",
+                                         source, i % width, i / width, v));
+        ids[i] = static_cast<int>(v);
+    }
+    return ids;
+}
+
+// Whether pixel i has a 4-neighbour of another id: where two objects meet.
+bool meets_other(const std::vector<int>& ids, int w, int h, std::size_t i) {
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    return (x > 0 && ids[i - 1] != ids[i]) || (x + 1 < w && ids[i + 1] != ids[i]) ||
+           (y > 0 && ids[i - w] != ids[i]) || (y + 1 < h && ids[i + w] != ids[i]);
+}
+
+}  // namespace
+
+void add_object_regions(Regions& regions, const std::vector<float>& object_id, const std::string& source) {
+    if (!regions.available()) return;
+    if (object_id.size() != regions.labels.size())
+        throw Error(fmt::format("{}: object_id has {} pixels, the regions {}", source, object_id.size(), regions.labels.size()));
+    const std::vector<int> ids = object_indices(object_id, regions.width, source);
+    std::set<int> seen;
+    for (int id : ids)
+        if (id >= 0) seen.insert(id);
+    if (seen.size() < 2) return;  // one object: its region is "object", and the report stays as it was
+    regions.objects.assign(seen.begin(), seen.end());
+    regions.object_ids.assign(ids.size(), -1);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        if (regions.labels[i] == Region::object && !meets_other(ids, regions.width, regions.height, i))
+            regions.object_ids[i] = ids[i];
 }
 
 std::vector<float> mask_coverage(const Image& mask) {

@@ -6,6 +6,7 @@ glassbench_add_test(compare_tests
   flip_test.cpp
   heatmap_test.cpp
   metrics_test.cpp
+  object_regions_test.cpp
   regions_test.cpp
   ssim_test.cpp
   statistics_test.cpp

@@ -35,8 +35,7 @@ const Comparison& fixed_comparison() {
 bool finite_or_absent(const std::optional<double>& v) { return !v || std::isfinite(*v); }
 
 void check_loaded(const Bound& b) {
-    const auto& regions = region_names();
-    if (std::find(regions.begin(), regions.end(), b.region) == regions.end()) fuzz::finding("unknown region loaded", b.region);
+    if (!is_region_name(b.region)) fuzz::finding("unknown region loaded", b.region);
     if (!is_quantity_name(b.quantity)) fuzz::finding("unknown quantity loaded", b.quantity);
     if (!b.warn_above && !b.fail_above && !b.warn_below && !b.fail_below) fuzz::finding("a bound without limits loaded", b.where);
     for (const auto* v : {&b.warn_above, &b.fail_above, &b.warn_below, &b.fail_below})

@@ -18,7 +18,7 @@ namespace glassbench {
 
 struct Bound {
     std::string where;                 // position in the file, e.g. "bounds[2]", for messages
-    std::string region;                // "image", "object", "background" or "silhouette"
+    std::string region;                // a name is_region_name() accepts, e.g. "object" or "object.1"
     std::string quantity;              // a name accepted by is_quantity_name(), e.g. "flip.mean"
     std::optional<double> warn_above;  // warn when value > warn_above
     std::optional<double> fail_above;  // fail when value > fail_above
@@ -38,7 +38,7 @@ struct Bounds {
 // fails when its value exceeds `fail`, the pair fails when more than fail_percent % of the
 // region's pixels do; likewise for warn.
 struct InlineThresholds {
-    std::string region = "image";  // one of region_names()
+    std::string region = "image";  // a name is_region_name() accepts
     std::string map = "abs";       // one of map_names()
     std::optional<double> fail, warn;
     double fail_percent = 0, warn_percent = 0;
@@ -83,7 +83,8 @@ struct CheckResult {
 };
 
 // Evaluates every bound on the comparison. A bound on a region the comparison lacks (no coverage
-// or mask) or that has no pixels is bad input (InputError), not a pass.
+// or mask, or an object the reference does not show) or that has no pixels is bad input
+// (InputError naming the bound's file and field), not a pass.
 CheckResult check_bounds(const Bounds& bounds, const Comparison& comparison);
 
 // One line per bound, each with its value and limits, and a summary line.

@@ -1,6 +1,6 @@
 // Comparison of a test image against a reference: reads both (any format OIIO reads), checks that
 // they are comparable, computes every per-pixel map (metrics.h, flip.h, ssim.h), the regions
-// (regions.h) and the statistics of every map in every region (statistics.h).
+// (regions.h; per object from the reference's object_id channel) and the statistics of every map in every region (statistics.h).
 // Depends on the foundation's image IO.
 #pragma once
 
@@ -43,7 +43,7 @@ struct InputInfo {
 };
 
 struct RegionStats {
-    std::string region;          // "image", "object", "background" or "silhouette"
+    std::string region;          // one of Regions::names(): "image", "object", "object.<k>", "background", "silhouette"
     std::size_t pixels = 0;      // pixels in the region that were not excluded
     std::vector<MapStats> maps;  // parallel to ErrorMaps::maps
 };
@@ -61,7 +61,7 @@ struct Comparison {
     Regions regions;                     // empty labels when no coverage or mask was available
     std::vector<unsigned char> valid;    // 1 for pixels in the statistics, 0 for excluded ones
     std::size_t excluded_pixels = 0;     // pixels with NaN/Inf in either input (NonFinite::exclude)
-    std::vector<RegionStats> stats;      // "image" first, then object, background, silhouette if available
+    std::vector<RegionStats> stats;      // in regions.names() order: "image" first, then object, object.<k>, ... if available
 
     const RegionStats* find_region(const std::string& region) const;
     // A named statistic (see quantity_names()) in a region; throws InputError if either is unknown.
