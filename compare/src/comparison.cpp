@@ -89,7 +89,7 @@ Regions coverage_regions(const Image& ref, const Image& test, const Image* mask,
 Regions find_regions(const Image& ref, const Image& test, const Image* mask, const CompareOptions& options,
                      const std::string& ref_path) {
     Regions r = coverage_regions(ref, test, mask, options);
-    if (ref.channel_index("object_id") >= 0) add_object_regions(r, ref.select({"object_id"}).pixels, ref_path);
+    if (ref.channel_index("object_id") >= 0) add_object_regions(r, ref.select({"object_id"}).pixels, options.regions, ref_path);
     return r;
 }
 

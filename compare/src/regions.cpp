@@ -146,29 +146,42 @@ std::vector<int> object_indices(const std::vector<float>& object_id, int width, 
     return ids;
 }
 
-// Whether pixel i has a 4-neighbour of another id: where two objects meet.
-bool meets_other(const std::vector<int>& ids, int w, int h, std::size_t i) {
-    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
-    return (x > 0 && ids[i - 1] != ids[i]) || (x + 1 < w && ids[i + 1] != ids[i]) ||
-           (y > 0 && ids[i - w] != ids[i]) || (y + 1 < h && ids[i + w] != ids[i]);
+// Pixels of an object with a 4-neighbour of another object: both sides of where two objects meet
+// (where one meets nothing, the coverage's silhouette band already applies).
+std::vector<unsigned char> id_edges(const std::vector<int>& ids, int w, int h) {
+    std::vector<unsigned char> edge(ids.size());
+    const auto other = [&](std::size_t i, std::size_t j) { return ids[j] >= 0 && ids[j] != ids[i]; };
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+        edge[i] = ids[i] >= 0 && ((x > 0 && other(i, i - 1)) || (x + 1 < w && other(i, i + 1)) ||
+                                  (y > 0 && other(i, i - w)) || (y + 1 < h && other(i, i + w)));
+    }
+    return edge;
 }
 
 }  // namespace
 
-void add_object_regions(Regions& regions, const std::vector<float>& object_id, const std::string& source) {
+void add_object_regions(Regions& regions, const std::vector<float>& object_id, const RegionOptions& options,
+                        const std::string& source) {
     if (!regions.available()) return;
     if (object_id.size() != regions.labels.size())
         throw Error(fmt::format("{}: object_id has {} pixels, the regions {}", source, object_id.size(), regions.labels.size()));
-    const std::vector<int> ids = object_indices(object_id, regions.width, source);
+    const int w = regions.width, h = regions.height;
+    const std::vector<int> ids = object_indices(object_id, w, source);
     std::set<int> seen;
     for (int id : ids)
         if (id >= 0) seen.insert(id);
     if (seen.size() < 2) return;  // one object: its region is "object", and the report stays as it was
+    // Where one object stands in front of another, coverage is full across the front one's rim, so
+    // no silhouette band keeps that rim out of "object"; the band about the id edges does, as the
+    // silhouette band does where the object meets the background. One pixel wider: an id edge
+    // pixel is often mixed, as a partial pixel would be, and the coverage band's edge takes the
+    // partial pixel and the full one beside it.
+    const auto seam = dilate(id_edges(ids, w, h), w, h, options.silhouette_radius + 1);
     regions.objects.assign(seen.begin(), seen.end());
     regions.object_ids.assign(ids.size(), -1);
     for (std::size_t i = 0; i < ids.size(); ++i)
-        if (regions.labels[i] == Region::object && !meets_other(ids, regions.width, regions.height, i))
-            regions.object_ids[i] = ids[i];
+        if (regions.labels[i] == Region::object && !seam[i]) regions.object_ids[i] = ids[i];
 }
 
 std::vector<float> mask_coverage(const Image& mask) {

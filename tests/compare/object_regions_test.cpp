@@ -88,16 +88,18 @@ TEST(ObjectRegions, SingleObjectImageKeepsTheFourRegionsAndItsJson) {
     EXPECT_EQ(comparison_json(c)["regions"].dump(), comparison_json(plain)["regions"].dump());
 }
 
-TEST(ObjectRegions, PixelsWhereTwoObjectsMeetBelongToNoObjectRegion) {
+TEST(ObjectRegions, PixelsNearWhereTwoObjectsMeetBelongToNoObjectRegion) {
     // Two squares side by side, touching at x = 16: coverage is full across, so no silhouette
-    // separates them, but a pixel on either side of the seam may hold samples of both.
+    // separates them, but a pixel on either side of the seam may hold samples of both, and the
+    // rim of the front one is as grazing as at the background. The id edge (x = 15, 16) widened
+    // by the silhouette radius (2) plus one is kept out of both: x in [12, 19].
     const auto touching = [](int x, int y) { return y < 4 || y >= 16 || x < 4 || x >= 28 ? -1 : x < 16 ? 0 : 1; };
     const Comparison c = compare(two_object_reference(touching), test::solid_rgb(kWidth, kHeight, 0.5f, 0.5f, 0.5f));
     const auto object = c.regions.mask("object"), zero = c.regions.mask("object.0"), one = c.regions.mask("object.1");
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * kWidth + x;
-            const bool seam = x == 15 || x == 16;
+            const bool seam = x >= 12 && x <= 19;
             EXPECT_EQ(zero[i] + one[i], object[i] && !seam ? 1 : 0) << x << "," << y;
             if (zero[i]) {
                 EXPECT_EQ(touching(x, y), 0);

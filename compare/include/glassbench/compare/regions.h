@@ -64,12 +64,17 @@ Regions regions_from_coverage(const std::vector<float>& coverage, int width, int
 
 // Adds the per-object regions when more than one object id appears in `object_id` (the
 // reference's channel: per pixel the object most of its samples hit first, -1 for none).
-// "object.<k>" is the object region's pixels whose id is k and whose 4-neighbours all have id k:
-// a pixel where two objects meet may hold samples of both although its id names one, so it is in
-// "object" but in no per-object region. Silhouette pixels are in none either (partial pixels' id
-// names an object most of whose samples may have missed). Throws InputError naming `source` for
-// an id that is not an integer >= -1.
-void add_object_regions(Regions& regions, const std::vector<float>& object_id, const std::string& source);
+// "object.<k>" is the object region's pixels whose id is k and that lie farther than
+// options.silhouette_radius + 1 (Chebyshev) from every id edge (a pixel of an object with a
+// 4-neighbour of another object): where one object stands before another, coverage is full across
+// its rim, and this seam band keeps that rim out of its region as the silhouette band does against
+// the background (one pixel wider, as an id edge pixel stands for the mixed pixel a partial pixel
+// would be, and the coverage band's edges take the partial pixel and the full one beside it). Seam
+// pixels stay in "object", in no per-object region; silhouette pixels are in none either (a
+// partial pixel's id names the object most of its hitting samples hit, however many missed).
+// Throws InputError naming `source` for an id that is not an integer >= -1.
+void add_object_regions(Regions& regions, const std::vector<float>& object_id, const RegionOptions& options,
+                        const std::string& source);
 
 // The coverage a mask image stands for: its channel "coverage", else "A", else its first channel.
 std::vector<float> mask_coverage(const Image& mask);
