@@ -67,11 +67,11 @@ constexpr const char* kResidualCause = "beyond the cube map (best rung)";
 std::string resampling_step(int face_size) { return fmt::format("environment resampling (face_size {})", face_size); }
 
 double rung_error(const ojson& row) {
-    const ojson::json_pointer p(sweep_error_pointer());
-    if (!row.contains(p) || !row[p].is_number())
-        throw InputError(fmt::format("budget: rung '{}' has no object-region error (no sphere pixels?)",
-                                     row["params"]["step"].get<std::string>()));
-    return row[p].get<double>();
+    const double e = sweep_error(row);
+    if (!std::isfinite(e))
+        throw InputError(fmt::format("budget: rung '{}' has no {}-region error (no sphere pixels?)",
+                                     row["params"]["step"].get<std::string>(), sweep_error_region(row)));
+    return e;
 }
 
 }  // namespace
@@ -167,7 +167,7 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     }
     bars.push_back({kResidualCause, shares.residual});
     ojson budget{{"scene", scene.source},
-                 {"metric", "object region mean |error| of linear R, G, B (stats.object.abs.mean)"},
+                 {"metric", fmt::format("{0} region mean |error| of linear R, G, B (stats.{0}.abs.mean)", sweep_error_region(rows[0]))},
                  {"truth_spp", options.truth_spp},
                  {"total_error", errors[1]},
                  {"residual", {{"error", errors.back() - errors[0]}, {"share_percent", shares.residual},

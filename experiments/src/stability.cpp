@@ -155,8 +155,7 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     if (count("undefined") > 0) out.push_back("undefined directions");
     const double object = row["stats"].contains("object") ? row["stats"]["object"].value("pixels", 0.0) : 0.0;
     if (object > 0 && count("fresnel_clamped") > o.clamp_fraction * object) out.push_back("clamp saturation");
-    const ojson::json_pointer e(sweep_error_pointer());
-    const double error = row.contains(e) && row[e].is_number() ? row[e].get<double>() : NAN;
+    const double error = sweep_error(row);
     if (error > o.error_threshold) out.push_back("error over threshold");
     if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
     // Along a growth axis nothing but the axis's value changes, so what the error gains over the
@@ -317,22 +316,20 @@ ojson failing_ranges(const std::vector<const ojson*>& points) {
 // The method's error at the baseline of the growth axis `axis` (infinity if it has none).
 double baseline_error(const ojson& rows, const std::string& method, const std::string& axis) {
     const GrowthAxis* g = growth_axis(axis);
-    const ojson::json_pointer e(sweep_error_pointer());
     if (!g) return INFINITY;
     for (const auto& row : rows)
         if (row["method"] == method && row["params"]["axis"] == axis && value_text(row["params"][axis_key(axis)]) == g->baseline &&
-            row.contains(e) && row[e].is_number())
-            return row[e].get<double>();
+            std::isfinite(sweep_error(row)))
+            return sweep_error(row);
     return INFINITY;
 }
 
 double finest_error(const ojson& rows, const std::string& method) {
     double best_segments = -1, error = INFINITY;
-    const ojson::json_pointer e(sweep_error_pointer());
     for (const auto& row : rows)
-        if (row["method"] == method && row["params"]["axis"] == "tessellation" && row.contains(e) && row[e].is_number()) {
+        if (row["method"] == method && row["params"]["axis"] == "tessellation" && std::isfinite(sweep_error(row))) {
             const double seg = row["params"]["sphere.tessellation.segments"];
-            if (seg > best_segments) best_segments = seg, error = row[e].get<double>();
+            if (seg > best_segments) best_segments = seg, error = sweep_error(row);
         }
     return error;
 }
@@ -362,9 +359,11 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
         const std::string key = axis_key(axis);
         const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
         write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
-        const ojson::json_pointer e(sweep_error_pointer());
+        const ojson::json_pointer e(sweep_error_pointer(row));
+        // The region says whose error it is: the subject's alone beside a neighbour (object.0).
         table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
                          {"counts", row["counts"]}, {"error", row.contains(e) ? row[e] : ojson(nullptr)},
+                         {"error_region", sweep_error_region(row)},
                          {"fails", reasons(row, options, finest[method], baseline_error(rows, method, axis))}, {"failure_map", map}});
     }
     ojson summary = ojson::object();

@@ -144,10 +144,13 @@ ojson counts_json(const Image& image) {
 
 Comparison compare_to_truth(const Image& truth, const Image& approx, const std::string& truth_path,
                             const std::string& approx_path, const std::vector<double>& thresholds) {
-    // Both renderers write colour and coverage; the rest of their channels differ by design.
+    // Both renderers write colour and coverage; the rest of their channels differ by design. The
+    // truth's object_id comes along: on a scene of several objects it gives each its region.
     const std::vector<std::string> compared{"R", "G", "B", "coverage"};
-    const Image truth_rgb = truth.select(compared), approx_rgb = approx.select(compared);
-    const InputInfo ref_info{truth_path, truth_rgb.width, truth_rgb.height, compared, true};
+    std::vector<std::string> truth_channels = compared;
+    if (truth.channel_index("object_id") >= 0) truth_channels.push_back("object_id");
+    const Image truth_rgb = truth.select(truth_channels), approx_rgb = approx.select(compared);
+    const InputInfo ref_info{truth_path, truth_rgb.width, truth_rgb.height, truth_channels, true};
     const InputInfo test_info{approx_path, approx_rgb.width, approx_rgb.height, compared, true};
     CompareOptions options;
     options.stats.thresholds = thresholds;

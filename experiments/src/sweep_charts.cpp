@@ -10,7 +10,29 @@
 
 #include <fmt/format.h>
 
+#include "glassbench/compare/regions.h"
+
 namespace glassbench {
+
+std::string sweep_error_region(const nlohmann::ordered_json& row) {
+    const std::string subject = object_region_name(0);
+    const nlohmann::ordered_json::json_pointer at("/stats/" + subject);
+    return row.contains(at) ? subject : "object";
+}
+
+std::string sweep_error_pointer(const nlohmann::ordered_json& row) { return "/stats/" + sweep_error_region(row) + "/abs/mean"; }
+
+double sweep_error(const nlohmann::ordered_json& row) {
+    const nlohmann::ordered_json::json_pointer p(sweep_error_pointer(row));
+    return row.contains(p) && row[p].is_number() ? row[p].get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string sweep_error_label(const nlohmann::ordered_json& rows, const std::string& qualifier) {
+    std::string who = "object";
+    for (const auto& row : rows)
+        if (sweep_error_region(row) != "object") who = "subject (" + sweep_error_region(row) + ")";
+    return who + " mean |error|" + qualifier + " (linear radiance)";
+}
 
 namespace {
 
@@ -28,7 +50,7 @@ double number_at(const ojson& row, const std::string& pointer) {
     return row.contains(p) && row[p].is_number() ? row[p].get<double>() : kNaN;
 }
 
-double error_of(const ojson& row) { return number_at(row, sweep_error_pointer()); }
+double error_of(const ojson& row) { return sweep_error(row); }
 
 // The legend entry of a row: its method and every parameter not in `excluded` (those vary along
 // the x axis or are the method itself), so rows differing in another axis get their own series.
@@ -113,7 +135,7 @@ Chart ior_chart(const ojson& rows, double threshold) {
         for (const auto& [x, at] : failing) samples.emplace_back(x, at == methods);
         for (auto& r : failure_ranges(samples, label + " fail")) shaded.push_back(r);
     }
-    return error_vs_ior_chart(std::move(series), std::move(shaded), "object mean |error| (linear radiance)");
+    return error_vs_ior_chart(std::move(series), std::move(shaded), sweep_error_label(rows));
 }
 
 Chart convergence(const ojson& rows) {
@@ -137,7 +159,7 @@ Chart convergence(const ojson& rows) {
         slope.x0 = first->points.front().x;
         slope.y_at_x0 = first->points.front().y;
     }
-    return convergence_chart(std::move(series), slope, "object mean |error| vs truth (linear radiance)");
+    return convergence_chart(std::move(series), slope, sweep_error_label(rows, " vs truth"));
 }
 
 // The reference's error over the whole image (the pixel footprint's noise is everywhere, not only
@@ -179,7 +201,7 @@ Chart tessellation(const ojson& rows) {
         return r.contains(geometry) && r[geometry] == "analytic" && r.value("method", std::string()) != "reference";
     };
     add_level_lines(series, rows, analytic, excluded, "analytic silhouette");
-    return tessellation_chart(std::move(series), "object mean |error| (linear radiance)");
+    return tessellation_chart(std::move(series), sweep_error_label(rows));
 }
 
 // Error against a numeric parameter `key` whose baseline is a word (`baseline`: "infinite", "none"):
@@ -208,6 +230,19 @@ bool charted(const ojson& rows, const std::string& key, const std::string& basel
     return !numbers.empty() && (numbers.size() > 1 || has_baseline);
 }
 
+// One marker series per method, titled by the method alone (every parameter excluded), its points
+// sorted by time.
+std::vector<ChartSeries> speed_series(const ojson& rows) {
+    std::set<std::string> params;
+    for (const auto& row : rows)
+        if (row.contains("params"))
+            for (const auto& item : row["params"].items()) params.insert(item.key());
+    const XOf ms = [](const ojson& r) { return number_at(r, "/timings/approx_ms"); };
+    std::vector<ChartSeries> series = grouped(rows, [](const ojson&) { return true; }, ms, params, true);
+    for (auto& s : series) s.lines = false;  // points of one method differ in other axes, not along a curve
+    return series;
+}
+
 bool row_fails(const ojson& row, double threshold) {
     for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
         if (number_at(row, key) > 0) return true;
@@ -220,12 +255,9 @@ bool row_fails(const ojson& row, double threshold) {
 std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     const ojson& rows = results.at("rows");
     std::vector<std::pair<std::string, Chart>> charts;
-    std::vector<ChartSeries> speed;
-    for (auto& s : series_from_rows(nlohmann::json::parse(rows.dump()), "/timings/approx_ms", sweep_error_pointer())) {
-        s.lines = false;  // points of one method differ in other axes, not along a curve
-        speed.push_back(std::move(s));
-    }
-    if (!speed.empty()) charts.emplace_back("01_speed_accuracy", speed_accuracy_chart(std::move(speed), "object mean |error| (linear radiance)"));
+    const std::string error_label = sweep_error_label(rows);
+    std::vector<ChartSeries> speed = speed_series(rows);
+    if (!speed.empty()) charts.emplace_back("01_speed_accuracy", speed_accuracy_chart(std::move(speed), error_label));
     if (varies(rows, relative_ior)) charts.emplace_back("02_error_vs_ior", ior_chart(rows, failure_threshold(results)));
     const auto reference_spp = [](const ojson& r) {
         return r.value("method", std::string()) == "reference" ? number_at(r, "/params/reference.spp") : kNaN;
@@ -236,7 +268,6 @@ std::vector<std::pair<std::string, Chart>> sweep_charts(const ojson& results) {
     }
     if (varies(rows, [](const ojson& r) { return number_at(r, "/scene/triangles"); }))
         charts.emplace_back("04_tessellation", tessellation(rows));
-    const std::string error_label = "object mean |error| (linear radiance)";
     if (charted(rows, "environment.distance", "infinite"))
         charts.emplace_back("07_error_vs_distance", error_vs_distance_chart(against_parameter(rows, "environment.distance", "infinite"), error_label));
     if (charted(rows, "neighbour.gap_radii", "none"))

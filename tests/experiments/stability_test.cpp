@@ -11,12 +11,33 @@
 
 #include "experiment_scenes.h"
 #include "glassbench/core/error.h"
+#include "glassbench/core/json_file.h"
 #include "glassbench/experiments/stability.h"
+#include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/validate.h"
 #include "run_binary.h"
 
 using namespace glassbench;
 namespace fs = std::filesystem;
+
+namespace {
+
+// Options with every axis off, one method, writing to dir: a test turns on the axes it measures.
+StabilityOptions no_axes(const std::string& dir, const std::string& method) {
+    StabilityOptions options;
+    options.out_dir = dir;
+    options.methods = {method};
+    options.iors = {};
+    options.grazing = false;
+    options.segments = {};
+    options.distances = {};
+    options.offsets = {};
+    options.gaps = {};
+    options.shapes = false;
+    return options;
+}
+
+}  // namespace
 
 TEST(StabilityPoints, OneAxisAtATimePerMethod) {
     StabilityOptions options;
@@ -91,15 +112,10 @@ TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
 // baseline exceeds the threshold.
 TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
     const std::string dir = test::make_temp_dir("stability_failures");
-    StabilityOptions options;
-    options.out_dir = dir;
-    options.methods = {"fresnel-exact"};
-    options.iors = {};
-    options.grazing = false;
-    options.segments = {};
-    options.distances = {};
+    StabilityOptions options = no_axes(dir, "fresnel-exact");
     options.offsets = {3};
     options.gaps = {0.25};
+    options.shapes = true;
     options.size = 64;  // the trefoil's tube is ~5 px wide: at 32 px every pixel of it is silhouette
     options.truth_spp = 1;
     options.error_threshold = 0.02;
@@ -116,8 +132,12 @@ TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
             if (r == cause) return true;
         return false;
     };
-    // The object region holds the neighbour's own pixels too, so its mean may rise or fall: the
-    // neighbour must change it.
+    // The neighbour axis reads the subject's region: object.0 beside the chrome sphere, and the
+    // object region of the baseline, whose only object is the subject.
+    EXPECT_EQ((*by.at("neighbour").at("0.25"))["error_region"], "object.0");
+    EXPECT_EQ((*by.at("neighbour").at("none"))["error_region"], "object");
+    EXPECT_EQ((*by.at("offset").at("3"))["error_region"], "object");  // the moved glass is alone
+    // The chrome sphere shows in the glass, which the cube map cannot: the subject's error changes.
     EXPECT_NE(error("neighbour", "0.25"), error("neighbour", "none"));
     // The shapes' errors are their own (a torus's mean error over its pixels can be below the
     // sphere's): only the attribution rule is asserted for them.
@@ -166,3 +186,31 @@ TEST(RunStability, CountsTirForABubbleAndNotForGlass) {
     fs::remove_all(dir);
 }
 
+
+// A real scene of two objects (assets/scenes/glass_beside_chrome.json: the glass subject and a
+// chrome sphere) at 48²: every neighbour point, its baseline included, shows several objects, and
+// the error stability reports is the subject's region's (object.0) in that point's row, not the
+// object region's, which holds the chrome spheres' pixels too.
+TEST(RunStability, NeighbourAxisReportsTheSubjectsRegionOnASceneOfTwoObjects) {
+    const std::string dir = test::make_temp_dir("stability_two_objects");
+    StabilityOptions options = no_axes(dir, "fresnel");
+    options.gaps = {1.0};  // the added chrome sphere clears the scene's own (a smaller gap overlaps it)
+    options.size = 48;
+    options.truth_spp = 1;
+    const auto doc = run_stability(load_scene(GLASSBENCH_SOURCE_DIR "/assets/scenes/glass_beside_chrome.json"), options);
+    const nlohmann::json rows = read_json_file(dir + "/results.json")["rows"];
+    ASSERT_EQ(doc["points"].size(), 2u);  // neighbour none and 1
+    for (const auto& p : doc["points"]) {
+        const auto& stats = rows.at(p["index"].get<std::size_t>())["stats"];
+        EXPECT_EQ(p["error_region"], "object.0");
+        ASSERT_TRUE(stats.contains("object.0"));
+        // The subject's pixels are a part of the object region's, which also holds the chrome's.
+        EXPECT_GT(stats["object.0"]["pixels"].get<double>(), 0.0);
+        EXPECT_LT(stats["object.0"]["pixels"].get<double>(), stats["object"]["pixels"].get<double>());
+        // Exact: the point's error is the number the row's stats hold for the subject's region.
+        EXPECT_EQ(p["error"].get<double>(), stats["object.0"]["abs"]["mean"].get<double>());
+        EXPECT_NE(p["error"].get<double>(), stats["object"]["abs"]["mean"].get<double>());
+    }
+    EXPECT_TRUE(fs::exists(dir + "/charts/08_error_vs_gap.svg"));
+    fs::remove_all(dir);
+}

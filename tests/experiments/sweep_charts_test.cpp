@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "glassbench/experiments/sweep_charts.h"
 
@@ -143,4 +144,35 @@ TEST(SweepCharts, WritesTheChosenChartsIntoDirCharts) {
     for (const auto& svg : written) EXPECT_GT(fs::file_size(svg), 0u);
     EXPECT_TRUE(fs::exists(dir / "charts" / "02_error_vs_ior.png"));
     fs::remove_all(dir);
+}
+
+// A neighbour row's "object" region mixes the subject with its neighbour; its "object.0" is the
+// subject's alone. The baseline (no neighbour, one object) has only "object", the subject's there.
+ojson neighbour_row(const ojson& gap, double mixed, std::optional<double> subject) {
+    ojson r = row("fresnel", {{"axis", "neighbour"}, {"raster.method", "fresnel"}, {"neighbour.gap_radii", gap}}, 3.0, mixed,
+                  glass(1.5));
+    if (subject) r["stats"]["object.0"] = {{"abs", {{"mean", *subject}}}};
+    return r;
+}
+
+TEST(SweepCharts, ErrorVsGapChartsTheSubjectsRegionWhereRowsHaveOne) {
+    const ojson rows = ojson::array({neighbour_row("none", 0.02, std::nullopt), neighbour_row(0.25, 0.5, 0.06),
+                                     neighbour_row(1.0, 0.4, 0.03)});
+    EXPECT_EQ(sweep_error_region(rows[0]), "object");
+    EXPECT_EQ(sweep_error_region(rows[1]), "object.0");
+    EXPECT_EQ(sweep_error_pointer(rows[1]), "/stats/object.0/abs/mean");
+    const auto charts = sweep_charts(ojson{{"rows", rows}});
+    const Chart* gap = find_chart(charts, "08_error_vs_gap");
+    ASSERT_NE(gap, nullptr);
+    EXPECT_EQ(gap->options.y_label, "subject (object.0) mean |error| (linear radiance)");
+    const ChartSeries* line = find_series(*gap, "fresnel");
+    ASSERT_NE(line, nullptr);
+    // The subject's errors, exactly as the rows hold them; never the mixed region's 0.5 and 0.4.
+    ASSERT_EQ(line->points.size(), 2u);
+    EXPECT_EQ(line->points[0].x, 0.25);
+    EXPECT_EQ(line->points[0].y, 0.06);
+    EXPECT_EQ(line->points[1].y, 0.03);
+    const ChartSeries* baseline = find_series(*gap, "fresnel, none");
+    ASSERT_NE(baseline, nullptr);
+    EXPECT_EQ(baseline->points.at(0).y, 0.02);
 }

@@ -30,12 +30,11 @@ TEST(TessellationSweep, MeshErrorFallsWithTrianglesTowardsTheAnalyticSilhouettes
     settings.raster_frames = 1;
     const auto rows = evaluate_points(points, dir, settings);
     fs::remove_all(dir);
-    const nlohmann::ordered_json::json_pointer error(sweep_error_pointer());
     double analytic = NAN;
     std::map<long long, double> mesh;  // triangles -> error
     for (const auto& row : rows) {
-        if (row["scene"]["geometry"] == "analytic") analytic = row[error].get<double>();
-        else mesh[row["scene"]["triangles"].get<long long>()] = row[error].get<double>();
+        if (row["scene"]["geometry"] == "analytic") analytic = sweep_error(row);
+        else mesh[row["scene"]["triangles"].get<long long>()] = sweep_error(row);
     }
     ASSERT_TRUE(std::isfinite(analytic));
     ASSERT_EQ(mesh.size(), 6u);
