@@ -9,6 +9,7 @@
 
 #include "command_list.h"
 #include "commands.h"
+#include "diagnostics.h"
 #include "scene_options.h"
 #include "compare_options.h"
 #include "glassbench/core/atomic_file.h"
@@ -29,7 +30,9 @@ void run_stability_command(StabilityCliOptions o) {
     // --size sets the scene's camera like every command's; without it the sweep's default size stays.
     if (!o.scene.size.empty()) o.stability.size = 0;
     CreatedDirectory dir(o.stability.out_dir);  // removed again if the run fails
-    const auto doc = run_stability(scene, o.stability);
+    StabilityOptions options = o.stability;
+    options.note = note_once;
+    const auto doc = run_stability(scene, options);
     dir.keep();
     fmt::print("{}", stability_table(doc));
     fmt::print("{}/stability.json\n", o.stability.out_dir);

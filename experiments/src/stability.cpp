@@ -345,6 +345,7 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     }
     EvaluationSettings settings;
     settings.raster_frames = 1;  // stability, not speed: one timed frame after the first
+    settings.note = options.note;
     settings.thresholds = {options.error_threshold};
     const ojson rows = evaluate_points(points, options.out_dir, settings);
     const ojson results{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}};

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/scene/scene.h"
+#include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_spec.h"
 
 namespace glassbench {
@@ -43,6 +44,7 @@ struct StabilityOptions {
     double error_threshold = 0.1;      // a point fails when its object mean |error| exceeds this
     double clamp_fraction = 0.01;      // ... or when more than this fraction of object pixels clamp
     double facet_factor = 2.0;         // ... or (tessellation) its error exceeds this x the finest mesh's
+    NoteSink note;                     // the environment's notes (sweep.h), once it is loaded
 };
 
 // The points, in order: for each method, the IOR axis, the grazing views, the tessellations, the
