@@ -67,9 +67,10 @@ void run_compare(CompareArgs a) {
     const bool create_out_dir = apply_out_dir(a);
     // Each output's destination and encoding, before anything is read; those inside a DIR still to
     // be created were checked with it.
+    const auto check_image = [](const std::string& path) { check_image_output_path(path); };
     const std::pair<const std::string*, void (*)(const std::string&)> checks[] = {
         {&a.json, check_output_path}, {&a.csv, check_output_path}, {&a.maps, check_exr_output_path},
-        {&a.heatmap, check_image_output_path}, {&a.sheet, check_image_output_path}};
+        {&a.heatmap, check_image}, {&a.sheet, check_image}};
     for (const auto& [path, check] : checks)
         if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0)) check(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);

@@ -57,7 +57,7 @@ void apply_overrides(const RasterOptions& o, RasterSettings& s) {
 
 void run_raster(const RasterOptions& o) {
     const ImageWriteOptions write = image_write_options(o.out, o.output);
-    check_image_output_path(o.output);  // the extension and the directory, before the scene is read
+    check_image_output_path(o.output, write.format);  // the extension and the directory, before the scene is read
     check_outputs_are_not_inputs({o.output}, {o.scene.scene, o.shader.value_or("")});
     Scene scene = load_scene_cli(o.scene);
     apply_overrides(o, scene.raster);
@@ -67,11 +67,11 @@ void run_raster(const RasterOptions& o) {
     Image image = renderer.render();
     image.attributes = raster_provenance(scene, assets.environment.face_size());
     require_finite(image, "raster " + scene.raster.method);
-    write_image(o.output, image, write.display, write.exr);
+    write_image(o.output, image, write.display, write.exr, write.format);
     const RasterStats s = raster_stats(image);
     note(fmt::format("raster {}: {} object pixels, {} undefined, {} total internal reflection, {} fresnel clamped",
                      scene.raster.method, s.object_pixels, s.undefined_pixels, s.tir_pixels, s.fresnel_clamped_pixels));
-    fmt::print("{}\n", o.output);
+    if (!is_standard_output(o.output)) fmt::print("{}\n", o.output);
 }
 
 }  // namespace
@@ -93,6 +93,7 @@ void add_raster_command(CLI::App& root) {
                                            "(method shader; docs/raster.md \"Your own shader\")")
         ->type_name("FILE");
     add_image_output_options(cmd, o->out);
+    add_image_format_option(cmd, o->out);
     cmd->callback([o] { run_raster(*o); });
 }
 

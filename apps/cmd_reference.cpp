@@ -63,7 +63,7 @@ void apply_overrides(const ReferenceOptions& o, ReferenceSettings& s) {
 
 void run_reference(const ReferenceOptions& o) {
     const ImageWriteOptions write = image_write_options(o.out, o.output);
-    check_image_output_path(o.output);  // the extension and the directory, before the scene is read
+    check_image_output_path(o.output, write.format);  // the extension and the directory, before the scene is read
     check_outputs_are_not_inputs({o.output}, {o.scene.scene});
     const auto t_load = std::chrono::steady_clock::now();
     Scene scene = load_scene_cli(o.scene);
@@ -83,9 +83,9 @@ void run_reference(const ReferenceOptions& o) {
     result.image.attributes = reference_provenance(scene, assets.environment.face_size());
     require_finite(result.image, "reference");
     const auto t_write = std::chrono::steady_clock::now();
-    write_image(o.output, result.image, write.display, write.exr);
+    write_image(o.output, result.image, write.display, write.exr, write.format);
     const double write_s = seconds_since(t_write);
-    fmt::print("{}\n", o.output);
+    if (!is_standard_output(o.output)) fmt::print("{}\n", o.output);
     if (!o.stats) return;
     const RenderStats& s = result.stats;
     fmt::print(stderr, "reference: {}x{}, {} spp, {} rays ({:.2f} per sample), {:.1f} M rays/s\n", result.image.width,
@@ -120,6 +120,7 @@ void add_reference_command(CLI::App& root) {
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
     cmd->add_flag("--stats", o->stats, "Print rays, rays/s and the time per phase on stderr");
     add_image_output_options(cmd, o->out);
+    add_image_format_option(cmd, o->out);
     cmd->callback([o] { run_reference(*o); });
 }
 

@@ -24,6 +24,11 @@ void add_image_output_options(CLI::App* cmd, ImageOutputCli& o) {
         ->check(CLI::IsMember({"main", "all"}));
 }
 
+void add_image_format_option(CLI::App* cmd, ImageOutputCli& o) {
+    cmd->add_option("--format", o.format, "Image encoding, whatever the output's extension; with it, -o - writes to stdout")
+        ->check(CLI::IsMember(image_format_names()));
+}
+
 namespace {
 
 void refuse(const std::string& option, const std::string& path, const std::string& why) {
@@ -33,7 +38,7 @@ void refuse(const std::string& option, const std::string& path, const std::strin
 }  // namespace
 
 ImageWriteOptions image_write_options(const ImageOutputCli& o, const std::string& path) {
-    const std::string ext = image_output_extension(path);
+    const std::string ext = image_output_extension(path, o.format.value_or(""));
     const bool display = ext == ".png" || ext == ".jpg" || ext == ".jpeg";
     if (!display && o.exposure) refuse("--exposure", path, "applies to .png and .jpg outputs; this one keeps linear values");
     if (!display && o.tonemap) refuse("--tonemap", path, "applies to .png and .jpg outputs; this one keeps linear values");
@@ -46,6 +51,7 @@ ImageWriteOptions image_write_options(const ImageOutputCli& o, const std::string
     w.exr.half = o.half;
     if (o.compression) w.exr.compression = *o.compression;
     w.exr.main_layer_only = o.layers && *o.layers == "main";
+    w.format = o.format.value_or("");
     return w;
 }
 

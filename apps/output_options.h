@@ -21,6 +21,7 @@ struct ImageOutputCli {
     bool half = false;
     std::optional<std::string> compression;  // one of exr_compression_names()
     std::optional<std::string> layers;       // main or all
+    std::optional<std::string> format;       // one of image_format_names(): the encoding, whatever the path
 };
 
 // Registers --tonemap on cmd (compare's sheet takes it with its own --exposure E|auto).
@@ -28,10 +29,14 @@ void add_tone_map_option(CLI::App* cmd, std::optional<std::string>& tonemap);
 
 // Registers --exposure, --tonemap, --half, --compression and --layers on cmd.
 void add_image_output_options(CLI::App* cmd, ImageOutputCli& o);
+// Registers --format, for commands with one image output: it names the encoding, so the output may
+// be - (standard output) or a path without the format's extension.
+void add_image_format_option(CLI::App* cmd, ImageOutputCli& o);
 
 struct ImageWriteOptions {
     PngOptions display;
     ExrOptions exr;
+    std::string format;  // "" : by the path's extension
 };
 
 // The writer options for `path`. An option that does not apply to the path's format (--tonemap on

@@ -146,11 +146,10 @@ oiio_module::Encoding encoding(int width, int height, int nchannels, bool uint8,
 // No image command has a --format to name the encoding standard output would carry.
 void refuse_standard_output(const std::string& path) {
     if (is_standard_output(path))
-        throw OutputError("-: images cannot be written to standard output (only JSON and CSV outputs can); give a file name");
+        throw OutputError("-: images cannot be written to standard output without --format naming the encoding (raster, reference); give a file name");
 }
 
 void check_image(const std::string& path, const Image& image) {
-    refuse_standard_output(path);
     if (image.width <= 0 || image.height <= 0 || image.channels.empty() ||
         image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels.size())
         throw Error(path + ": image to write is empty or inconsistent");
@@ -196,12 +195,13 @@ Image main_layer(const Image& image) {
 
 }  // namespace
 
-void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options) {
+// stage_exr without the standard-output refusal: stage_image has checked the path and its format.
+void stage_exr_to(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options) {
     check_image(path, image);
     const auto& names = exr_compression_names();
     if (std::find(names.begin(), names.end(), options.compression) == names.end())
         throw Error(path + ": unknown OpenEXR compression '" + options.compression + "'");
-    if (options.main_layer_only) return stage_exr(batch, path, main_layer(image), ExrOptions{options.half, options.compression, false});
+    if (options.main_layer_only) return stage_exr_to(batch, path, main_layer(image), ExrOptions{options.half, options.compression, false});
     oiio_module::Encoding e = encoding(image.width, image.height, image.num_channels(), false, image.pixels.data());
     e.channels = image.channels;
     e.alpha_channel = image.channel_index("A");
@@ -210,6 +210,11 @@ void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, 
     e.format = "exr";
     e.attributes = image.attributes;
     oiio_module::functions().write(path, batch.add(path), e);
+}
+
+void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options) {
+    refuse_standard_output(path);
+    stage_exr_to(batch, path, image, options);
 }
 
 namespace {
@@ -244,7 +249,18 @@ void stage_display(OutputBatch& batch, const std::string& path, const Image& ima
 
 }  // namespace
 
-std::string image_output_extension(const std::string& path) {
+const std::vector<std::string>& image_format_names() {
+    static const std::vector<std::string> names{"exr", "png", "jpg", "jpeg", "hdr"};
+    return names;
+}
+
+std::string image_output_extension(const std::string& path, const std::string& format) {
+    if (!format.empty()) {
+        const auto& names = image_format_names();
+        if (std::find(names.begin(), names.end(), format) == names.end())
+            throw Error(path + ": unknown image format '" + format + "'");
+        return "." + format;
+    }
     refuse_standard_output(path);
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -265,8 +281,8 @@ void write_png(const std::string& path, const Image& image, const PngOptions& op
     batch.commit();
 }
 
-void check_image_output_path(const std::string& path) {
-    image_output_extension(path);
+void check_image_output_path(const std::string& path, const std::string& format) {
+    image_output_extension(path, format);
     check_output_path(path);
 }
 
@@ -276,21 +292,23 @@ void check_exr_output_path(const std::string& path) {
 }
 
 void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png,
-                 const ExrOptions& exr) {
-    const std::string ext = image_output_extension(path);
-    if (ext == ".exr") return stage_exr(batch, path, image, exr);
+                 const ExrOptions& exr, const std::string& format) {
+    const std::string ext = image_output_extension(path, format);
+    if (ext == ".exr") return stage_exr_to(batch, path, image, exr);
     if (ext == ".png") return stage_display(batch, path, image, png, "png");
     if (ext == ".jpg" || ext == ".jpeg") return stage_display(batch, path, image, png, "jpg");
     // .hdr, the only other extension image_output_extension accepts.
     if (image.num_channels() < 3) throw Error(path + ": HDR output needs three channels");
     const Image rgb = image.select({image.channels[0], image.channels[1], image.channels[2]});
-    const oiio_module::Encoding e = encoding(rgb.width, rgb.height, 3, false, rgb.pixels.data());
+    oiio_module::Encoding e = encoding(rgb.width, rgb.height, 3, false, rgb.pixels.data());
+    e.format = "hdr";
     oiio_module::functions().write(path, batch.add(path), e);
 }
 
-void write_image(const std::string& path, const Image& image, const PngOptions& png, const ExrOptions& exr) {
+void write_image(const std::string& path, const Image& image, const PngOptions& png, const ExrOptions& exr,
+                 const std::string& format) {
     OutputBatch batch;
-    stage_image(batch, path, image, png, exr);
+    stage_image(batch, path, image, png, exr, format);
     batch.commit();
 }
 

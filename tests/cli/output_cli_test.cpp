@@ -134,3 +134,22 @@ TEST(OutputCli, DashSendsTheJsonToStdoutAndTheTableToStderr) {
     EXPECT_EQ(fs::exists("-"), dash_before) << "a file named '-' was created";
     fs::remove_all(dir);
 }
+
+// With --format naming the encoding an image goes to standard output: stdout holds the file's bytes
+// alone (the path line is not printed), they decode to the render, and no file named '-' appears.
+TEST(OutputCli, DashWithAFormatSendsTheImageToStdout) {
+    const std::string dir = make_temp_dir("image_stdout");
+    write_file(dir + "/scene.json", R"({"camera": {"width": 8, "height": 8}, "environment": {"procedural": "sky", "face_size": 8}})");
+    const bool dash_before = fs::exists("-");
+    for (const char* format : {"png", "exr"}) {
+        const RunResult r = run_glassbench({"raster", "--scene", dir + "/scene.json", "-o", "-", "--format", format});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string path = dir + "/from_stdout." + format;
+        write_file(path, r.out);
+        const Image image = read_image(path);
+        EXPECT_EQ(image.width, 8) << format;
+        EXPECT_EQ(image.height, 8) << format;
+    }
+    EXPECT_EQ(fs::exists("-"), dash_before) << "a file named '-' was created";
+    fs::remove_all(dir);
+}

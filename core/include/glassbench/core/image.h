@@ -107,23 +107,29 @@ struct PngOptions {
 void write_png(const std::string& path, const Image& image, const PngOptions& options = {});
 
 // Chooses the writer by extension: .exr (exr options), .png and .jpg/.jpeg (png options; JPEG
-// drops "A"), .hdr (RGB only).
-void write_image(const std::string& path, const Image& image, const PngOptions& png = {}, const ExrOptions& exr = {});
+// drops "A"), .hdr (RGB only); a `format` (image_output_extension) names it whatever the path.
+void write_image(const std::string& path, const Image& image, const PngOptions& png = {}, const ExrOptions& exr = {},
+                 const std::string& format = "");
 
 // As write_exr, but encoded into a temporary of `batch`: the file appears at batch.commit().
 void stage_exr(OutputBatch& batch, const std::string& path, const Image& image, const ExrOptions& options = {});
 
 // As write_image, but encoded into a temporary of `batch`: the file appears at batch.commit().
 void stage_image(OutputBatch& batch, const std::string& path, const Image& image, const PngOptions& png = {},
-                 const ExrOptions& exr = {});
+                 const ExrOptions& exr = {}, const std::string& format = "");
+
+// The encodings an image output may name (--format): exr, png, jpg, jpeg, hdr.
+const std::vector<std::string>& image_format_names();
 
 // The lower-case extension write_image chooses the writer by: .exr, .png, .jpg, .jpeg or .hdr;
-// throws OutputError naming the path for any other.
-std::string image_output_extension(const std::string& path);
+// throws OutputError naming the path for any other. A non-empty `format` (one of
+// image_format_names, else Error) decides instead, and lets `path` be "-" (standard output): an
+// image reaches stdout only when its encoding is named.
+std::string image_output_extension(const std::string& path, const std::string& format = "");
 
 // Throws OutputError unless write_image could write `path`: a supported extension and
 // check_output_path(). Call for every output before any work, so no run writes some outputs and fails.
-void check_image_output_path(const std::string& path);
+void check_image_output_path(const std::string& path, const std::string& format = "");
 // The same for write_exr and stage_exr, which write OpenEXR under any name.
 void check_exr_output_path(const std::string& path);
 
