@@ -1,6 +1,5 @@
 // `glassbench sweep`: renders, times and compares every point of a sweep spec (or one shard of
 // it), and `--merge` joins the shards' result files.
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,8 +42,7 @@ SweepSpec load_spec_cli(const SweepCliOptions& o) {
     nlohmann::json document = read_json_file(o.spec);
     if (document.is_object() && (!document.contains("truth") || document["truth"].is_object()))
         document["truth"]["spp"] = *o.truth_spp;
-    const std::string dir = std::filesystem::path(o.spec).parent_path().string();
-    return parse_sweep_spec(document, o.spec, dir.empty() ? "." : dir, overrides);
+    return parse_sweep_spec(document, o.spec, sweep_spec_dir(o.spec), overrides);
 }
 
 void run_sweep_command(const SweepCliOptions& o) {

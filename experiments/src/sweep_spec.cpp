@@ -124,9 +124,13 @@ SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& so
     return spec;
 }
 
-SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverride>& overrides) {
+std::string sweep_spec_dir(const std::string& path) {
     const std::string dir = fs::path(path).parent_path().string();
-    return parse_sweep_spec(read_json_file(path), path, dir.empty() ? "." : dir, overrides);
+    return dir.empty() ? "." : dir;
+}
+
+SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverride>& overrides) {
+    return parse_sweep_spec(read_json_file(path), path, sweep_spec_dir(path), overrides);
 }
 
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {

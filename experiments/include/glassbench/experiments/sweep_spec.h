@@ -50,6 +50,8 @@ struct SweepPoint {
 // a scene axis's file) before the axes set their values, so an axis has the last word on its path;
 // they are part of the spec's hash, so shards run with different overrides do not merge.
 SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverride>& overrides = {});
+// The directory a spec file's relative paths resolve against: its own ("." for a bare name).
+std::string sweep_spec_dir(const std::string& path);
 SweepSpec parse_sweep_spec(const nlohmann::json& document, const std::string& source, const std::string& base_dir,
                            const std::vector<SceneOverride>& overrides = {});
 
