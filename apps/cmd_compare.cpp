@@ -75,7 +75,9 @@ void run_compare(CompareArgs a) {
         if (!path->empty() && !(create_out_dir && path->rfind(a.out_dir + "/", 0) == 0)) check(*path);
     if (!a.csv.empty()) check_csv_appendable(a.csv);
     check_outputs_are_not_inputs({a.json, a.csv, a.maps, a.heatmap, a.sheet}, {a.reference, a.test, a.common.mask});
-    const Comparison c = compare_files(a.reference, a.test, compare_options(a.common));
+    CompareOptions options = compare_options(a.common);
+    options.progress = progress_bar("compare");  // on a terminal: the two reads, FLIP, SSIM and the statistics
+    const Comparison c = compare_files(a.reference, a.test, options);
     warn_provenance(c);
     // Render everything before writing anything, so a failure leaves no partial set of outputs.
     const HeatmapOptions ho = heatmap_options(a.heat, a.metric, c.hdr);

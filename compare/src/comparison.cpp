@@ -93,21 +93,28 @@ Regions find_regions(const Image& ref, const Image& test, const Image* mask, con
     return r;
 }
 
+void report_phase(const CompareOptions& o, int done) {
+    if (o.progress) o.progress(done, kComparePhases);
+}
+
 void compute_maps(Comparison& c) {
     const auto& o = c.options;
     c.maps.width = c.reference.width;
     c.maps.height = c.reference.height;
     add_difference_maps(c.reference_colour, c.test_colour, o.difference, c.maps);
+    report_phase(o, 4);
     if (c.hdr) {
         c.exposures = flip_exposure_range(c.reference_colour, c.valid);
         c.maps.maps.push_back({"flip", flip_hdr(c.reference_colour, c.test_colour, c.exposures, o.flip)});
     } else {
         c.maps.maps.push_back({"flip", flip_ldr(c.reference_colour, c.test_colour, o.flip)});
     }
+    report_phase(o, 5);
     SsimOptions ssim;
     ssim.dynamic_range = c.ssim_dynamic_range;
     c.maps.maps.push_back({"ssim", ssim_map(c.reference_colour.luminance(), c.test_colour.luminance(),
                                             c.maps.width, c.maps.height, ssim)});
+    report_phase(o, 6);
 }
 
 void compute_stats(Comparison& c) {
@@ -247,13 +254,18 @@ Comparison compare_images(const Image& reference, const Image& test, InputInfo r
     c.ssim_dynamic_range = options.ssim_dynamic_range > 0 ? options.ssim_dynamic_range
                            : c.hdr ? std::max(1e-6, static_cast<double>(max_luminance(c.reference_colour)))
                                    : 1.0;
+    report_phase(options, 3);
     compute_maps(c);
     compute_stats(c);
+    report_phase(options, kComparePhases);
     return c;
 }
 
 Comparison compare_files(const std::string& reference, const std::string& test, const CompareOptions& options) {
-    const ImageFile ref = read_image_file(reference), tst = read_image_file(test);
+    const ImageFile ref = read_image_file(reference);
+    report_phase(options, 1);
+    const ImageFile tst = read_image_file(test);
+    report_phase(options, 2);
     InputInfo ri = describe_input(reference, ref.image), ti = describe_input(test, tst.image);
     ri.float_file = ref.float_format;
     ti.float_file = tst.float_format;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -116,6 +117,21 @@ TEST(Compare, UnknownQuantitiesAreRejected) {
     EXPECT_FALSE(is_quantity_name("abs.Q.mean"));
     EXPECT_THROW(c.quantity("image", "nonsense.mean"), InputError);
     EXPECT_THROW(c.quantity("object", "abs.mean"), InputError);  // no coverage: no object region
+}
+
+// The progress callback sees every phase once, in order, ending at the total: the two reads are
+// compare_files', so compare_images alone reports from the third phase.
+TEST(Compare, ProgressReportsEachPhaseInOrder) {
+    Image a(8, 8, {"R", "G", "B"}), b(8, 8, {"R", "G", "B"});
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) a.pixels[i] = 0.25f, b.pixels[i] = 0.5f;
+    std::vector<int> seen;
+    CompareOptions options;
+    options.progress = [&](int done, int total) {
+        EXPECT_EQ(total, kComparePhases);
+        seen.push_back(done);
+    };
+    compare_images(a, b, describe_input("a", a), describe_input("b", b), options);
+    EXPECT_EQ(seen, (std::vector<int>{3, 4, 5, 6, 7}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Depends on the foundation's image IO.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,13 @@ struct CompareOptions {
     FlipOptions flip;                // see flip.h
     RegionOptions regions;           // see regions.h
     StatsOptions stats;              // thresholds; weighted percentiles are always computed for "flip"
+    // Called after each phase with (phases done, kComparePhases): reading the two files, preparing
+    // the colours and regions, the difference maps, FLIP, SSIM, the statistics. Not part of the result.
+    std::function<void(int done, int total)> progress;
 };
+
+// The phases CompareOptions::progress counts (compare_images alone starts at the third).
+constexpr int kComparePhases = 7;
 
 struct InputInfo {
     std::string path;
