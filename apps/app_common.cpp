@@ -1,4 +1,5 @@
 #include "app_common.h"
+#include "progress.h"
 
 #include <cstdio>
 
@@ -20,6 +21,8 @@ Environment load_environment_noted(const Scene& scene) {
     for (const EnvironmentNote& n : environment_notes(scene, env)) note_once(n.file, n.message);
     return env;
 }
+
+void build_cube_shown(const Environment& env) { env.cube(progress_bar("environment")); }
 
 SceneAssets load_assets_noted(const Scene& scene) {
     std::optional<UserShader> shader = load_user_shader(scene);  // a bad shader or mesh fails before the environment loads

@@ -23,5 +23,8 @@ void require_finite(const Image& image, const std::string& what);
 Environment load_environment_noted(const Scene& scene);
 // The scene's assets (SceneAssets::load) with the environment's notes.
 SceneAssets load_assets_noted(const Scene& scene);
+// Builds the environment's cube map now (Environment::cube), with an "environment" progress bar
+// on a terminal: for the commands that sample it, before their own phases start.
+void build_cube_shown(const Environment& env);
 
 }  // namespace glassbench::app

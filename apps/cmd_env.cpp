@@ -101,6 +101,7 @@ void run_env(const EnvOptions& o) {
     }
     const Scene scene = load_scene_cli(o.scene);
     const Environment env = load_environment_noted(scene);
+    build_cube_shown(env);
     // Every output is staged before any lands, so a failure leaves none of them.
     OutputBatch batch;
     std::vector<std::string> written;

@@ -74,6 +74,7 @@ void run_reference(const ReferenceOptions& o) {
                         fmt::format("reference: an image of {}x{} pixels with {} channels", scene.camera.width,
                                     scene.camera.height, reference_channels().size()));
     const SceneAssets assets = load_assets_noted(scene);
+    if (scene.reference.environment == EnvironmentLookup::cube) build_cube_shown(assets.environment);
     const double load_s = seconds_since(t_load);
     const ReferenceRenderer renderer(scene, assets);
     RenderOptions options;

@@ -1,6 +1,7 @@
 #include "glassbench/scene/environment.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 
@@ -64,10 +65,15 @@ CubeMap faces_to_cube(const Scene& scene, EnvironmentReport& report) {
 }
 
 // Fills every texel with the mean of `ss`^2 evaluations spread over its square on the face.
+// `progress` (rows done, 6 * size) is called under a lock at most about a hundred times, from whichever
+// worker finishes a step, so the caller's function needs no thread safety of its own.
 template <typename Fn>
-CubeMap build_cube(int size, int ss, const Fn& radiance) {
+CubeMap build_cube(int size, int ss, const Fn& radiance, const CubeProgress& progress = {}) {
     CubeMap cube(size);
-    tbb::parallel_for(0, 6 * size, [&](int row) {
+    const int rows = 6 * size, step = (rows + 99) / 100;  // at most 100 steps, plus the last row
+    std::atomic<int> done{0};
+    std::mutex report;
+    tbb::parallel_for(0, rows, [&](int row) {
         const int f = row / size, j = row % size;
         for (int i = 0; i < size; ++i) {
             glm::dvec3 sum(0.0);
@@ -77,6 +83,10 @@ CubeMap build_cube(int size, int ss, const Fn& radiance) {
                     sum += glm::dvec3(radiance(glm::normalize(face_direction(f, s, t))));
                 }
             cube.set_texel(f, i, j, glm::vec3(sum / double(ss * ss)));
+        }
+        if (const int d = ++done; progress && (d % step == 0 || d == rows)) {
+            const std::lock_guard<std::mutex> lock(report);
+            progress(d, rows);
         }
     });
     return cube;
@@ -121,14 +131,14 @@ Environment::Environment(CubeMap cube, double rotation_deg)
     std::call_once(m_cube->once, [] {});
 }
 
-const CubeMap& Environment::cube() const {
-    std::call_once(m_cube->once, [this] {
+const CubeMap& Environment::cube(const CubeProgress& progress) const {
+    std::call_once(m_cube->once, [this, &progress] {
         const Source& src = *m_source;
         switch (src.kind) {
-        case EnvironmentKind::equirect: m_cube->cube = equirect_to_cube(src.equirect, m_face_size); break;
-        case EnvironmentKind::procedural: m_cube->cube = procedural_to_cube(src.procedural, m_face_size); break;
+        case EnvironmentKind::equirect: m_cube->cube = equirect_to_cube(src.equirect, m_face_size, 3, progress); break;
+        case EnvironmentKind::procedural: m_cube->cube = procedural_to_cube(src.procedural, m_face_size, 3, progress); break;
         case EnvironmentKind::constant:
-            m_cube->cube = build_cube(m_face_size, 1, [&](const glm::dvec3&) { return src.constant; });
+            m_cube->cube = build_cube(m_face_size, 1, [&](const glm::dvec3&) { return src.constant; }, progress);
             break;
         case EnvironmentKind::faces: break;  // built at load
         }
@@ -266,12 +276,12 @@ glm::vec3 sample_equirect(const Image& img, double u, double v) {
     return equirect_bilinear(img.pixels.data(), img.num_channels(), img.width, img.height, u, v);
 }
 
-CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample) {
-    return build_cube(face_size, supersample, [&](const glm::dvec3& d) { return equirect.sample(d); });
+CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample, const CubeProgress& progress) {
+    return build_cube(face_size, supersample, [&](const glm::dvec3& d) { return equirect.sample(d); }, progress);
 }
 
-CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample) {
-    return build_cube(face_size, supersample, [&](const glm::dvec3& d) { return procedural_radiance(kind, d); });
+CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample, const CubeProgress& progress) {
+    return build_cube(face_size, supersample, [&](const glm::dvec3& d) { return procedural_radiance(kind, d); }, progress);
 }
 
 namespace {

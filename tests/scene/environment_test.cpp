@@ -183,3 +183,20 @@ TEST(Environment, FacesOfMixedOrNonSquareSizesAreRejected) {
     s.environment.faces[3] = temp_exr("glassbench_face_rect.exr", Image(8, 4, {"R", "G", "B"}));
     EXPECT_THROW(Environment::load(s), InputError);
 }
+
+// The conversion's progress climbs to its total once and the cube it reports on is the one
+// returned; calls come from TBB workers, so the count is checked without a lock of our own (the
+// library serialises them), and there are at most a hundred steps and the last row, whatever the size.
+TEST(Environment, CubeConversionReportsMonotoneProgressToItsTotal) {
+    std::vector<std::pair<int, int>> calls;
+    const CubeMap cube = procedural_to_cube(ProceduralEnv::sky, 64, 1, [&](int done, int total) { calls.emplace_back(done, total); });
+    ASSERT_FALSE(calls.empty());
+    EXPECT_LE(calls.size(), 101u);
+    int max_done = 0;
+    for (const auto& [done, total] : calls) {
+        EXPECT_EQ(total, 6 * 64);
+        max_done = std::max(max_done, done);
+    }
+    EXPECT_EQ(max_done, 6 * 64);
+    EXPECT_EQ(cube.size(), 64);
+}

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct EnvironmentReport {
     int equirect_height = 0;           // warns unless it is 2:1, the lat-long aspect
 };
 
+// Progress of a cube map's conversion from its source: (rows done, rows in all), called from any
+// thread but never two calls at once.
+using CubeProgress = std::function<void(int done, int total)>;
+
 // One thing worth telling the user about a loaded environment, and the input file it is about (the
 // equirect, or the first of six faces), so an app prints it once per file however often it loads.
 struct EnvironmentNote {
@@ -50,8 +55,9 @@ public:
     // A cube map as the source itself (as six faces are), rotated by rotation_deg about +Y.
     Environment(CubeMap cube, double rotation_deg);
 
-    // The cube map the raster samples, built on the first call (thread-safe) unless the source is one.
-    const CubeMap& cube() const;
+    // The cube map the raster samples, built on the first call (thread-safe) unless the source is one;
+    // `progress` follows that first call's conversion (later calls return at once).
+    const CubeMap& cube(const CubeProgress& progress = {}) const;
     int face_size() const { return m_face_size; }  // the cube's face size, known without building it
     EnvironmentKind kind() const;
     const EnvironmentReport& report() const { return m_report; }
@@ -128,10 +134,10 @@ glm::vec3 sample_equirect(const Image& equirect, double u, double v);
 
 // Resamples an equirect map to a cube map: each texel is the mean of supersample^2 bilinear
 // lookups (EquirectMap::sample) spread over the texel's square (a box filter over its footprint).
-CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample = 3);
+CubeMap equirect_to_cube(const EquirectMap& equirect, int face_size, int supersample = 3, const CubeProgress& progress = {});
 
 // Evaluates a procedural environment into a cube map with supersample^2 samples per texel.
-CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample = 3);
+CubeMap procedural_to_cube(ProceduralEnv kind, int face_size, int supersample = 3, const CubeProgress& progress = {});
 
 // Radiance of a procedural environment in direction d (unit), before any cube-map sampling.
 glm::vec3 procedural_radiance(ProceduralEnv kind, const glm::dvec3& d);
