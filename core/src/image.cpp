@@ -264,9 +264,13 @@ std::string image_output_extension(const std::string& path, const std::string& f
     refuse_standard_output(path);
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    for (const char* known : {".exr", ".png", ".jpg", ".jpeg", ".hdr"})
-        if (ext == known) return ext;
-    throw OutputError(path + ": unsupported output extension '" + ext + "' (use .exr, .png, .jpg, .jpeg or .hdr)");
+    const auto& names = image_format_names();
+    std::string known;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (ext == "." + names[k]) return ext;
+        known += (k == 0 ? "." : k + 1 == names.size() ? " or ." : ", .") + names[k];
+    }
+    throw OutputError(path + ": unsupported output extension '" + ext + "' (use " + known + ")");
 }
 
 void write_exr(const std::string& path, const Image& image, const ExrOptions& options) {

@@ -318,19 +318,19 @@ double baseline_error(const ojson& rows, const std::string& method, const std::s
     const GrowthAxis* g = growth_axis(axis);
     if (!g) return INFINITY;
     for (const auto& row : rows)
-        if (row["method"] == method && row["params"]["axis"] == axis && value_text(row["params"][axis_key(axis)]) == g->baseline &&
-            std::isfinite(sweep_error(row)))
-            return sweep_error(row);
+        if (row["method"] == method && row["params"]["axis"] == axis && value_text(row["params"][axis_key(axis)]) == g->baseline)
+            if (const double error = sweep_error(row); std::isfinite(error)) return error;
     return INFINITY;
 }
 
 double finest_error(const ojson& rows, const std::string& method) {
     double best_segments = -1, error = INFINITY;
     for (const auto& row : rows)
-        if (row["method"] == method && row["params"]["axis"] == "tessellation" && std::isfinite(sweep_error(row))) {
-            const double seg = row["params"]["sphere.tessellation.segments"];
-            if (seg > best_segments) best_segments = seg, error = sweep_error(row);
-        }
+        if (row["method"] == method && row["params"]["axis"] == "tessellation")
+            if (const double e = sweep_error(row); std::isfinite(e)) {
+                const double seg = row["params"]["sphere.tessellation.segments"];
+                if (seg > best_segments) best_segments = seg, error = e;
+            }
     return error;
 }
 
@@ -360,10 +360,10 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
         const std::string key = axis_key(axis);
         const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
         write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
-        const ojson::json_pointer e(sweep_error_pointer(row));
+        const double error = sweep_error(row);
         // The region says whose error it is: the subject's alone beside a neighbour (object.0).
         table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
-                         {"counts", row["counts"]}, {"error", row.contains(e) ? row[e] : ojson(nullptr)},
+                         {"counts", row["counts"]}, {"error", std::isfinite(error) ? ojson(error) : ojson(nullptr)},
                          {"error_region", sweep_error_region(row)},
                          {"fails", reasons(row, options, finest[method], baseline_error(rows, method, axis))}, {"failure_map", map}});
     }

@@ -50,7 +50,6 @@ double number_at(const ojson& row, const std::string& pointer) {
     return row.contains(p) && row[p].is_number() ? row[p].get<double>() : kNaN;
 }
 
-double error_of(const ojson& row) { return sweep_error(row); }
 
 // The legend entry of a row: its method and every parameter not in `excluded` (those vary along
 // the x axis or are the method itself), so rows differing in another axis get their own series.
@@ -65,7 +64,7 @@ std::string series_title(const ojson& row, const std::set<std::string>& excluded
 }
 
 std::vector<ChartSeries> grouped(const ojson& rows, const std::function<bool(const ojson&)>& keep, const XOf& x_of,
-                                 const std::set<std::string>& excluded, bool lines, const XOf& y_of = error_of) {
+                                 const std::set<std::string>& excluded, bool lines, const XOf& y_of = sweep_error) {
     std::vector<ChartSeries> out;
     std::map<std::string, std::size_t> slot;
     for (const auto& row : rows) {
@@ -246,7 +245,7 @@ std::vector<ChartSeries> speed_series(const ojson& rows) {
 bool row_fails(const ojson& row, double threshold) {
     for (const char* key : {"/counts/nan", "/counts/inf", "/counts/undefined"})
         if (number_at(row, key) > 0) return true;
-    return error_of(row) > threshold;
+    return sweep_error(row) > threshold;
 }
 
 }  // namespace

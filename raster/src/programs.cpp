@@ -51,7 +51,6 @@ glm::dmat4 m_tex(const Camera& camera, const glm::dmat4& projection) {
     return glm::dmat4(glm::transpose(glm::dmat3(camera.view()))) * glm::inverse(projection);
 }
 
-
 // Window coordinates (gl_FragCoord: pixel centres at half-integers, row 0 at the bottom) to clip
 // coordinates, so u_fragcoord_to_ray = M_tex * this turns a fragment position into its eye ray.
 glm::dmat4 window_to_clip(int width, int height) {
