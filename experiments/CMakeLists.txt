@@ -13,6 +13,7 @@ glassbench_add_library(experiments
   src/budget.cpp
   src/fit.cpp
   src/stability.cpp
+  src/failure_scenes.cpp
   src/charts.cpp
   src/report.cpp
   src/report_tables.cpp

@@ -16,6 +16,7 @@
 #include "glassbench/core/image.h"
 #include "glassbench/raster/raster.h"
 #include "glassbench/scene/camera.h"
+#include "glassbench/experiments/failure_scenes.h"
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_charts.h"
 #include "glassbench/scene/triangle_mesh.h"
@@ -28,36 +29,18 @@ namespace {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
-// The built-in axes and the parameter each varies (its key in a point's params).
-const std::pair<const char*, const char*> kAxes[] = {
-    {"ior", "material.ior"}, {"view", "camera.view"}, {"tessellation", "sphere.tessellation.segments"},
-    {"distance", "environment.distance"}, {"offset", "object.offset_radii"}, {"neighbour", "neighbour.gap_radii"},
-    {"shape", "object.shape"}};
-
-// The axes that isolate one of environment mapping's failures: everything but the axis's value is
-// the baseline's, so what a method's error gains over its baseline point is that failure's.
-struct GrowthAxis {
-    const char* axis;
-    const char* baseline;  // the baseline point's value (a number written as text, or a word)
-    const char* cause;     // the reason a point fails with when its growth exceeds the threshold
-};
-const GrowthAxis kGrowthAxes[] = {{"distance", "infinite", "parallax"},
-                                  {"offset", "0", "moved object"},
-                                  {"neighbour", "none", "inter-object"},
-                                  {"shape", "sphere", "self-reflection"}};
-
-const GrowthAxis* growth_axis(const std::string& axis) {
-    for (const GrowthAxis& g : kGrowthAxes)
-        if (axis == g.axis) return &g;
-    return nullptr;
-}
+// The axes of a method's own limits and the parameter each varies (its key in a point's params);
+// the failure axes (failure_scenes.h) follow them.
+const std::pair<const char*, const char*> kLimitAxes[] = {
+    {"ior", "material.ior"}, {"view", "camera.view"}, {"tessellation", "sphere.tessellation.segments"}};
 
 // An axis value as text, to match it against a baseline.
 std::string value_text(const ojson& v) { return v.is_string() ? v.get<std::string>() : fmt::format("{}", v.get<double>()); }
 
 const char* axis_key(const std::string& axis) {
-    for (const auto& [name, key] : kAxes)
+    for (const auto& [name, key] : kLimitAxes)
         if (axis == name) return key;
+    if (const FailureAxis* f = find_failure_axis(axis)) return f->key;
     throw Error("stability: no axis named " + axis);
 }
 
@@ -78,8 +61,11 @@ Scene rim_view(Scene s, double fov_deg) {
     return s;
 }
 
-Scene moved_object(const Scene& base, const StabilityOptions& o, double radii);
-Scene with_neighbour(const Scene& base, double gap);
+FailureAxisSettings offset_settings(const StabilityOptions& o) {
+    FailureAxisSettings settings;
+    settings.offset_distance = o.offset_distance;
+    return settings;
+}
 
 void check_options(const Scene& scene, const StabilityOptions& o) {
     if (scene.material().kind != MaterialKind::glass)
@@ -91,14 +77,18 @@ void check_options(const Scene& scene, const StabilityOptions& o) {
         if (s < 4 || s > 4096) throw InputError(fmt::format("stability: --segments: {} must be in [4, 4096]", s));
     for (double k : o.distances) {
         if (!(k > 1.0 && k <= 1e6)) throw InputError(fmt::format("stability: --distance: {} must be in (1, 1e6] sphere radii", k));
-        nearby_environment_placement(scene, k);  // throws if the eye and the sphere cannot both fit
+        try {
+            failure_scene(scene, "distance", k);  // throws if the eye and the sphere cannot both fit
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: stability: --distance: {}", scene.source, e.what()));
+        }
     }
     if (!o.offsets.empty() && !(o.offset_distance > 1.0 && o.offset_distance <= 1e6))
         throw InputError(fmt::format("stability: --offset-distance: {} must be in (1, 1e6] sphere radii", o.offset_distance));
     for (double k : o.offsets) {
         if (!(k > 0.0 && std::isfinite(k))) throw InputError(fmt::format("stability: --offset: {} must be > 0 sphere radii", k));
         try {
-            validate_scene(moved_object(scene, o, k));
+            failure_scene(scene, "offset", k, offset_settings(o));
         } catch (const InputError&) {
             throw InputError(fmt::format("{}: stability: --offset: {} radii takes the eye or the sphere out of the environment "
                                          "of {} radii", scene.source, k, o.offset_distance));
@@ -106,7 +96,7 @@ void check_options(const Scene& scene, const StabilityOptions& o) {
     }
     for (double g : o.gaps) {
         if (!(g > 0.0 && std::isfinite(g))) throw InputError(fmt::format("stability: --gap: {} must be > 0 sphere radii", g));
-        validate_scene(with_neighbour(scene, g));  // a finite environment must hold the neighbour too
+        failure_scene(scene, "neighbour", g);  // a finite environment must hold the neighbour too
     }
     sweep_detail::check_truth_spp(o.truth_spp, "stability: --truth-spp");
     if (o.size < 0 || o.size > 4096) throw InputError(fmt::format("stability: --size: {} must be in [0, 4096]", o.size));
@@ -161,7 +151,7 @@ void write_failure_map(const std::string& dir, const ojson& row, double threshol
 }
 
 // Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method;
-// baseline_error: its method's error at its growth axis's baseline (growth_axis).
+// baseline_error: its method's error at its growth axis's baseline (failure_axes).
 std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double baseline_error) {
     std::vector<std::string> out;
     const auto count = [&](const char* key) { return row["counts"].value(key, 0.0); };
@@ -174,75 +164,20 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     if (row["params"]["axis"] == "tessellation" && error > o.facet_factor * finest_error) out.push_back("facets");
     // Along a growth axis nothing but the axis's value changes, so what the error gains over the
     // baseline is that failure's alone; it fails the point when the growth exceeds the threshold.
-    if (const GrowthAxis* g = growth_axis(row["params"]["axis"]); g && error - baseline_error > o.error_threshold)
+    if (const FailureAxis* g = find_failure_axis(row["params"]["axis"]); g && error - baseline_error > o.error_threshold)
         out.push_back(g->cause);
     return out;
 }
 
 }  // namespace
 
-Scene nearby_environment_placement(Scene s, double radii) {
-    const glm::dvec3 o = s.sphere().center, eye = orbited_eye(s.camera);
-    const double r = s.sphere().radius, d = glm::length(eye - o), distance = radii * r;
-    s.environment.distance = distance;
-    s.environment.center = o;
-    if (d < distance && r < distance) return s;
-    // On the segment towards the eye at u = (d - r) / 2, both lie (d + r) / 2 from the centre.
-    if ((d + r) / 2.0 >= distance)
-        throw InputError(fmt::format("{}: stability: --distance: {} radii cannot hold both the eye ({} from the sphere's "
-                                     "centre) and the sphere",
-                                     s.source, radii, d));
-    s.environment.center = o + (d - r) / 2.0 * (eye - o) / d;
-    return s;
-}
-
 namespace {
 
-// The camera's right: where a neighbour or a move stays in view.
-glm::dvec3 camera_right(const Scene& s) {
-    return glm::normalize(glm::cross(s.camera.target - orbited_eye(s.camera), s.camera.up));
-}
-
-// The glass and the camera moved together `radii` sphere radii to the camera's right, inside an
-// environment of offset_distance radii placed about the unmoved glass: the image a cube map gives
-// does not change, the world's does.
-Scene moved_object(const Scene& base, const StabilityOptions& o, double radii) {
-    Scene s = nearby_environment_placement(base, o.offset_distance);
-    const glm::dvec3 shift = radii * s.sphere().radius * camera_right(s);
-    s.sphere().center += shift;
-    s.camera.eye += shift;
-    s.camera.target += shift;
-    return s;
-}
-
-// A chrome sphere of the glass's radius, `gap` radii from it, to the camera's right and 45 degrees
-// behind it: in view beside the glass, reflected in it and seen through it.
-Scene with_neighbour(const Scene& base, double gap) {
-    Scene s = base;
-    ObjectSettings chrome = s.objects.front();
-    chrome.shape = ShapeKind::sphere;
-    chrome.material = MaterialSettings{};
-    chrome.material.kind = MaterialKind::mirror;
-    chrome.material.ior_outside = s.material().ior_outside;
-    const glm::dvec3 behind = glm::normalize(s.camera.target - orbited_eye(s.camera));
-    chrome.sphere.center += (2.0 + gap) * s.sphere().radius * glm::normalize(camera_right(s) + behind);
-    s.objects.push_back(chrome);
-    s.objects_listed = true;
-    return s;
-}
-
-// The glass as a shipped mesh at the sphere's place and size (both meshes are about 2 units
-// across); the torus tilted 70 degrees about X so that the default camera sees through its hole.
-Scene as_mesh(const Scene& base, const std::string& name, const std::string& out_dir) {
-    Scene s = base;
-    ObjectSettings& o = s.objects.front();
-    o.shape = ShapeKind::mesh;
-    o.mesh.file = fs::absolute(fs::path(out_dir) / "meshes" / (name + ".obj")).lexically_normal().string();
-    o.mesh.transform.translate = o.sphere.center;
-    o.mesh.transform.scale = glm::dvec3(o.sphere.radius);
-    o.mesh.transform.rotate_deg = name == "torus" ? glm::dvec3(70.0, 0.0, 0.0) : glm::dvec3(0.0);
-    s.objects_listed = true;
-    return s;
+// A shipped mesh's file as run_stability writes it, the torus tilted 70 degrees about X so that the
+// default camera sees through its hole.
+nlohmann::json shipped_shape(const std::string& name, const std::string& out_dir) {
+    const std::string file = fs::absolute(fs::path(out_dir) / "meshes" / (name + ".obj")).lexically_normal().string();
+    return {{"file", file}, {"rotate_deg", name == "torus" ? std::vector<double>{70, 0, 0} : std::vector<double>{0, 0, 0}}};
 }
 
 // The shape axis needs a program that draws meshes and a material without a (sphere-UV) normal map.
@@ -289,20 +224,18 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
             s.sphere().rings = std::max(2, seg / 2);
             add(m, "tessellation", seg, s);
         }
-        if (!options.distances.empty()) {
-            Scene infinite = base;
-            infinite.environment.distance = std::numeric_limits<double>::infinity();
-            infinite.environment.center = glm::dvec3(0.0);
-            add(m, "distance", "infinite", infinite);
-        }
-        for (double k : options.distances) add(m, "distance", k, nearby_environment_placement(base, k));
-        if (!options.offsets.empty()) add(m, "offset", 0.0, moved_object(base, options, 0.0));
-        for (double k : options.offsets) add(m, "offset", k, moved_object(base, options, k));
-        if (!options.gaps.empty()) add(m, "neighbour", "none", base);
-        for (double g : options.gaps) add(m, "neighbour", g, with_neighbour(base, g));
+        const auto failure = [&](const char* axis, const ojson& value, const ojson& label) {
+            add(m, axis, label, failure_scene(base, axis, value, offset_settings(options)));
+        };
+        if (!options.distances.empty()) failure("distance", "infinite", "infinite");
+        for (double k : options.distances) failure("distance", k, k);
+        if (!options.offsets.empty()) failure("offset", 0.0, 0.0);
+        for (double k : options.offsets) failure("offset", k, k);
+        if (!options.gaps.empty()) failure("neighbour", "none", "none");
+        for (double g : options.gaps) failure("neighbour", g, g);
         if (options.shapes && shapes_apply(base, m)) {
-            add(m, "shape", "sphere", base);
-            for (const auto& [name, mesh] : shipped_meshes()) add(m, "shape", name, as_mesh(base, name, options.out_dir));
+            failure("shape", "sphere", "sphere");
+            for (const auto& [name, mesh] : shipped_meshes()) failure("shape", shipped_shape(name, options.out_dir), name);
         }
     }
     return points;
@@ -329,7 +262,7 @@ ojson failing_ranges(const std::vector<const ojson*>& points) {
 
 // The method's error at the baseline of the growth axis `axis` (infinity if it has none).
 double baseline_error(const ojson& rows, const std::string& method, const std::string& axis) {
-    const GrowthAxis* g = growth_axis(axis);
+    const FailureAxis* g = find_failure_axis(axis);
     if (!g) return INFINITY;
     for (const auto& row : rows)
         if (row["method"] == method && row["params"]["axis"] == axis && value_text(row["params"][axis_key(axis)]) == g->baseline)

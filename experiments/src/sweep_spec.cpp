@@ -76,8 +76,16 @@ void parse_axes(const JsonReader& top, const std::string& spec_dir, SweepSpec& s
         SweepAxis axis;
         axis.variants = a.has("variants");
         const std::string list = axis.variants ? "variants" : "values";
-        if (axis.variants == a.has("values")) a.fail("", "give either path and values, or variants");
-        if (!axis.variants) {
+        if (axis.variants == a.has("values")) a.fail("", "give path and values, builtin and values, or variants");
+        if (a.has("builtin")) {
+            std::vector<std::string> names;
+            for (const FailureAxis& f : failure_axes()) names.push_back(f.name);
+            axis.builtin = a.choice("builtin", "", names);
+            if (axis.builtin == "offset")
+                axis.failure.offset_distance = a.number("offset_distance", axis.failure.offset_distance,
+                                                        [](double v) { return v > 1.0 && v <= 1e6; }, "must be in (1, 1e6] sphere radii");
+            axis.failure.base_dir = spec_dir;
+        } else if (!axis.variants) {
             axis.path = a.string("path", "");
             if (axis.path.empty()) a.fail("path", "must be a dotted scene path such as \"material.ior\"");
         }
@@ -155,6 +163,21 @@ SweepSpec load_sweep_spec(const std::string& path, const std::vector<SceneOverri
 
 namespace {
 
+// The built-in failure axes, in the spec's order, on the point's scene and its truth alike (each
+// builds from the scene the path axes made, so they cross with every other axis).
+void apply_builtin_axes(const SweepSpec& spec, const std::vector<std::size_t>& pick, const std::string& where, SweepPoint& p) {
+    for (std::size_t k = 0; k < spec.axes.size(); ++k) {
+        const SweepAxis& a = spec.axes[k];
+        if (a.builtin.empty()) continue;
+        try {
+            p.scene = failure_scene(p.scene, a.builtin, a.values[pick[k]], a.failure);
+            p.truth = failure_scene(p.truth, a.builtin, a.values[pick[k]], a.failure);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: axes[{}]: {}", where, k, e.what()));
+        }
+    }
+}
+
 std::vector<SweepPoint> expand_points(const SweepSpec& spec, std::vector<SkippedPoint>* skipped) {
     std::size_t count = 1;
     for (const auto& a : spec.axes) count *= a.values.size();
@@ -184,7 +207,7 @@ std::vector<SweepPoint> expand_points(const SweepSpec& spec, std::vector<Skipped
             throw InputError(fmt::format("{}: {}", spec.source, e.what()));
         }
         for (std::size_t k = 0; k < spec.axes.size(); ++k) {
-            if (!spec.axes[k].scenes.empty()) continue;
+            if (!spec.axes[k].scenes.empty() || !spec.axes[k].builtin.empty()) continue;
             const auto& value = spec.axes[k].values[pick[k]];
             const nlohmann::json settings = spec.axes[k].variants ? value : nlohmann::json{{spec.axes[k].path, value}};
             for (const auto& item : settings.items()) {
@@ -196,10 +219,15 @@ std::vector<SweepPoint> expand_points(const SweepSpec& spec, std::vector<Skipped
                 p.params[item.key()] = item.value();
             }
         }
+        for (std::size_t k = 0; k < spec.axes.size(); ++k)
+            if (!spec.axes[k].builtin.empty())
+                p.params[find_failure_axis(spec.axes[k].builtin)->key] =
+                    failure_axis_label(spec.axes[k].builtin, spec.axes[k].values[pick[k]]);
         const std::string where = fmt::format("{} (point {}: {})", spec.source, index, p.params.dump());
         p.scene = parse_scene(doc, where, base_dir);
         for (const auto& item : spec.truth.items()) set_json_path(doc, "reference." + item.key(), item.value());
         p.truth = parse_scene(doc, where + " truth", base_dir);
+        apply_builtin_axes(spec, pick, where, p);
         // A spec that sets the truth's sampling or a point's ssaa itself keeps what it set.
         if (!spec.truth.contains("sampling") && !p.params.contains("raster.ssaa")) match_footprints(p.truth, p.scene);
         const std::string why = method_cannot_draw(p.scene, p.scene.raster.method);

@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include <glm/geometric.hpp>
+
 #include "glassbench/core/error.h"
 #include "glassbench/core/image.h"
 #include "glassbench/experiments/sweep_spec.h"
@@ -328,4 +330,54 @@ TEST(SweepSpec, PointsWhoseMethodCannotDrawTheirSceneAreLeftOut) {
     EXPECT_NE(spec.skipped[0].why.find("objects[0], a mesh"), std::string::npos);
     const auto only_meshes = json::parse(R"({"scene": "torus_glass.json", "axes": [{"path": "raster.method", "values": ["sphere-exact"]}]})");
     EXPECT_THROW(parse_sweep_spec(only_meshes, "sweep.json", GLASSBENCH_SOURCE_DIR "/assets/scenes"), InputError);
+}
+
+// A spec's built-in failure axes build their points with the stability sweep's builders
+// (failure_scenes.h), so a sweep's neighbour point is the stability run's to the last bit.
+TEST(SweepSpec, BuiltinNeighbourAxisCrossesPathAxesAndMatchesTheStabilityScene) {
+    const auto spec = spec_of(R"({"scene": {"camera": {"width": 16, "height": 16}},
+      "axes": [{"path": "material.ior", "values": [1.33, 1.5]}, {"builtin": "neighbour", "values": ["none", 0.5]}]})");
+    const auto points = sweep_points(spec);
+    ASSERT_EQ(points.size(), 4u);
+    EXPECT_EQ(points[0].params["neighbour.gap_radii"], "none");
+    EXPECT_EQ(points[0].scene.objects.size(), 1u);
+    ASSERT_EQ(points[3].scene.objects.size(), 2u);
+    ASSERT_EQ(points[3].truth.objects.size(), 2u);  // the truth sees the neighbour too
+    EXPECT_EQ(points[3].params["neighbour.gap_radii"], 0.5);
+    EXPECT_EQ(points[3].scene.material().ior, 1.5);
+    EXPECT_EQ(points[3].scene.objects[1].material.kind, MaterialKind::mirror);
+    const Scene base = points[2].scene;  // ior 1.5, no neighbour: the base the axis started from
+    const Scene expected = failure_scene(base, "neighbour", 0.5);
+    EXPECT_EQ(points[3].scene.objects[1].sphere.center, expected.objects[1].sphere.center);
+    // Surfaces 0.5 radii apart: centres 2.5 radii apart for two spheres of one radius.
+    const double r = base.sphere().radius;
+    EXPECT_NEAR(glm::length(points[3].scene.objects[1].sphere.center - points[3].scene.sphere().center), 2.5 * r, 1e-12);
+}
+
+TEST(SweepSpec, BuiltinDistanceOffsetAndShapeAxesBuildTheirFailures) {
+    const auto distance = sweep_points(spec_of(R"({"scene": {}, "axes": [{"builtin": "distance", "values": ["infinite", 5]}]})"));
+    ASSERT_EQ(distance.size(), 2u);
+    EXPECT_FALSE(distance[0].scene.environment.finite());
+    EXPECT_TRUE(distance[1].truth.environment.finite());
+    EXPECT_DOUBLE_EQ(distance[1].scene.environment.distance, 5.0 * distance[1].scene.sphere().radius);
+    EXPECT_EQ(distance[1].params["environment.distance"], 5);
+
+    const auto offset = sweep_points(spec_of(R"({"scene": {}, "axes": [{"builtin": "offset", "offset_distance": 10, "values": [0, 2]}]})"));
+    ASSERT_EQ(offset.size(), 2u);
+    EXPECT_DOUBLE_EQ(offset[1].scene.environment.distance, 10.0 * offset[1].scene.sphere().radius);
+    // The glass and the camera move together, the environment stays: the eye-to-glass vector is kept.
+    EXPECT_EQ(offset[0].scene.environment.center, offset[1].scene.environment.center);
+    const glm::dvec3 moved = offset[1].scene.sphere().center - offset[0].scene.sphere().center;
+    EXPECT_NEAR(glm::length(moved), 2.0 * offset[1].scene.sphere().radius, 1e-12);
+    EXPECT_NEAR(glm::length(offset[1].scene.camera.eye - offset[0].scene.camera.eye - moved), 0.0, 1e-12);
+
+    const auto shape = parse_sweep_spec(json::parse(R"({"scene": {"raster": {"method": "fresnel"}},
+      "axes": [{"builtin": "shape", "values": ["sphere", {"file": "torus.obj", "rotate_deg": [70, 0, 0]}]}]})"),
+                                        "sweep.json", GLASSBENCH_SOURCE_DIR "/assets/meshes");
+    const auto shapes = sweep_points(shape);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_EQ(shapes[1].params["object.shape"], "torus");
+    EXPECT_EQ(shapes[1].scene.objects[0].shape, ShapeKind::mesh);
+    EXPECT_EQ(shapes[1].truth.objects[0].mesh.transform.rotate_deg, glm::dvec3(70, 0, 0));
+    EXPECT_TRUE(std::filesystem::path(shapes[1].scene.objects[0].mesh.file).is_absolute());
 }

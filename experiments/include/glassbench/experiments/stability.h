@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/scene/scene.h"
+#include "glassbench/experiments/failure_scenes.h"  // nearby_environment_placement, the failure axes
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/experiments/sweep_spec.h"
 
@@ -53,11 +54,6 @@ struct StabilityOptions {
 // "raster.method" and the axis value. The shape axis's mesh objects name out_dir/meshes/*.obj,
 // which run_stability writes.
 std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOptions& options);
-
-// The scene with its environment on a sphere of `radii` sphere radii: centred on the sphere, or, if
-// the eye would be outside, on the point of the segment from the sphere to the eye that leaves the
-// eye and the sphere equally far inside. Throws InputError if no point can hold both.
-Scene nearby_environment_placement(Scene scene, double radii);
 
 // Runs the points, writes results.json, one failure map per point (failures/NNNNN.png: red =
 // undefined direction, magenta = NaN/Inf, cyan = TIR, blue = Fresnel clamped, orange = |error|

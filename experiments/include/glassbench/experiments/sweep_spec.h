@@ -11,13 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glassbench/experiments/failure_scenes.h"
 #include "glassbench/scene/scene.h"
 #include "glassbench/scene/scene_overrides.h"
 
 namespace glassbench {
 
-// One axis: either one path and its values, or "variants", each an object {path: value, ...}
-// setting several paths together (e.g. a method with its own settings).
+// One axis: one path and its values, "variants", each an object {path: value, ...} setting
+// several paths together (e.g. a method with its own settings), or a built-in failure axis
+// (failure_scenes.h) that builds each point's scene from the point's other settings.
 struct SweepAxis {
     std::string path;                   // dotted JSON path into the scene, e.g. "material.ior"; "scene": the
                                         // values are scene files, each point starting from one of them
@@ -25,6 +27,8 @@ struct SweepAxis {
     bool variants = false;              // values are {path: value} objects
     std::vector<nlohmann::json> scenes;  // path "scene": each value's scene document
     std::vector<std::string> scene_dirs; // ... and the directory its relative paths resolve against
+    std::string builtin;                // a failure axis's name ("distance", "offset", "neighbour", "shape"), else empty
+    FailureAxisSettings failure;        // ... its offset_distance, and the spec's directory for mesh files
 };
 
 // A point of the product left out because its method cannot draw its scene (method_cannot_draw:
