@@ -25,6 +25,7 @@
 #include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/triangle_mesh.h"
+#include "glassbench/scene/user_shader.h"
 #include "glassbench/scene/validate.h"
 #include "programs.h"
 #include "shader_sources.h"
@@ -102,12 +103,16 @@ layout(location = 0) out vec4 o_back;
 void main() { o_back = vec4(normalize(v_normal), length(v_position - u_eye)); }
 )";
 
-std::string bare_sphere_fragment(const Scene& scene, std::size_t object) {
-    StageSource stage = sphere_fragment(scene, ShaderTarget::gl45, object);
-    // Everything but the raster's surface reconstruction and its two-output main().
-    stage.files.erase(std::remove_if(stage.files.begin(), stage.files.end(),
-                                     [](const std::string& f) { return f == "surface.glsl" || f == "sphere_main.glsl"; }),
-                      stage.files.end());
+// `user`: the user's shader for method "shader", else null.
+std::string bare_sphere_fragment(const Scene& scene, std::size_t object, const UserShader* user = nullptr) {
+    StageSource stage = sphere_fragment(scene, ShaderTarget::gl45, object, user);
+    // Everything but the raster's surface reconstruction and its two-output main(); the user's text
+    // keeps its place among the files that stay.
+    for (std::size_t k = stage.files.size(); k-- > 0;)
+        if (stage.files[k] == "surface.glsl" || stage.files[k] == "sphere_main.glsl") {
+            stage.files.erase(stage.files.begin() + static_cast<std::ptrdiff_t>(k));
+            if (k < stage.user_at) --stage.user_at;
+        }
     return assemble(stage) + kBareSphereMain;
 }
 
@@ -130,8 +135,9 @@ struct BareObject {
 // frame() is GL calls only.
 class BareFrame {
 public:
-    // `triangles`: what a one-object scene's pass draws (the scene's UV spheres when null).
-    BareFrame(const Scene& scene, const Environment& env, const TriangleMesh* triangles = nullptr)
+    // `triangles`: what a one-object scene's pass draws (the scene's UV spheres when null); `user`:
+    // the user's shader of method "shader".
+    BareFrame(const Scene& scene, const Environment& env, const TriangleMesh* triangles = nullptr, const UserShader* user = nullptr)
         : m_size(scene.camera.width), m_samples(scene.raster.msaa), m_cube_size(scene.raster.dynamic_cube.size) {
         upload_background_quad(m_bg_vao, m_bg_vbo);
         upload_cube_map(env.cube(), 0, kEnvUnit);
@@ -140,7 +146,7 @@ public:
         m_camera = raster_camera_uniforms(scene, m_meshes(triangles));
         set_background_uniforms(*m_background, m_camera, env.world_to_env());
         if (scene.raster.method != "background")
-            for (std::size_t i = 0; i < scene.objects.size(); ++i) add_object(scene, i, triangles, env);
+            for (std::size_t i = 0; i < scene.objects.size(); ++i) add_object(scene, i, triangles, env, user);
         if (scene.raster.method == kDynamicCubeMethod) make_cubes(scene);
         if (scene.raster.method == kTwoSidedMethod) make_back_target();
         make_targets();
@@ -188,12 +194,12 @@ public:
     }
 
 private:
-    void add_object(const Scene& scene, std::size_t i, const TriangleMesh* triangles, const Environment& env) {
+    void add_object(const Scene& scene, std::size_t i, const TriangleMesh* triangles, const Environment& env, const UserShader* user) {
         BareObject& o = m_objects.emplace_back();
         const GpuMesh mesh = gpu_mesh(triangles ? *triangles : uv_sphere_mesh(scene.objects[i].sphere));
         o.indices = static_cast<GLsizei>(mesh.indices.size());
         upload_indexed_mesh(mesh, o.vao, o.buffers);
-        o.program = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene, i));
+        o.program = std::make_unique<GlProgram>("bare sphere", kBareSphereVertex, bare_sphere_fragment(scene, i, user));
         set_sphere_uniforms(*o.program, scene, i, m_camera, env.world_to_env());
         if (scene.raster.method == kTwoSidedMethod && scene.objects[i].material.kind != MaterialKind::mirror) {
             o.back = std::make_unique<GlProgram>("bare back faces", kBareSphereVertex,
@@ -349,6 +355,17 @@ void BM_RasterFrame(benchmark::State& state, const std::string& method) {
     time_pairs(state, renderer, bare);
 }
 
+// The user's shader (the docs' example, the seed's fresnel as a user shader) against a bare program
+// running the same user_shade() (issue #19's floor: every method within 1.2x).
+void BM_RasterShader(benchmark::State& state) {
+    Scene scene = scene_for(kUserShaderMethod, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    scene.raster.shader = std::string(GLASSBENCH_SOURCE_DIR) + "/assets/shaders/fresnel.glsl";
+    const UserShader user = read_user_shader(scene.raster.shader);
+    RasterRenderer renderer(scene, RenderAssets(environment(), nullptr, nullptr, &user));
+    BareFrame bare(scene, environment(), nullptr, &user);
+    time_pairs(state, renderer, bare);
+}
+
 // A 100k-triangle closed mesh against a bare program drawing the same triangles (issue #18's
 // floor: a frame within 1.2x).
 void BM_RasterTorus100k(benchmark::State& state, const std::string& method) {
@@ -418,6 +435,8 @@ GLASSBENCH_RASTER_FRAME(dispersion, "dispersion");
 GLASSBENCH_RASTER_FRAME(fresnel_exact, "fresnel-exact");
 GLASSBENCH_RASTER_FRAME(sphere_exact, "sphere-exact");
 GLASSBENCH_RASTER_FRAME(two_sided, "two-sided");
+BENCHMARK(BM_RasterShader)->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
+BENCHMARK(BM_RasterShader)->Apply([](auto* b) { frame_args(b, 1024, kPairs1024); });
 void pair_args(benchmark::internal::Benchmark* b, const std::vector<int>& cubes) {
     b->ArgNames({"size", "msaa", "cube"});
     for (const int cube : cubes) b->Args({512, 1, cube})->Args({512, 4, cube});
