@@ -15,9 +15,13 @@ namespace {
 
 std::vector<std::string> compared_channels(const std::vector<std::string>& channels) {
     static const std::vector<std::string> auxiliary{"coverage", "rays", "tail", "object_id", "undefined", "tir", "fresnel_clamped"};
+    // The reference's layers (docs/reference.md, "Channels"): per order, and the paths that met an object again.
+    static const std::vector<std::string> layers{"order", "self_interaction.", "inter_object."};
     std::vector<std::string> kept;
     for (const auto& c : channels)
-        if (std::find(auxiliary.begin(), auxiliary.end(), c) == auxiliary.end() && c.rfind("order", 0) != 0) kept.push_back(c);
+        if (std::find(auxiliary.begin(), auxiliary.end(), c) == auxiliary.end() &&
+            std::none_of(layers.begin(), layers.end(), [&](const std::string& l) { return c.rfind(l, 0) == 0; }))
+            kept.push_back(c);
     return kept;
 }
 

@@ -114,7 +114,7 @@ const std::vector<FailureAxis>& failure_axes() {
     static const std::vector<FailureAxis> axes{{"distance", "environment.distance", "infinite", "parallax"},
                                                {"offset", "object.offset_radii", "0", "moved object"},
                                                {"neighbour", "neighbour.gap_radii", "none", "inter-object"},
-                                               {"shape", "object.shape", "sphere", "self-reflection"}};
+                                               {"shape", "object.shape", "sphere", "harder shape"}};
     return axes;
 }
 

@@ -134,9 +134,7 @@ FailureClass failure_class(const Image& a, const Image& truth, int x, int y, dou
     return ch(a, "coverage") > 0 ? kObject : kBackground;
 }
 
-void write_failure_map(const std::string& dir, const ojson& row, double threshold, const std::string& path) {
-    const Image a = read_image(dir + "/" + row["images"]["approx"].get<std::string>());
-    const Image truth = read_image(dir + "/" + row["images"]["reference"].get<std::string>());
+void write_failure_map(const Image& a, const Image& truth, const ojson& row, double threshold, const std::string& path) {
     Image map(a.width, a.height, {"R", "G", "B"});
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
@@ -150,9 +148,57 @@ void write_failure_map(const std::string& dir, const ojson& row, double threshol
     write_png(path, render_category_map(map, failure_classes(), legend), png);
 }
 
+// The subject's pixels (object 0, full coverage) split by what the truth's light did there, from
+// the reference's met layers (reference.h): "self" where paths that met the subject again after
+// leaving it carry most (> 1/2) of the pixel's radiance, "inter" where paths that met another
+// object do, "direct" where neither carries more than 1/20; the rest is in no class. Per class the
+// pixel count and the mean |error| (the mean of R, G, B), so that a shape's self-interaction is told
+// from its other difficulties on the same image.
+ojson interaction_split(const Image& approx, const Image& truth) {
+    const int cov = truth.channel_index("coverage"), id = truth.channel_index("object_id");
+    const int self = truth.channel_index("self_interaction.R"), inter = truth.channel_index("inter_object.R");
+    struct Sum {
+        long long pixels = 0;
+        double error = 0.0;
+    } sums[3];
+    if (cov < 0 || self < 0 || inter < 0) return nullptr;  // a truth without the layers
+    for (int y = 0; y < truth.height; ++y)
+        for (int x = 0; x < truth.width; ++x) {
+            if (truth.at(x, y, cov) < 0.999f || (id >= 0 && truth.at(x, y, id) != 0.0f)) continue;
+            double total = 0.0, met_self = 0.0, met_inter = 0.0, error = 0.0;
+            bool finite = true;
+            for (int c = 0; c < 3; ++c) {
+                total += truth.at(x, y, c), met_self += truth.at(x, y, self + c), met_inter += truth.at(x, y, inter + c);
+                finite = finite && std::isfinite(approx.at(x, y, c));
+                error += std::abs(double(approx.at(x, y, c)) - truth.at(x, y, c)) / 3.0;
+            }
+            if (!finite || !(total > 0.0)) continue;
+            const int k = met_self > 0.5 * total ? 0 : met_inter > 0.5 * total ? 1 : std::max(met_self, met_inter) <= 0.05 * total ? 2 : -1;
+            if (k >= 0) ++sums[k].pixels, sums[k].error += error;
+        }
+    ojson out = ojson::object();
+    const char* names[3] = {"self", "inter", "direct"};
+    for (int k = 0; k < 3; ++k)
+        out[names[k]] = {{"pixels", sums[k].pixels},
+                         {"error", sums[k].pixels > 0 ? ojson(sums[k].error / static_cast<double>(sums[k].pixels)) : ojson(nullptr)}};
+    return out;
+}
+
+// The split's excess error where the truth's light met an object again (class "self" or "inter")
+// over where it met none, or -infinity when either class has fewer than kMinClassPixels pixels.
+constexpr long long kMinClassPixels = 8;  // below this a class's mean is one or two pixels' noise
+double met_excess(const ojson& split, const char* met) {
+    if (split.is_null() || split[met]["pixels"].get<long long>() < kMinClassPixels ||
+        split["direct"]["pixels"].get<long long>() < kMinClassPixels)
+        return -INFINITY;
+    return split[met]["error"].get<double>() - split["direct"]["error"].get<double>();
+}
+
 // Why a point fails (empty: it does not). finest_error: the error at the finest mesh of its method;
-// baseline_error: its method's error at its growth axis's baseline (failure_axes).
-std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double baseline_error) {
+// baseline_error: its method's error at its growth axis's baseline (failure_axes); split: its
+// interaction_split.
+std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, double finest_error, double baseline_error,
+                                 const ojson& split) {
     std::vector<std::string> out;
     const auto count = [&](const char* key) { return row["counts"].value(key, 0.0); };
     if (count("nan") + count("inf") > 0) out.push_back("NaN/Inf");
@@ -166,6 +212,11 @@ std::vector<std::string> reasons(const ojson& row, const StabilityOptions& o, do
     // baseline is that failure's alone; it fails the point when the growth exceeds the threshold.
     if (const FailureAxis* g = find_failure_axis(row["params"]["axis"]); g && error - baseline_error > o.error_threshold)
         out.push_back(g->cause);
+    // On any image: where the truth's light met the subject again (a non-convex shape) or met a
+    // neighbour, the error exceeds the error where it met nothing by more than the threshold.
+    if (met_excess(split, "self") > o.error_threshold) out.push_back("self-reflection");
+    if (met_excess(split, "inter") > o.error_threshold && std::find(out.begin(), out.end(), "inter-object") == out.end())
+        out.push_back("inter-object");
     return out;
 }
 
@@ -306,13 +357,17 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
         if (!finest.count(method)) finest[method] = finest_error(rows, method);
         const std::string key = axis_key(axis);
         const std::string map = fmt::format("failures/{:05}.png", row["index"].get<std::size_t>());
-        write_failure_map(options.out_dir, row, options.error_threshold, options.out_dir + "/" + map);
+        const Image approx = read_image(options.out_dir + "/" + row["images"]["approx"].get<std::string>());
+        const Image truth = read_image(options.out_dir + "/" + row["images"]["reference"].get<std::string>());
+        write_failure_map(approx, truth, row, options.error_threshold, options.out_dir + "/" + map);
+        const ojson split = interaction_split(approx, truth);
         const double error = sweep_error(row);
         // The region says whose error it is: the subject's alone beside a neighbour (object.0).
         table.push_back({{"index", row["index"]}, {"method", method}, {"axis", axis}, {"value", row["params"][key]},
                          {"counts", row["counts"]}, {"error", std::isfinite(error) ? ojson(error) : ojson(nullptr)},
                          {"error_region", sweep_error_region(row)},
-                         {"fails", reasons(row, options, finest[method], baseline_error(rows, method, axis))}, {"failure_map", map}});
+                         {"interaction", split},
+                         {"fails", reasons(row, options, finest[method], baseline_error(rows, method, axis), split)}, {"failure_map", map}});
     }
     ojson summary = ojson::object();
     for (const auto& point : table) {

@@ -29,6 +29,7 @@ namespace {
 constexpr int kTile = 16;      // tile edge, pixels
 constexpr int kOrderBase = 6;  // index of order0.R in reference_channels()
 constexpr int kObjectIdChannel = 18;  // index of object_id in reference_channels()
+constexpr int kMetBase = 19;  // index of self_interaction.R in reference_channels(); inter_object.R follows at +3
 
 const ReferenceSettings& validated(const Scene& scene, const RenderAssets& assets) {
     validate_scene(scene);
@@ -40,6 +41,7 @@ const ReferenceSettings& validated(const Scene& scene, const RenderAssets& asset
 struct PixelSums {
     glm::dvec3 total{0.0};
     glm::dvec3 orders[4] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    glm::dvec3 met[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};  // paths with PathLeaf::met's kMetSelf, kMetOther
     glm::dvec3 tail{0.0};
     long long segments = 0;
     long long hits = 0;
@@ -73,7 +75,8 @@ const std::vector<std::string>& reference_channels() {
     static const std::vector<std::string> names = {
         "R", "G", "B", "coverage", "rays", "tail",
         "order0.R", "order0.G", "order0.B", "order1.R", "order1.G", "order1.B",
-        "order2.R", "order2.G", "order2.B", "order3plus.R", "order3plus.G", "order3plus.B", "object_id"};
+        "order2.R", "order2.G", "order2.B", "order3plus.R", "order3plus.G", "order3plus.B", "object_id",
+        "self_interaction.R", "self_interaction.G", "self_interaction.B", "inter_object.R", "inter_object.G", "inter_object.B"};
     return names;
 }
 
@@ -143,6 +146,8 @@ void ReferenceRenderer::Impl::shade(TileWorkspace& work) const {
         PixelSums& p = work.pixels[static_cast<std::size_t>(work.pixel_of_root[static_cast<std::size_t>(leaves[k].root)])];
         p.total += radiance;
         if (l.order >= 0) p.orders[std::min(l.order, 3)] += radiance;
+        if (l.met & kMetSelf) p.met[0] += radiance;
+        if (l.met & kMetOther) p.met[1] += radiance;
     }
 }
 
@@ -201,6 +206,8 @@ void ReferenceRenderer::Impl::render_row(int y, int x0, int x1, Image& image, Ti
         for (int o = 0; o < 4; ++o)
             for (int k = 0; k < 3; ++k) image.at(x, y, kOrderBase + 3 * o + k) = static_cast<float>(p.orders[o][k] * inv);
         image.at(x, y, kObjectIdChannel) = static_cast<float>(pixel_object(p));
+        for (int m = 0; m < 2; ++m)
+            for (int k = 0; k < 3; ++k) image.at(x, y, kMetBase + 3 * m + k) = static_cast<float>(p.met[m][k] * inv);
         rays += p.segments;
     }
 }

@@ -51,6 +51,8 @@ void Lanes::reserve(std::size_t needed) {
     }
     for (auto* c : {&leaving, &root, &group, &order, &depth}) c->resize(n);
     inside.resize(n);
+    from.resize(n);
+    met.resize(n);
     rng.resize(n);
 }
 
@@ -313,14 +315,15 @@ struct LaneColumns {
     double *dx, *dy, *dz, *ox, *oy, *oz, *t, *px, *py, *pz, *nx, *ny, *nz, *probability, *wavelength;
     double *ws[3], *wp[3];
     CounterRng* rng;
-    int *leaving, *root, *group, *order, *depth, *inside;
+    int *leaving, *root, *group, *order, *depth, *inside, *from, *met;
 
     explicit LaneColumns(Lanes& l)
         : dx(l.dx.data()), dy(l.dy.data()), dz(l.dz.data()), ox(l.ox.data()), oy(l.oy.data()), oz(l.oz.data()),
           t(l.t.data()), px(l.px.data()), py(l.py.data()), pz(l.pz.data()), nx(l.nx.data()), ny(l.ny.data()),
           nz(l.nz.data()), probability(l.probability.data()), wavelength(l.wavelength.data()), ws{l.ws[0].data(), l.ws[1].data(), l.ws[2].data()},
           wp{l.wp[0].data(), l.wp[1].data(), l.wp[2].data()}, rng(l.rng.data()), leaving(l.leaving.data()),
-          root(l.root.data()), group(l.group.data()), order(l.order.data()), depth(l.depth.data()), inside(l.inside.data()) {}
+          root(l.root.data()), group(l.group.data()), order(l.order.data()), depth(l.depth.data()), inside(l.inside.data()),
+          from(l.from.data()), met(l.met.data()) {}
 };
 
 // Turns the block's interfaces into tails (cut branches), leaves and the next generation, entry
@@ -331,10 +334,16 @@ struct LaneColumns {
 // A child that escapes the analytic sphere is a leaf at once (what casting it would give:
 // RayCaster::cast's closed form, the same bits); the others are lanes of the next generation.
 template <bool path, bool analytic>
-void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
+void Transport::emit(const Lanes& l, std::size_t n, const Block& b, std::size_t object, Lanes& next, std::vector<Leaf>& leaves,
                      TraceCounters& counters) const {
     const LaneColumns out(next);
     std::size_t count = next.count;
+    // A ray arriving from outside at an object after leaving one meets it again: the one it left
+    // (a non-convex shape's self-interaction) or another. Every child starts on `object`.
+    const auto met = [&](std::size_t k) {
+        if (l.inside[k] != 0 || l.from[k] < 0) return l.met[k];
+        return l.met[k] | (static_cast<std::size_t>(l.from[k]) == object ? kMetSelf : kMetOther);
+    };
     // Always inlined: GCC otherwise keeps it as a call per child in the loop below.
     const auto child = [&](std::size_t j, int c, const glm::dvec3& ws, const glm::dvec3& wp, double probability,
                            const CounterRng& rng) __attribute__((always_inline)) {
@@ -344,7 +353,7 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         if (analytic && b.escape[c][j] != 0.0) {
             ++counters.segments[static_cast<std::size_t>(root)];
             leaves.emplace_back(root, glm::dvec3(b.px[j], b.py[j], b.pz[j]), glm::dvec3(b.cdx[c][j], b.cdy[c][j], b.cdz[c][j]), ws,
-                                wp, l.order[k] + inside, m_spectral > 0 ? l.group[k] : -1, l.wavelength[k]);
+                                wp, l.order[k] + inside, m_spectral > 0 ? l.group[k] : -1, l.wavelength[k], met(k));
             return;
         }
         const std::size_t i = count++;
@@ -366,6 +375,8 @@ void Transport::emit(const Lanes& l, std::size_t n, const Block& b, Lanes& next,
         out.order[i] = l.order[k] + inside;
         out.depth[i] = l.depth[k] + 1;
         out.inside[i] = inside;
+        out.from[i] = static_cast<int>(object);
+        out.met[i] = met(k);
     };
     for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = b.lane[j];
@@ -401,8 +412,8 @@ void Transport::process(const Lanes& l, std::size_t n, Block& b, std::size_t obj
                         TraceCounters& counters) const {
     interfaces(l, n, b, object);
     next.reserve(next.count + 2 * n);
-    if (m_settings.mode == TransportMode::path) m_analytic ? emit<true, true>(l, n, b, next, leaves, counters) : emit<true, false>(l, n, b, next, leaves, counters);
-    else m_analytic ? emit<false, true>(l, n, b, next, leaves, counters) : emit<false, false>(l, n, b, next, leaves, counters);
+    if (m_settings.mode == TransportMode::path) m_analytic ? emit<true, true>(l, n, b, object, next, leaves, counters) : emit<true, false>(l, n, b, object, next, leaves, counters);
+    else m_analytic ? emit<false, true>(l, n, b, object, next, leaves, counters) : emit<false, false>(l, n, b, object, next, leaves, counters);
 }
 
 void Transport::process_objects(const Lanes& l, std::size_t n, Block& b, Block& scratch, Lanes& next, std::vector<Leaf>& leaves,
@@ -437,7 +448,7 @@ std::size_t Transport::cast_block(const Lanes& l, std::size_t begin, std::size_t
             leaves.emplace_back(l.root[k], glm::dvec3(l.ox[k], l.oy[k], l.oz[k]), glm::dvec3(l.dx[k], l.dy[k], l.dz[k]),
                                 glm::dvec3(l.ws[0][k], l.ws[1][k], l.ws[2][k]),
                                 glm::dvec3(l.wp[0][k], l.wp[1][k], l.wp[2][k]), l.order[k], m_spectral > 0 ? l.group[k] : -1,
-                                l.wavelength[k]);
+                                l.wavelength[k], l.met[k]);
             continue;
         }
         if (h != j) copy_hit(columns, j, columns, h);
@@ -500,6 +511,8 @@ void Transport::start(const std::vector<Root>& roots, std::vector<Leaf>& leaves,
             a.wavelength[i] = m_spectral > 0 ? sample_wavelength(m_spectral, static_cast<int>(g), roots[k].wavelength_offset) : 0.0;
             a.order[i] = a.depth[i] = 0;
             a.inside[i] = 0;
+            a.from[i] = -1;
+            a.met[i] = 0;
         }
     }
     Block& b = work.block;

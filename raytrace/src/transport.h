@@ -160,6 +160,8 @@ struct Lanes {
     std::vector<int> depth;                        // interfaces met so far
     std::vector<int> inside;                       // 1 if the segment about to be cast runs inside the sphere
                                                    // (int, not char: a char store aliases every column pointer)
+    std::vector<int> from;                         // the object the segment starts on, -1 for a camera ray
+    std::vector<int> met;                          // PathLeaf::met of the path so far
 
     void reserve(std::size_t n);  // every column holds at least n lanes (never shrinks)
     RayColumns rays(std::size_t begin) const;
@@ -215,8 +217,8 @@ struct Leaf {
     PathLeaf path;
 
     Leaf(int root_, const glm::dvec3& origin, const glm::dvec3& direction, const glm::dvec3& ws, const glm::dvec3& wp, int order,
-         int band = -1, double wavelength = 0.0)
-        : root(root_), path{direction, ws, wp, order, origin, band, wavelength} {}
+         int band = -1, double wavelength = 0.0, int met = 0)
+        : root(root_), path{direction, ws, wp, order, origin, band, wavelength, met} {}
 };
 
 // Per camera ray of a batch: what tracing it cost and cut.
@@ -271,7 +273,7 @@ private:
     // path and analytic are template parameters: compiled with them as run-time flags, the loop's
     // branches mispredict about six times as often (callgrind's branch simulation).
     template <bool path, bool analytic>
-    void emit(const Lanes& lanes, std::size_t n, const Block& b, Lanes& next, std::vector<Leaf>& leaves,
+    void emit(const Lanes& lanes, std::size_t n, const Block& b, std::size_t object, Lanes& next, std::vector<Leaf>& leaves,
               TraceCounters& counters) const;
     void process(const Lanes& lanes, std::size_t n, Block& b, std::size_t object, Lanes& next, std::vector<Leaf>& leaves,
                  TraceCounters& counters) const;

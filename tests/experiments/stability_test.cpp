@@ -109,7 +109,8 @@ TEST(RunStability, TheDistanceAxisMeasuresParallaxFromTheInfiniteBaseline) {
 // Each failure axis of the seed's 1.2 against its baseline: a chrome neighbour shows in the glass
 // (inter-object), moving the glass inside a nearby room changes what it sees (moved object), the
 // non-convex shapes are measured; a point fails with its cause exactly when its growth over the
-// baseline exceeds the threshold.
+// baseline exceeds the threshold, and with self-reflection exactly when its error where the truth's
+// light met the shape again exceeds its error where it met nothing.
 TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
     const std::string dir = test::make_temp_dir("stability_failures");
     StabilityOptions options = no_axes(dir, "fresnel-exact");
@@ -146,8 +147,25 @@ TEST(RunStability, FailureAxesMeasureGrowthOverTheirBaselines) {
     EXPECT_NE(error("offset", "3"), error("offset", "0"));
     const double threshold = options.error_threshold;
     EXPECT_EQ(fails_with("neighbour", "0.25", "inter-object"), error("neighbour", "0.25") - error("neighbour", "none") > threshold);
-    EXPECT_EQ(fails_with("shape", "torus", "self-reflection"), error("shape", "torus") - error("shape", "sphere") > threshold);
-    EXPECT_EQ(fails_with("shape", "trefoil", "self-reflection"), error("shape", "trefoil") - error("shape", "sphere") > threshold);
+    EXPECT_EQ(fails_with("shape", "torus", "harder shape"), error("shape", "torus") - error("shape", "sphere") > threshold);
+    EXPECT_EQ(fails_with("shape", "trefoil", "harder shape"), error("shape", "trefoil") - error("shape", "sphere") > threshold);
+    // Self-interaction is told apart per pixel from the truth's met layers: the convex sphere has no
+    // pixel whose light mostly met it again, the knotted trefoil tube has (the torus seen through
+    // its hole has few or none: what leaves its front tube mostly misses the ring); the neighbour's
+    // pixels are where the chrome sphere's light reaches the glass.
+    const auto split = [&](const char* axis, const char* value, const char* cls) {
+        return (*by.at(axis).at(value))["interaction"][cls];
+    };
+    EXPECT_EQ(split("shape", "sphere", "self")["pixels"], 0);
+    EXPECT_GT(split("shape", "trefoil", "self")["pixels"].get<int>(), 0);
+    EXPECT_GT(split("neighbour", "0.25", "inter")["pixels"].get<int>(), 0);
+    EXPECT_EQ(split("neighbour", "none", "inter")["pixels"], 0);
+    for (const char* shape : {"torus", "trefoil"}) {
+        const auto self = split("shape", shape, "self"), direct = split("shape", shape, "direct");
+        const bool measured = self["pixels"].get<int>() >= 8 && direct["pixels"].get<int>() >= 8;
+        EXPECT_EQ(fails_with("shape", shape, "self-reflection"),
+                  measured && self["error"].get<double>() - direct["error"].get<double>() > threshold) << shape;
+    }
     EXPECT_EQ(fails_with("offset", "3", "moved object"), error("offset", "3") - error("offset", "0") > threshold);
     EXPECT_FALSE(fails_with("neighbour", "none", "inter-object"));  // a baseline never fails with its own cause
     EXPECT_TRUE(fs::exists(dir + "/meshes/torus.obj"));

@@ -65,7 +65,7 @@ void expect_slab_split(const RayTree& tree, const glm::dvec3& forward, const glm
 // meets the glass at normal incidence and passes along its axis. Every branch stays on that axis:
 // what leaves the glass forward goes on along +x, what comes back meets the mirror at P again and
 // leaves along +z (expect_slab_split).
-TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
+Scene glass_seen_in_a_mirror() {
     Scene scene;
     scene.source = "<test>";
     const double s = std::sqrt(0.5);
@@ -73,6 +73,12 @@ TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
                      sphere_object(glm::dvec3(3.0, 0.0, s), 0.5, MaterialKind::glass, 1.5)};
     scene.camera.eye = glm::dvec3(s, 0.0, 4.0);
     scene.camera.target = glm::dvec3(s, 0.0, 0.0);
+    return scene;
+}
+
+TEST(Objects, GlassSeenInAMirrorSphereAsTheHandTracedRay) {
+    const Scene scene = glass_seen_in_a_mirror();
+    const double s = std::sqrt(0.5);
     const Environment env = Environment::load(scene);
     const ReferenceRenderer renderer(scene, env);
     const RayTree tree = renderer.trace(Ray{glm::dvec3(s, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
@@ -191,6 +197,60 @@ TEST(Objects, ObjectIdNamesTheFirstObjectHitAndImagesIgnoreThreads) {
     double through_glass = 0.0;
     for (int y = 12; y < 20; ++y) through_glass += a.at(19, y, a.channel_index("order1.G")) + a.at(19, y, a.channel_index("order2.G"));
     EXPECT_GT(through_glass, 0.0);
+}
+
+// Every path of the hand-traced ray above leaves the mirror for the glass (and some come back to
+// the mirror): all of them met another object after leaving one, none met the object it left.
+TEST(Objects, PathsThroughTheNeighbourAreMarkedInterObjectAndNeverSelf) {
+    const Scene scene = glass_seen_in_a_mirror();
+    const double s = std::sqrt(0.5);
+    const Environment env = Environment::load(scene);
+    const RayTree tree = ReferenceRenderer(scene, env).trace(Ray{glm::dvec3(s, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
+    ASSERT_FALSE(tree.leaves.empty());
+    for (const PathLeaf& l : tree.leaves) EXPECT_EQ(l.met, kMetOther) << l.order;
+    // A ray that misses the glass after the mirror (straight down onto the mirror's top) met nothing.
+    const RayTree alone = ReferenceRenderer(scene, env).trace(Ray{glm::dvec3(0.0, 0.0, 4.0), glm::dvec3(0.0, 0.0, -1.0)});
+    ASSERT_EQ(alone.leaves.size(), 1u);
+    EXPECT_EQ(alone.leaves.front().met, 0);
+}
+
+// The met layers in images: the convex UV-sphere mesh (a convex polyhedron) never meets itself; the
+// non-convex mirror torus does where one side of the ring shows the other; each layer is a part of
+// the total (a subset of the paths), so it never exceeds it beyond float rounding.
+TEST(Objects, SelfInteractionLayerIsEmptyForAConvexMeshAndNotForTheTorus) {
+    const auto render = [](const TriangleMesh& mesh, const glm::dvec3& rotate_deg) {
+        Scene scene;
+        scene.source = "<test>";
+        scene.camera.width = scene.camera.height = 48;
+        scene.camera.eye = glm::dvec3(0.0, 0.0, 3.5);
+        scene.reference.spp = 1;
+        scene.objects = {mesh_object("m.obj")};
+        scene.objects[0].material.kind = MaterialKind::mirror;
+        scene.objects[0].mesh.transform.rotate_deg = rotate_deg;
+        const std::vector<TriangleMesh> meshes{place_mesh(mesh, scene.objects[0].mesh)};
+        const Environment env = Environment::load(scene);
+        return ReferenceRenderer(scene, RenderAssets(env, nullptr, &meshes)).render().image;
+    };
+    SphereSettings ball;
+    ball.segments = 64;
+    ball.rings = 32;
+    const Image convex = render(uv_sphere_mesh(ball), glm::dvec3(0.0));
+    const Image torus = render(torus_mesh(0.7, 0.3, 96, 48), glm::dvec3(60.0, 0.0, 0.0));
+    const auto sum = [](const Image& im, const char* channel) {
+        double total = 0.0;
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) total += im.at(x, y, im.channel_index(channel));
+        return total;
+    };
+    EXPECT_EQ(sum(convex, "self_interaction.G"), 0.0);
+    EXPECT_EQ(sum(convex, "inter_object.G"), 0.0);
+    EXPECT_GT(sum(torus, "self_interaction.G"), 0.0);
+    EXPECT_EQ(sum(torus, "inter_object.G"), 0.0);  // one object: nothing else to meet
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x)
+            for (const char* c : {"R", "G", "B"})
+                EXPECT_LE(torus.at(x, y, torus.channel_index(std::string("self_interaction.") + c)),
+                          torus.at(x, y, torus.channel_index(c)) * (1.0f + 1e-6f));
 }
 
 }  // namespace

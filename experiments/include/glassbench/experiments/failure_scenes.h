@@ -22,7 +22,8 @@ struct FailureAxis {
     const char* name;      // "distance", "offset", "neighbour", "shape"
     const char* key;       // e.g. "neighbour.gap_radii"
     const char* baseline;  // a number written as text, or a word ("infinite", "none", "sphere")
-    const char* cause;     // "parallax", "moved object", "inter-object", "self-reflection"
+    const char* cause;     // "parallax", "moved object", "inter-object", "harder shape" (the shape's
+                           // whole growth; its self-interaction is told apart per pixel, stability.h)
 };
 const std::vector<FailureAxis>& failure_axes();
 // The axis named `name`, or null.

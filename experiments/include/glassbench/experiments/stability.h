@@ -59,9 +59,11 @@ std::vector<SweepPoint> stability_points(const Scene& scene, const StabilityOpti
 // undefined direction, magenta = NaN/Inf, cyan = TIR, blue = Fresnel clamped, orange = |error|
 // over the threshold, grey = object), and stability.json (per point the counts and failure
 // reasons, per method and axis the failing values). On the distance, offset, neighbour and shape
-// axes a point also fails with its cause (parallax, moved object, inter-object, self-reflection)
-// when its error grows over the axis's baseline by more than the threshold. Returns
-// stability.json's document.
+// axes a point also fails with its cause (parallax, moved object, inter-object, harder shape)
+// when its error grows over the axis's baseline by more than the threshold. Every point's
+// "interaction" splits the subject's pixels by the truth's met layers (self, inter, direct: count
+// and mean |error|); a point fails with "self-reflection" ("inter-object") when its self (inter)
+// error exceeds its direct error by more than the threshold. Returns stability.json's document.
 nlohmann::ordered_json run_stability(const Scene& scene, const StabilityOptions& options);
 
 // The summary as a text table: method, axis, failing values with their reasons.

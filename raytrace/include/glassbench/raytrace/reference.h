@@ -23,6 +23,9 @@
 
 namespace glassbench {
 
+inline constexpr int kMetSelf = 1;   // PathLeaf::met bits
+inline constexpr int kMetOther = 2;
+
 // One path of the ray tree that leaves to the environment.
 struct PathLeaf {
     glm::dvec3 direction{0.0};  // unit world direction in which the path leaves
@@ -34,6 +37,10 @@ struct PathLeaf {
     int band = -1;              // spectral reference: which of the camera sample's wavelengths the path
                                 // carries (its throughput is then the same in all three channels); -1: RGB
     double wavelength = 0.0;    // that wavelength, nm (0: RGB)
+    // Whether the path met an object again after leaving one, seen from outside (bits): kMetSelf,
+    // the object it had just left (self-reflection or self-refraction of a non-convex shape);
+    // kMetOther, another object (inter-object light). 0: it left no object to meet another.
+    int met = 0;
     // Radiance weight for unpolarised incident light.
     glm::dvec3 weight() const { return 0.5 * (weight_s + weight_p); }
 };
@@ -71,7 +78,11 @@ struct ReferenceImage {
 // of the pixel's samples that hit an object), rays (rays cast for the pixel), tail (mean cut
 // throughput, the largest channel), then order0.R/G/B (external reflection), order1.* (TT),
 // order2.* (TRT), order3plus.* (three or more internal segments, counted over every object a path
-// passes through), and object_id (the object most of the pixel's samples hit first, -1 for none).
+// passes through), object_id (the object most of the pixel's samples hit first, -1 for none), then
+// self_interaction.R/G/B (the radiance of paths that met again, from outside, the object they had
+// just left: a non-convex shape seen in or through itself) and inter_object.R/G/B (paths that met
+// another object after leaving one); a path with both is in both, and neither layer is in the total's
+// partition (PathLeaf::met).
 const std::vector<std::string>& reference_channels();
 
 // The counter-based RNG key of sample `sample` of pixel (x, y): a pure function of its arguments,
