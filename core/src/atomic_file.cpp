@@ -1,14 +1,19 @@
 #include "glassbench/core/atomic_file.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <climits>
 #include <csignal>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <system_error>
+
+#include <fmt/format.h>
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -86,21 +91,71 @@ int register_temporary(const std::string& path) {
 }
 
 // ---- Leftovers of killed runs ----------------------------------------------------------------
+// A temporary is named ".glassbench-HOST-PID-N.tmp". A process id names a process only on its own
+// host and in its own PID namespace, so on shared storage (a sweep's shards on several nodes) a PID
+// alone would let one node remove another node's live temporaries. HOST says where the PID counts:
+// the host name and the PID namespace, and only this host's temporaries are judged.
 constexpr char temp_prefix[] = ".glassbench-";
 constexpr char temp_suffix[] = ".tmp";
+// HOST is at most this long, so a temporary's name (prefix, HOST, two decimal numbers and the
+// suffix: at most 12 + 48 + 1 + 10 + 1 + 10 + 4 = 86 bytes) stays far below NAME_MAX (255)
+// whatever the output's own name.
+constexpr std::size_t host_tag_limit = 48;
 
-// The process id in a temporary's name ".glassbench-PID-N.tmp", or -1 for any other name.
-long temporary_owner(const char* name) {
-    if (std::strncmp(name, temp_prefix, sizeof temp_prefix - 1) != 0) return -1;
-    char* end = nullptr;
-    const long pid = std::strtol(name + sizeof temp_prefix - 1, &end, 10);
-    if (pid <= 0 || *end != '-') return -1;
-    std::strtol(end + 1, &end, 10);
-    return std::strcmp(end, temp_suffix) == 0 ? pid : -1;
+// The characters a host's part of the name keeps (what RFC 1123 host names hold, and '_').
+bool plain_host_char(char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
 }
 
-// Removes the temporaries of processes that no longer exist (killed by SIGKILL, or by a power
-// cut); once per directory and process.
+std::uint32_t fnv1a32(const std::string& text) {
+    std::uint32_t h = 2166136261u;
+    for (const unsigned char c : text) h = (h ^ c) * 16777619u;
+    return h;
+}
+
+// The host name with only [A-Za-z0-9._-] kept, then "@" and the PID namespace's inode in hex where
+// /proc says it. A name that needed changing or is too long becomes its first characters, "~" and
+// a hash of the whole, so two hosts never share a tag. Empty if the host name is unknown.
+std::string make_host_tag() {
+    char name[256] = {};
+    if (gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "";
+    std::string host = name;
+    std::string ns;
+    char link[64] = {};
+    if (const ssize_t n = readlink("/proc/self/ns/pid", link, sizeof link - 1); n > 0) {
+        const std::string text(link, static_cast<std::size_t>(n));  // "pid:[4026531836]"
+        const auto open = text.find('['), close = text.find(']');
+        if (open != std::string::npos && close > open + 1) {
+            char* end = nullptr;
+            const unsigned long long inode = std::strtoull(text.c_str() + open + 1, &end, 10);
+            if (end == text.c_str() + close) ns = fmt::format("@{:x}", inode);
+        }
+    }
+    const bool plain = std::all_of(host.begin(), host.end(), plain_host_char);
+    if (plain && host.size() + ns.size() <= host_tag_limit) return host + ns;
+    std::string kept = host.substr(0, host_tag_limit - ns.size() - 9);  // 9: "~" and the 8 hex digits of the hash
+    std::replace_if(kept.begin(), kept.end(), [](char c) { return !plain_host_char(c); }, '_');
+    return fmt::format("{}~{:08x}{}", kept, fnv1a32(host), ns);
+}
+
+// The process id in a temporary's name ".glassbench-HOST-PID-N.tmp" when HOST is this host's tag,
+// or -1 for any other name (another host's temporary, or not a temporary).
+long temporary_owner(const std::string& name) {
+    const std::string& host = temporary_host_tag();
+    const std::string head = temp_prefix + host + "-";
+    if (host.empty() || name.compare(0, head.size(), head) != 0) return -1;
+    const char* digits = name.c_str() + head.size();
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    if (end == digits || pid <= 0 || *end != '-') return -1;
+    const char* counter = end + 1;
+    std::strtoul(counter, &end, 10);
+    return end != counter && std::strcmp(end, temp_suffix) == 0 ? pid : -1;
+}
+
+// Removes this host's temporaries of processes that no longer exist (killed by SIGKILL, or by a
+// power cut); once per directory and process. Other hosts' temporaries stay: their own host's next
+// run into the directory judges them.
 void remove_stale_temporaries(const std::string& dir) {
     static std::mutex mutex;
     static std::set<std::string> done;
@@ -225,13 +280,23 @@ void copy_into(const std::string& from, int to, const std::string& given) {
 
 // ---- TemporaryFile ----------------------------------------------------------------------------
 
+const std::string& temporary_host_tag() {
+    static const std::string tag = make_host_tag();
+    return tag;
+}
+
+std::string temporary_name(long pid, unsigned counter) {
+    const std::string& host = temporary_host_tag();
+    return fmt::format("{}{}-{}-{}{}", temp_prefix, host.empty() ? "unknown" : host, pid, counter, temp_suffix);
+}
+
 TemporaryFile::TemporaryFile(const std::string& beside) {
     static std::atomic<unsigned> counter{0};
     fs::path dir = beside.empty() ? fs::temp_directory_path() : fs::path(beside).parent_path();
     if (dir.empty()) dir = ".";
     remove_stale_temporaries(dir.string());
     for (int attempt = 0;; ++attempt) {
-        const std::string name = temp_prefix + std::to_string(getpid()) + "-" + std::to_string(counter++) + temp_suffix;
+        const std::string name = temporary_name(getpid(), counter++);
         m_path = (dir / name).string();
         m_slot = register_temporary(m_path);
         const int fd = open(m_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);

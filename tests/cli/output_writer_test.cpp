@@ -3,6 +3,7 @@
 // run's leftovers are removed by the next write, and the byte budget refuses before allocating.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -40,6 +41,14 @@ int in_child(F body) {
     int status = 0;
     waitpid(pid, &status, 0);
     return status;
+}
+
+// A process id that named a child of this process, which has exited and been reaped.
+pid_t dead_pid() {
+    const pid_t dead = fork();
+    if (dead == 0) _exit(0);
+    waitpid(dead, nullptr, 0);
+    return dead;
 }
 
 }  // namespace
@@ -104,16 +113,43 @@ TEST(OutputWriter, SignalsRemoveTemporaries) {
 // left, and keeps a live process's temporary.
 TEST(OutputWriter, StaleTemporariesOfDeadProcessesAreRemoved) {
     const std::string dir = make_temp_dir("writer");
-    const pid_t dead = fork();
-    if (dead == 0) _exit(0);
-    waitpid(dead, nullptr, 0);
-    const std::string stale = ".glassbench-" + std::to_string(dead) + "-0.tmp";
-    const std::string live = ".glassbench-1-0.tmp";  // pid 1 always exists
+    const std::string stale = temporary_name(dead_pid(), 0);
+    const std::string live = temporary_name(1, 0);  // pid 1 always exists
     write_file(dir + "/" + stale, "left by a killed run");
     write_file(dir + "/" + live, "another run's");
     write_text_file(dir + "/out.txt", "x\n");
     EXPECT_EQ(entries(dir), (std::vector<std::string>{live, "out.txt"}));
     fs::remove_all(dir);
+}
+
+// On shared storage a process id says nothing about another node's processes: a temporary named
+// by another host survives this host's cleanup even with a PID dead here, and so does one without a
+// host (it cannot be judged); this host's own, with the same dead PID, is removed.
+TEST(OutputWriter, OtherHostsTemporariesAreLeftAlone) {
+    ASSERT_FALSE(temporary_host_tag().empty()) << "this host's name must be readable for the cleanup to run";
+    const std::string dir = make_temp_dir("writer");
+    const pid_t dead = dead_pid();
+    const std::string ours = temporary_name(dead, 7);
+    const std::string other = ".glassbench-" + temporary_host_tag() + "x-" + std::to_string(dead) + "-7.tmp";
+    const std::string node = ".glassbench-node-17@effffffb-" + std::to_string(dead) + "-7.tmp";
+    const std::string hostless = ".glassbench-" + std::to_string(dead) + "-7.tmp";
+    for (const std::string& name : {ours, other, node, hostless}) write_file(dir + "/" + name, "staged");
+    write_text_file(dir + "/out.txt", "x\n");
+    std::vector<std::string> expected{other, node, hostless, "out.txt"};
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(entries(dir), expected);
+    fs::remove_all(dir);
+}
+
+// The host's part of the name is bounded and plain, so the temporary's name fits NAME_MAX beside
+// any output and cannot be taken for another host's.
+TEST(OutputWriter, TemporaryNamesCarryABoundedPlainHostTag) {
+    const std::string& tag = temporary_host_tag();
+    EXPECT_LE(tag.size(), 48u);
+    EXPECT_EQ(tag.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-~@"), std::string::npos) << tag;
+    const std::string name = temporary_name(4194304, 4294967295u);  // the largest pid_max and counter
+    EXPECT_LE(name.size(), 100u) << name;
+    EXPECT_EQ(name.rfind(".glassbench-" + tag + "-4194304-4294967295.tmp", 0), 0u) << name;
 }
 
 // 64x64x3 floats are 49152 bytes: a budget of 1 KiB refuses the image before decoding it.

@@ -4,7 +4,7 @@
 // file (terminal, pipe, FIFO, /dev/null, /dev/stdout) is written through, never replaced; the path
 // "-" is standard output, written through in the same way. Temporary
 // files are removed on SIGTERM, SIGINT, SIGHUP and SIGPIPE, and a killed run's leftovers are removed
-// by the next write into the same directory. Rules in docs/cli.md ("Outputs"). Depends on the
+// by the next write of the same host into the same directory. Rules in docs/cli.md ("Outputs"). Depends on the
 // standard library only.
 #pragma once
 
@@ -26,6 +26,14 @@ void check_output_path(const std::string& path);
 // Throws OutputError if an output is the same file as one of the inputs (after links), so that no
 // run overwrites what it reads (compare --json REF).
 void check_outputs_are_not_inputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
+
+// The part of a temporary's name that says where its process id counts: this host's name (only
+// [A-Za-z0-9._-], at most 48 characters, a hash standing in for the rest) and its PID namespace.
+// Stale temporaries are judged only when their name carries this tag (docs/cli.md, "Outputs");
+// empty when the host name cannot be read, and then none are judged.
+const std::string& temporary_host_tag();
+// The name ".glassbench-HOST-PID-N.tmp" of this host's temporary number `counter` of process `pid`.
+std::string temporary_name(long pid, unsigned counter);
 
 // A hidden temporary file (a short name, whatever the length of `beside`'s name) in the directory of
 // `beside`, or in the system's temporary directory if `beside` is empty. It is created empty, removed
