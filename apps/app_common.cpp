@@ -22,7 +22,19 @@ Environment load_environment_noted(const Scene& scene) {
     return env;
 }
 
-void build_cube_shown(const Environment& env) { env.cube(progress_bar("environment")); }
+CubeProgress environment_bar() { return progress_bar("environment"); }
+
+void build_cube_shown(const Environment& env) { env.cube(environment_bar()); }
+
+EvaluationProgress evaluation_progress(const std::string& label) {
+    EvaluationProgress progress;
+    progress.environment = environment_bar;
+    if (auto bar = progress_bar(label))
+        progress.points = [bar = std::move(bar)](std::size_t done, std::size_t total, const std::string&) mutable {
+            bar(static_cast<int>(done), static_cast<int>(total));
+        };
+    return progress;
+}
 
 SceneAssets load_assets_noted(const Scene& scene) {
     std::optional<UserShader> shader = load_user_shader(scene);  // a bad shader or mesh fails before the environment loads

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "glassbench/core/image.h"
+#include "glassbench/experiments/sweep.h"
 #include "glassbench/scene/assets.h"
 #include "glassbench/scene/environment.h"
 #include "glassbench/scene/scene.h"
@@ -23,8 +24,14 @@ void require_finite(const Image& image, const std::string& what);
 Environment load_environment_noted(const Scene& scene);
 // The scene's assets (SceneAssets::load) with the environment's notes.
 SceneAssets load_assets_noted(const Scene& scene);
-// Builds the environment's cube map now (Environment::cube), with an "environment" progress bar
-// on a terminal: for the commands that sample it, before their own phases start.
+// The "environment" progress bar that follows a cube map's conversion from its source, on a
+// terminal (progress_bar).
+CubeProgress environment_bar();
+// Builds the environment's cube map now (Environment::cube), with environment_bar(): for the
+// commands that sample it, before their own phases start.
 void build_cube_shown(const Environment& env);
+// What an experiment shows on a terminal as it runs: environment_bar() for each cube map it
+// converts, and a bar named `label` over its points.
+EvaluationProgress evaluation_progress(const std::string& label);
 
 }  // namespace glassbench::app

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
 #include "diagnostics.h"
@@ -28,6 +29,7 @@ void run_budget_command(const BudgetCliOptions& o) {
     CreatedDirectory dir(o.budget.out_dir);  // removed again if the budget fails
     BudgetOptions options = o.budget;
     options.note = note_once;
+    options.progress = evaluation_progress("budget");
     const auto budget = run_budget(scene, options);
     dir.keep();
     fmt::print("{:<40} {:>12} {:>10}\n", "step", "error", "share %");

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
 #include "diagnostics.h"
@@ -28,6 +29,7 @@ void run_fit_command(const FitCliOptions& o) {
     CreatedDirectory dir(o.fit.out_dir);  // removed again if the fit fails
     FitOptions options = o.fit;
     options.note = note_once;
+    options.progress = evaluation_progress("fit");
     const auto fit = run_fit(scene, options);
     dir.keep();
     fmt::print("| IOR | seed error | Schlick error | fitted error | bias | scale | power |\n|---|---|---|---|---|---|---|\n");

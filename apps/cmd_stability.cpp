@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "app_common.h"
 #include "command_list.h"
 #include "commands.h"
 #include "diagnostics.h"
@@ -32,6 +33,7 @@ void run_stability_command(StabilityCliOptions o) {
     CreatedDirectory dir(o.stability.out_dir);  // removed again if the run fails
     StabilityOptions options = o.stability;
     options.note = note_once;
+    options.progress = evaluation_progress("stability");
     const auto doc = run_stability(scene, options);
     dir.keep();
     fmt::print("{}", stability_table(doc));

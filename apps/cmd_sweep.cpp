@@ -68,10 +68,7 @@ void run_sweep_command(const SweepCliOptions& o) {
     if (!spec.skipped.empty())
         note(fmt::format("{}: {} point(s) left out, their method cannot draw their scene (first: point {}, {}); results.json lists them under spec.skipped",
                          o.spec, spec.skipped.size(), spec.skipped.front().index, spec.skipped.front().why));
-    const auto bar = progress_bar("sweep");
-    options.progress = [&](std::size_t done, std::size_t total, const std::string&) {
-        if (bar) bar(static_cast<int>(done), static_cast<int>(total));
-    };
+    options.progress = evaluation_progress("sweep");
     CreatedDirectory dir(o.out_dir);  // removed again if the sweep fails
     const auto results = run_sweep(spec, options);
     dir.keep();

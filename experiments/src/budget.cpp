@@ -207,6 +207,7 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     EvaluationSettings settings;
     settings.raster_frames = options.raster_frames;
     settings.note = options.note;
+    settings.progress = options.progress;
     // The rungs are a sweep of their own in out_dir/budget, so a sweep in out_dir keeps its points.
     const std::string work = options.out_dir + "/budget";
     CreatedDirectory work_dir(work);  // a first run that fails leaves no budget/points behind

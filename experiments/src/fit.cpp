@@ -108,7 +108,8 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
         truth.reference.geometry = GeometryMode::analytic;
         const RenderAssets assets = assets_cache.get(s);
         std::string truth_rel;
-        const Image target = sweep_detail::truth_image(truth, assets, work, truth_rel).image;
+        const Image target = sweep_detail::truth_image(truth, assets, work, truth_rel, options.progress.environment).image;
+        sweep_detail::build_sampled_cube(s, true, assets, options.progress.environment);
         const FresnelApprox seed{}, schlick = schlick_fresnel(ior, s.material().ior_outside);
         FresnelObjective objective(s, assets, target);
         const double seed_error = objective(seed), schlick_error = objective(schlick);
@@ -121,6 +122,7 @@ ojson run_fit(const Scene& scene, const FitOptions& options) {
                          {"fit", {{"params", approx_json(fit.params)}, {"error", fit.error}, {"evaluations", fit.evaluations}}},
                          {"improvement_over_seed", seed_error / fit.error},
                          {"reference", "fit/" + truth_rel}});
+        if (options.progress.points) options.progress.points(table.size(), options.iors.size(), fmt::format("ior {}", ior));
     }
     const ojson fit{{"scene", scene.source},
                     {"metric", "object region mean |error| of linear R, G, B (stats.object.abs.mean)"},

@@ -361,6 +361,7 @@ ojson run_stability(const Scene& scene, const StabilityOptions& options) {
     settings.raster_frames = 1;  // stability, not speed: one timed frame after the first
     settings.note = options.note;
     settings.thresholds = {options.error_threshold};
+    settings.progress = options.progress;
     const ojson rows = evaluate_points(points, options.out_dir, settings);
     const ojson results{{"spec", {{"source", scene.source}, {"stability", true}}}, {"rows", rows}};
     write_text_file(options.out_dir + "/results.json", results.dump(2) + "\n");

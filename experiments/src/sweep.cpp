@@ -85,9 +85,15 @@ const std::vector<TriangleMesh>* AssetCache::meshes(const Scene& scene, const nl
     return placed.get();
 }
 
+void build_sampled_cube(const Scene& scene, bool raster, const RenderAssets& assets, const std::function<CubeProgress()>& progress) {
+    if (!raster && scene.reference.environment != EnvironmentLookup::cube) return;
+    assets.environment.cube(progress ? progress() : CubeProgress{});
+}
+
 // The ground truth of a point, rendered once per cache key and kept in out_dir/ref/<key>.exr with
 // its render time beside it, so later points, later runs and other shards reuse it.
-Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path) {
+Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path,
+                     const std::function<CubeProgress()>& cube_progress) {
     const std::string key = reference_cache_key(truth);
     rel_path = "ref/" + key + ".exr";
     const std::string image_path = out_dir + "/" + rel_path, meta_path = out_dir + "/ref/" + key + ".json";
@@ -97,6 +103,7 @@ Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::
         r.ms = read_json_file(meta_path).at("render_ms").get<double>();
         return r;
     }
+    build_sampled_cube(truth, false, assets, cube_progress);
     const ReferenceImage ref = ReferenceRenderer(truth, assets).render();
     r.image = ref.image;
     r.ms = ref.stats.render_seconds * 1e3;
@@ -105,9 +112,11 @@ Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::
     return r;
 }
 
-Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames) {
+Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames, const std::function<CubeProgress()>& cube_progress) {
     Rendered r;
-    if (scene.raster.method == reference_method()) {
+    const bool rasterised = scene.raster.method != reference_method();
+    build_sampled_cube(scene, rasterised, assets, cube_progress);
+    if (!rasterised) {
         const ReferenceImage ref = ReferenceRenderer(scene, assets).render();
         r.image = ref.image;
         r.ms = r.first_ms = ref.stats.render_seconds * 1e3;
@@ -225,8 +234,8 @@ const std::string& raster_device() {
 ojson run_point(const EvaluationSettings& settings, const SweepPoint& p, const std::string& out_dir, AssetCache& assets_cache) {
     const RenderAssets assets = assets_cache.get(p.scene);
     std::string truth_rel;
-    const Rendered truth = truth_image(p.truth, assets_cache.get(p.truth), out_dir, truth_rel);
-    const Rendered approx = approximation(p.scene, assets, settings.raster_frames);
+    const Rendered truth = truth_image(p.truth, assets_cache.get(p.truth), out_dir, truth_rel, settings.progress.environment);
+    const Rendered approx = approximation(p.scene, assets, settings.raster_frames, settings.progress.environment);
     const std::string dir_rel = fmt::format("points/{:05}", p.index);
     fs::create_directories(out_dir + "/" + dir_rel);
     write_exr(out_dir + "/" + dir_rel + "/approx.exr", approx.image);
@@ -283,14 +292,13 @@ void write_results(const ojson& results, const std::string& out_dir, const std::
 
 }  // namespace
 
-ojson evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir, const EvaluationSettings& settings,
-                      const std::function<void(std::size_t, std::size_t, const std::string&)>& progress) {
+ojson evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir, const EvaluationSettings& settings) {
     fs::create_directories(out_dir + "/ref");
     AssetCache assets(settings.note);
     ojson rows = ojson::array();
     for (std::size_t k = 0; k < points.size(); ++k) {
         rows.push_back(run_point(settings, points[k], out_dir, assets));
-        if (progress) progress(k + 1, points.size(), points[k].params.dump());
+        if (settings.progress.points) settings.progress.points(k + 1, points.size(), points[k].params.dump());
     }
     return rows;
 }
@@ -303,7 +311,7 @@ ojson run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     for (const auto& p : points)
         if (p.scene.raster.method != reference_method())
             check_raster_method(p.scene.raster.method, p.scene, fmt::format("{}: point {}: raster.method", spec.source, p.index));
-    const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds, options.note}, options.progress);
+    const ojson rows = evaluate_points(points, options.out_dir, {spec.raster_frames, spec.thresholds, options.note, options.progress});
     ojson results{{"spec", spec_json(spec)}, {"shard", {{"index", options.shard}, {"count", options.shards}}}, {"rows", rows}};
     const std::string stem = options.shards == 1 ? "results" : fmt::format("results.shard-{}-of-{}", options.shard, options.shards);
     write_results(results, options.out_dir, stem);

@@ -3,6 +3,7 @@
 // comparison against the truth. Depends on the raytrace, raster and compare libraries.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,14 +45,21 @@ struct Rendered {
     double first_ms = 0.0;     // raster: the first frame, which includes shader compilation
 };
 
+// Builds the environment's cube map before a renderer that samples it starts (`raster`: every
+// raster method does; the reference only with reference.environment "cube"), so that the
+// conversion reports to a fresh callback from `progress` (EvaluationProgress::environment) rather
+// than running unseen inside the renderer. A cube already built returns at once.
+void build_sampled_cube(const Scene& scene, bool raster, const RenderAssets& assets, const std::function<CubeProgress()>& progress);
+
 // The ground truth of a scene, rendered once per reference_cache_key and kept in
 // out_dir/ref/<key>.exr (every reference channel, per-order layers included) with its render
-// time beside it; rel_path receives "ref/<key>.exr".
-Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path);
+// time beside it; rel_path receives "ref/<key>.exr". A conversion it needs reports to cube_progress.
+Rendered truth_image(const Scene& truth, const RenderAssets& assets, const std::string& out_dir, std::string& rel_path,
+                     const std::function<CubeProgress()>& cube_progress = {});
 
 // The scene's approximation: its raster method (first frame timed apart, then the median of
 // `frames`), or the reference at the scene's own settings for the "reference" pseudo-method.
-Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames);
+Rendered approximation(const Scene& scene, const RenderAssets& assets, int frames, const std::function<CubeProgress()>& cube_progress = {});
 
 // Colour and coverage of `approx` against `truth`, NaN/Inf pixels excluded, with the given
 // "fraction over" thresholds; the paths only label the inputs.

@@ -6,7 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <cerrno>
+
 #include <fcntl.h>
+#include <pty.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -88,6 +91,42 @@ std::string read_file(const std::string& path) { return slurp(path); }
 
 RunResult run_glassbench(const std::vector<std::string>& args, const std::string& stdin_path, const EnvironmentChanges& env) {
     return run_program(GLASSBENCH_BINARY, args, stdin_path, env);
+}
+
+RunResult run_glassbench_on_terminal(const std::vector<std::string>& args) {
+    const std::string dir = make_temp_dir("pty");
+    const std::string out_path = dir + "/stdout", binary = GLASSBENCH_BINARY;
+    std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    int master = -1, slave = -1;
+    if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        const int in = open("/dev/null", O_RDONLY), out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (in < 0 || out < 0 || dup2(in, 0) < 0 || dup2(out, 1) < 0 || dup2(slave, 2) < 0) _exit(127);
+        close(master);
+        execv(binary.c_str(), argv.data());
+        _exit(127);
+    }
+    close(slave);
+    RunResult r;
+    char buffer[4096];
+    // Read as the child writes (a full terminal buffer would stop it) until its side closes (EIO).
+    for (;;) {
+        const ssize_t n = read(master, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        r.err.append(buffer, static_cast<std::size_t>(n));
+    }
+    close(master);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(out_path);
+    std::filesystem::remove_all(dir);
+    return r;
 }
 
 }  // namespace glassbench::test

@@ -26,6 +26,10 @@ RunResult run_glassbench(const std::vector<std::string>& args, const std::string
 RunResult run_program(const std::string& binary, const std::vector<std::string>& args,
                       const std::string& stdin_path = "/dev/null", const EnvironmentChanges& env = {});
 
+// As run_glassbench, with stderr a pseudo-terminal (what a user at a terminal sees there: progress
+// bars, in the terminal's line endings "\r\n"); stdout stays a file, captured in `out`.
+RunResult run_glassbench_on_terminal(const std::vector<std::string>& args);
+
 // A fresh empty directory under the system temp dir, removed by the caller (or left for debugging).
 std::string make_temp_dir(const std::string& tag);
 

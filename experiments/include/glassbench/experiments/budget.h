@@ -27,6 +27,7 @@ struct BudgetOptions {
     int spectral = 32;     // wavelengths of the spectral truth of the rung "three wavelengths -> spectrum"
                            // (a glass with a formula), [0, 64]; 0 leaves the rung out
     NoteSink note;         // the environment's notes (sweep.h), once it is loaded
+    EvaluationProgress progress;  // the conversions and the rungs as they go (sweep.h)
 };
 
 // The rungs, in order (index = rung): 0 the resampling floor, 1 the seed's fresnel, then the

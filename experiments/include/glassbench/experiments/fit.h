@@ -23,6 +23,7 @@ struct FitOptions {
     int truth_spp = 16;         // reference samples per pixel (a perfect square)
     int max_evaluations = 120;  // Nelder–Mead objective calls per IOR (each renders one frame)
     NoteSink note;              // the environment's notes (sweep.h), once it is loaded
+    EvaluationProgress progress;  // the conversions, and the IORs as each is fitted (sweep.h)
 };
 
 // Schlick's approximation (Schlick, Computer Graphics Forum 13(3), 1994): R0 = ((n1 − n2)/(n1 + n2))²,

@@ -45,6 +45,7 @@ struct StabilityOptions {
     double clamp_fraction = 0.01;      // ... or when more than this fraction of object pixels clamp
     double facet_factor = 2.0;         // ... or (tessellation) its error exceeds this x the finest mesh's
     NoteSink note;                     // the environment's notes (sweep.h), once it is loaded
+    EvaluationProgress progress;       // the conversions and the points as they go (sweep.h)
 };
 
 // The points, in order: for each method, the IOR axis, the grazing views, the tessellations, the

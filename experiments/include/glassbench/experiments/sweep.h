@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glassbench/experiments/sweep_spec.h"
+#include "glassbench/scene/environment.h"
 #include "glassbench/scene/validate.h"
 
 namespace glassbench {
@@ -20,13 +21,22 @@ namespace glassbench {
 // each once per file; null drops them.
 using NoteSink = std::function<void(const std::string& file, const std::string& message)>;
 
+// What a long evaluation reports as it goes (each null: nothing). `environment` hands out the
+// callback that follows one environment's conversion to its cube map, a fresh one for each cube
+// a renderer is about to sample (it is called only if the conversion runs: a cube already built,
+// or one given as six faces, reports nothing). `points` is called after each point with (points
+// done, points in all, the point's params).
+struct EvaluationProgress {
+    std::function<CubeProgress()> environment;
+    std::function<void(std::size_t done, std::size_t total, const std::string& params)> points;
+};
+
 struct SweepOptions {
     std::string out_dir;   // results, images and the reference cache go here; must exist
     int shard = 0;         // this process runs the points with index % shards == shard
     int shards = 1;        // number of shards, >= 1
-    // Called after each point with (points done, points in this shard, a short description).
-    std::function<void(std::size_t, std::size_t, const std::string&)> progress;
-    NoteSink note;  // each loaded environment's notes (EvaluationSettings::note)
+    EvaluationProgress progress;  // the conversions and the points of this shard as they go
+    NoteSink note;                // each loaded environment's notes (EvaluationSettings::note)
 };
 
 // Name of the pseudo-method that measures the reference itself (at the point's reference settings)
@@ -45,14 +55,14 @@ struct EvaluationSettings {
     int raster_frames = 5;                            // timed frames per raster point (median), >= 1
     std::vector<double> thresholds{0.01, 0.05, 0.1};  // error thresholds for "% pixels over"
     NoteSink note;                                    // each loaded environment's notes
+    EvaluationProgress progress;                      // the conversions and the points as they go
 };
 
 // Renders, times and compares each point as a sweep does and returns one row per point (the row
 // schema of results.json); images go to out_dir/points/<index>/, the truth cache to out_dir/ref/.
 // The built-in experiments (budget, stability) evaluate their own lists of labelled scenes with it.
 nlohmann::ordered_json evaluate_points(const std::vector<SweepPoint>& points, const std::string& out_dir,
-                                       const EvaluationSettings& settings,
-                                       const std::function<void(std::size_t, std::size_t, const std::string&)>& progress = {});
+                                       const EvaluationSettings& settings);
 
 // Runs the shard's points and writes out_dir/results.json and results.csv (or, with shards > 1,
 // results.shard-<i>-of-<n>.json/.csv). Returns the results document.
