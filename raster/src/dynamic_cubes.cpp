@@ -41,9 +41,9 @@ void check_size(const Scene& scene, int textures, int max_cube_size) {
 
 }  // namespace
 
-std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int size, const std::vector<SphereSettings>& others) {
+std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int size, const std::vector<ObjectBounds>& others) {
     std::array<CameraUniforms, 6> faces;
-    const DepthRange depth = others.empty() ? DepthRange{1.0, 2.0} : depth_range(others, centre);
+    const DepthPlanes depth = others.empty() ? DepthPlanes{1.0, 2.0} : depth_planes(others, 90.0, 1.0);
     for (int f = 0; f < 6; ++f) {
         CameraSettings view;
         view.eye = centre;
@@ -61,13 +61,16 @@ DynamicCubes::DynamicCubes(const Scene& scene, const std::vector<TriangleMesh>* 
     : m_objects(passes.size()), m_size(scene.raster.dynamic_cube.size), m_depth(scene.raster.dynamic_cube.depth) {
     const int levels = m_depth > 1 ? 2 : 1;
     check_size(scene, levels * static_cast<int>(m_objects), max_cube_size);
-    const std::vector<SphereSettings> bounds = object_bounds(scene, meshes);
+    const std::vector<SphereSettings> bounds = bounding_spheres(scene, meshes);
     m_views.resize(m_objects * m_objects);
     for (std::size_t i = 0; i < m_objects; ++i) {
-        std::vector<SphereSettings> others;
+        const std::vector<ObjectBounds> seen = bounds_seen_from(scene, meshes, bounds[i].center);
+        std::vector<ObjectBounds> others;
         for (std::size_t j = 0; j < m_objects; ++j) {
             if (j == i) continue;
-            others.push_back(bounds[j]);
+            // An object round the centre (a sphere in a torus's hole, seen from the torus's centre)
+            // shows the cube only its back faces, which are culled: it sets no depth plane.
+            if (seen[j].eye_gap > 0.0) others.push_back(seen[j]);
             // An analytic sphere's proxy faces the eye: each viewer needs its own.
             const ObjectSettings& o = scene.objects[j];
             if (scene.raster.geometry != GeometryMode::analytic || o.shape != ShapeKind::sphere) continue;

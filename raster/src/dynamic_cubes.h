@@ -26,9 +26,9 @@ struct ObjectPass {
 };
 
 // The camera uniforms of the six 90-degree views of a size x size cube map from `centre`, in GL's
-// face order (+X -X +Y -Y +Z -Z), window (x, y) of each the face's texel (s, t); their depth range
-// spans `others` (the objects the cube holds).
-std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int size, const std::vector<SphereSettings>& others);
+// face order (+X -X +Y -Y +Z -Z), window (x, y) of each the face's texel (s, t); their depth planes
+// (depth_planes) span `others`, the bounds seen from `centre` of the objects the cube holds.
+std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int size, const std::vector<ObjectBounds>& others);
 
 class DynamicCubes {
 public:

@@ -139,14 +139,15 @@ namespace glassbench {
 CameraUniforms raster_camera_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     using namespace raster_detail;
     const Camera camera(scene.camera);
-    return camera_uniforms(camera, depth_range(object_bounds(scene, meshes), camera.eye()));
+    const double aspect = static_cast<double>(scene.camera.width) / scene.camera.height;
+    return camera_uniforms(camera, depth_planes(bounds_seen_from(scene, meshes, camera.eye()), scene.camera.fov_y, aspect));
 }
 
 }  // namespace glassbench
 
 namespace glassbench::raster_detail {
 
-CameraUniforms camera_uniforms(const Camera& camera, const DepthRange& depth) {
+CameraUniforms camera_uniforms(const Camera& camera, const DepthPlanes& depth) {
     const glm::dmat4 proj = camera.projection(depth.near_plane, depth.far_plane);
     CameraUniforms c;
     c.tex = glm::mat4(m_tex(camera, proj));

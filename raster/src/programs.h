@@ -47,7 +47,7 @@ constexpr int kBackFaceUnit = 3;
 
 // The camera uniforms of `camera` with the given near and far planes (raster_camera_uniforms, and
 // the views from an object's centre that fill its dynamic cube).
-CameraUniforms camera_uniforms(const Camera& camera, const DepthRange& depth);
+CameraUniforms camera_uniforms(const Camera& camera, const DepthPlanes& depth);
 
 // Sets the background program's uniforms for the scene's camera (u_tex = seed section 2.2's
 // M_tex, from raster_camera_uniforms) and the environment rotation.

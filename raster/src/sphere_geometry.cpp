@@ -9,6 +9,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "glassbench/core/error.h"
+#include "glassbench/scene/mesh_file.h"
 
 namespace glassbench::raster_detail {
 
@@ -90,7 +91,7 @@ GpuMesh silhouette_proxy(const SphereSettings& s, const glm::dvec3& eye) {
     return mesh;
 }
 
-std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
+std::vector<SphereSettings> bounding_spheres(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     std::vector<SphereSettings> bounds;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectSettings& o = scene.objects[i];
@@ -108,15 +109,11 @@ std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<
     return bounds;
 }
 
-DepthRange depth_range(const std::vector<SphereSettings>& bounds, const glm::dvec3& eye) {
-    DepthRange r{std::numeric_limits<double>::infinity(), 0.0};
-    for (const SphereSettings& s : bounds) {
-        const double d = glm::length(s.center - eye);
-        r.near_plane = std::min(r.near_plane, 0.5 * (d - s.radius));
-        r.far_plane = std::max(r.far_plane, 2.0 * (d + s.radius));
-    }
-    r.near_plane = std::max(r.near_plane, 1e-6 * r.far_plane);
-    return r;
+std::vector<ObjectBounds> bounds_seen_from(const Scene& scene, const std::vector<TriangleMesh>* meshes, const glm::dvec3& eye) {
+    std::vector<ObjectBounds> bounds = object_bounds(scene, meshes, eye);
+    for (std::size_t i = 0; i < bounds.size(); ++i)
+        if (!bounds[i].known) throw Error(fmt::format("raster: objects[{}] is a mesh and no triangles were given for it", i));
+    return bounds;
 }
 
 }  // namespace glassbench::raster_detail

@@ -1,5 +1,5 @@
 // The geometry the raster draws: the scene's UV-sphere mesh (triangle_mesh.h) as float vertices,
-// the bounding proxy of the analytic silhouette, and the near/far planes chosen from the sphere.
+// the bounding proxy of the analytic silhouette, and the objects' bounds the depth planes are made of.
 // Private to the raster library. Depends on the scene library and GLM.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "glassbench/scene/camera.h"
 #include "glassbench/scene/scene.h"
 #include "glassbench/scene/triangle_mesh.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench::raster_detail {
 
@@ -42,16 +43,12 @@ CornerMesh corner_mesh(const GpuMesh& mesh);
 constexpr int kCornerVertexFloats = 21;
 constexpr int kCornerThicknessFloats = 24;
 
-struct DepthRange {
-    double near_plane;
-    double far_plane;
-};
 // A sphere around each object: a sphere object itself, a mesh's box centre and half-diagonal.
 // `meshes` as RenderAssets::meshes (null when the scene has no mesh object).
-std::vector<SphereSettings> object_bounds(const Scene& scene, const std::vector<TriangleMesh>* meshes);
-// near = min (d - r)/2 and far = max 2 (d + r) over the bounds, with d the eye-centre distance:
-// every object lies well inside the depth range whatever the camera distance. near is kept above
-// 1e-6 far for a bound that reaches round the eye.
-DepthRange depth_range(const std::vector<SphereSettings>& bounds, const glm::dvec3& eye);
+std::vector<SphereSettings> bounding_spheres(const Scene& scene, const std::vector<TriangleMesh>* meshes);
+// Every object's bounds seen from `eye` (object_bounds, mesh_file.h: a mesh's nearest triangle
+// point in double), which the depth planes are made of (depth_planes, validate.h). Throws Error
+// for a mesh object `meshes` does not hold.
+std::vector<ObjectBounds> bounds_seen_from(const Scene& scene, const std::vector<TriangleMesh>* meshes, const glm::dvec3& eye);
 
 }  // namespace glassbench::raster_detail

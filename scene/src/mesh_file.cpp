@@ -261,13 +261,6 @@ glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const g
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-double distance_to_mesh(const TriangleMesh& m, const glm::dvec3& p) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& t : m.triangles)
-        best = std::min(best, glm::length(p - closest_on_triangle(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]])));
-    return best;
-}
-
 struct Box {
     glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
     bool overlaps(const Box& o) const {
@@ -297,22 +290,13 @@ void check_pair(const Scene& s, const std::vector<TriangleMesh>& meshes, const s
     if (inside_mesh(meshes[mesh], ball.center)) fail(sphere == j ? "lies inside" : "encloses");
 }
 
-// validate.h's precision limits again, now with every mesh's bounding sphere, the eye's distance to
-// its triangles and its triangle count.
-void check_mesh_precision(const Scene& s, const std::vector<TriangleMesh>& meshes, const std::vector<Box>& boxes) {
-    const glm::dvec3 eye = orbited_eye(s.camera);
-    std::vector<ObjectBounds> all(s.objects.size());
+// validate.h's precision limits again, now with every mesh's bounds (its box, the eye's distance
+// to its triangles) and its triangle count.
+void check_mesh_precision(const Scene& s, const std::vector<TriangleMesh>& meshes) {
     long long triangles = 0;
-    for (std::size_t i = 0; i < s.objects.size(); ++i) {
-        const bool mesh = s.objects[i].shape == ShapeKind::mesh;
-        const SphereSettings& sphere = s.objects[i].sphere;
-        const glm::dvec3 reach = glm::max(glm::abs(boxes[i].lo), glm::abs(boxes[i].hi));
-        const double size = mesh ? 0.5 * glm::length(boxes[i].hi - boxes[i].lo) : sphere.radius;
-        const double gap = mesh ? distance_to_mesh(meshes[i], eye) : glm::length(eye - sphere.center) - sphere.radius;
-        all[i] = ObjectBounds{true, std::max({reach.x, reach.y, reach.z}), size, gap};
-        if (mesh) triangles += static_cast<long long>(meshes[i].triangles.size());
-    }
-    check_precision(s, all, triangles);
+    for (std::size_t i = 0; i < s.objects.size(); ++i)
+        if (s.objects[i].shape == ShapeKind::mesh) triangles += static_cast<long long>(meshes[i].triangles.size());
+    check_precision(s, object_bounds(s, &meshes, orbited_eye(s.camera)), triangles);
 }
 
 }  // namespace
@@ -336,7 +320,36 @@ void check_scene_geometry(const Scene& s, const std::vector<TriangleMesh>& meshe
             throw InputError(fmt::format("{}: objects[{}]: must lie inside the environment's sphere (reaches {} from its centre, radius {})",
                                          s.source, i, reach, e.distance));
     }
-    check_mesh_precision(s, meshes, boxes);
+    check_mesh_precision(s, meshes);
+}
+
+double distance_to_mesh(const TriangleMesh& m, const glm::dvec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : m.triangles)
+        best = std::min(best, glm::length(p - closest_on_triangle(p, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]])));
+    return best;
+}
+
+std::vector<ObjectBounds> object_bounds(const Scene& s, const std::vector<TriangleMesh>* meshes, const glm::dvec3& eye) {
+    std::vector<ObjectBounds> all(s.objects.size());
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const ObjectSettings& o = s.objects[i];
+        if (o.shape == ShapeKind::sphere) {
+            const SphereSettings& ball = o.sphere;
+            const glm::dvec3 reach = glm::abs(ball.center) + ball.radius;
+            const double d = glm::length(eye - ball.center);
+            all[i] = ObjectBounds{true, std::max({reach.x, reach.y, reach.z}), ball.radius, d - ball.radius, d + ball.radius};
+            continue;
+        }
+        if (!meshes || meshes->size() <= i || (*meshes)[i].triangles.empty()) continue;  // not loaded yet
+        const TriangleMesh& m = (*meshes)[i];
+        const MeshBounds box = mesh_bounds(m);
+        const glm::dvec3 reach = glm::max(glm::abs(box.lo), glm::abs(box.hi));
+        double farthest = 0.0;
+        for (const glm::dvec3& p : m.positions) farthest = std::max(farthest, glm::length(p - eye));
+        all[i] = ObjectBounds{true, std::max({reach.x, reach.y, reach.z}), glm::length(box.half_extent()), distance_to_mesh(m, eye), farthest};
+    }
+    return all;
 }
 
 }  // namespace glassbench

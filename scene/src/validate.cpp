@@ -9,6 +9,7 @@
 
 #include "glassbench/core/error.h"
 #include "glassbench/scene/camera.h"
+#include "glassbench/scene/mesh_file.h"
 
 namespace glassbench {
 
@@ -244,6 +245,28 @@ void check_resolution(const Checker& c, const Scene& s, const std::vector<Object
     }
 }
 
+// The depth rule (kDepthResolution) where two surfaces can cover one pixel: several objects, or a
+// mesh. Skipped until every object's bounds are known.
+void check_depth_resolution(const Checker& c, const Scene& s, const std::vector<ObjectBounds>& bounds) {
+    if (s.objects.size() < 2 && s.objects.front().shape == ShapeKind::sphere) return;
+    double smallest = INFINITY, farthest = 0.0;
+    for (const ObjectBounds& b : bounds) {
+        if (!b.known) return;
+        smallest = std::min(smallest, b.size);
+        farthest = std::max(farthest, b.eye_reach);
+    }
+    const double factor = near_plane_factor(s.camera.fov_y, static_cast<double>(s.camera.width) / s.camera.height);
+    const double least = kDepthEpsilon * farthest * farthest / (kDepthResolution * smallest * factor);
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        if (bounds[i].eye_gap >= least) continue;
+        const ObjectSettings& o = s.objects[i];
+        c.fail("camera.eye", fmt::format("{:g} from objects[{}] ({}); both renderers need at least {:g}, where the raster's float depth "
+                                         "buffer still resolves 1/{:g} of the smallest object's size {:g} at the farthest surface, {:g} away",
+                                         bounds[i].eye_gap, i, o.shape == ShapeKind::mesh ? "mesh " + o.mesh.file : std::string("a sphere"),
+                                         least, 1.0 / kDepthResolution, smallest, farthest));
+    }
+}
+
 // The raster uploads every triangle as its own corner vertices: the scene's total within the budget.
 void check_triangles(const Checker& c, const Scene& s, long long mesh_triangles) {
     long long total = mesh_triangles;
@@ -261,24 +284,29 @@ void check_triangles(const Checker& c, const Scene& s, long long mesh_triangles)
                                       kMaxSceneTriangles));
 }
 
-// The spheres' bounds; meshes are unknown until their files are loaded (check_scene_geometry).
-std::vector<ObjectBounds> sphere_bounds(const Scene& s) {
-    std::vector<ObjectBounds> bounds(s.objects.size());
-    const glm::dvec3 eye = orbited_eye(s.camera);
-    for (std::size_t i = 0; i < s.objects.size(); ++i) {
-        const SphereSettings& sphere = s.objects[i].sphere;
-        if (s.objects[i].shape == ShapeKind::sphere)
-            bounds[i] = ObjectBounds{true, max_abs(sphere.center) + sphere.radius, sphere.radius, glm::length(eye - sphere.center) - sphere.radius};
-    }
-    return bounds;
+}  // namespace
+
+double near_plane_factor(double fov_y_deg, double aspect) {
+    const double tan_corner = std::tan(0.5 * fov_y_deg * M_PI / 180.0) * std::sqrt(1.0 + aspect * aspect);
+    return kNearFraction / std::sqrt(1.0 + tan_corner * tan_corner);  // kNearFraction cos θ
 }
 
-}  // namespace
+DepthPlanes depth_planes(const std::vector<ObjectBounds>& bounds, double fov_y_deg, double aspect) {
+    double gap = INFINITY, reach = 0.0;
+    for (const ObjectBounds& b : bounds) {
+        if (!b.known) throw Error("depth_planes: every object's bounds are needed");
+        gap = std::min(gap, b.eye_gap);
+        reach = std::max(reach, b.eye_reach);
+    }
+    if (!(gap > 0.0) || !(reach > gap)) throw Error(fmt::format("depth_planes: the eye must lie outside every object, got a gap of {}", gap));
+    return DepthPlanes{near_plane_factor(fov_y_deg, aspect) * gap, 2.0 * reach};
+}
 
 void check_precision(const Scene& scene, const std::vector<ObjectBounds>& bounds, long long mesh_triangles) {
     if (bounds.size() != scene.objects.size()) throw Error("check_precision: one bounds slot per object is needed");
     const Checker c(scene.source);
     check_resolution(c, scene, bounds);
+    check_depth_resolution(c, scene, bounds);
     check_triangles(c, scene, mesh_triangles);
 }
 
@@ -332,7 +360,7 @@ void validate_scene(const Scene& scene) {
         check_material(c, scene.objects[i].material, object_path(scene, i, "material"));
         if (scene.reference.spectral > 0) check_spectral_material(c, scene.objects[i].material, object_path(scene, i, "material"));
     }
-    check_precision(scene, sphere_bounds(scene), 0);
+    check_precision(scene, object_bounds(scene, nullptr, orbited_eye(scene.camera)), 0);  // meshes: check_scene_geometry
     check_sphere_overlaps(c, scene);
     check_objects_together(c, scene);
     check_environment(c, scene.environment);

@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 
+#include <cmath>
+
 #include "glassbench/raster/raster.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/environment.h"
+#include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene.h"
+#include "glassbench/scene/triangle_mesh.h"
 #include "glassbench/scene/validate.h"
 
 using namespace glassbench;
@@ -85,4 +89,83 @@ TEST(PrecisionLimits, AtTheNearestAllowedEyeBothRenderersCoverTheWholeFrame) {
     const Coverage c = coverage(s);
     EXPECT_EQ(c.reference, 64.0 * 64.0);
     EXPECT_EQ(c.raster, 64.0 * 64.0);
+}
+
+namespace {
+
+// A torus about +Y (major 0.7, minor 0.3: its box's half-diagonal, the bounding sphere the raster
+// used to take the near plane from, is 1.45) and a glass ball of radius 0.35 below its hole, seen
+// from 1.17 from the torus's centre: inside that bounding sphere, 0.70 from the tube. The 90-degree
+// frame holds the tube's nearest point (37 degrees off the axis), so a near plane beyond its view
+// depth would cut it away; the ball, seen through the hole, has the depth test decide between it
+// and the tube's inner side.
+struct TorusScene {
+    Scene scene;
+    std::vector<TriangleMesh> meshes;
+};
+
+TorusScene torus_with_eye_inside_its_bounding_sphere() {
+    TorusScene t;
+    Scene& s = t.scene;
+    s.camera.width = 96;
+    s.camera.height = 96;
+    s.camera.fov_y = 90.0;
+    s.camera.eye = {0.0, 1.0, 0.6};
+    s.camera.target = {0.0, 0.0, 0.0};
+    s.environment.kind = EnvironmentKind::procedural;
+    s.environment.face_size = 64;
+    s.reference.spp = 1;
+    s.reference.sampling = PixelSampling::grid;  // the pixel centre, as the raster samples without MSAA
+    s.reference.max_depth = 8;
+    s.raster.method = "fresnel-exact";
+    s.raster.geometry = GeometryMode::mesh;
+    s.raster.msaa = 1;
+    ObjectSettings torus;
+    torus.shape = ShapeKind::mesh;
+    torus.mesh.file = "torus (generated)";
+    ObjectSettings ball;
+    ball.sphere.center = {0.0, -1.0, -0.6};
+    ball.sphere.radius = 0.35;
+    s.objects = {torus, ball};
+    s.objects_listed = true;
+    t.meshes = {place_mesh(torus_mesh(0.7, 0.3, 128, 64), torus.mesh), TriangleMesh{}};
+    return t;
+}
+
+}  // namespace
+
+TEST(PrecisionLimits, AnEyeInsideAMeshsBoundingSphereSeesTheMeshAsTheReferenceDoes) {
+    const TorusScene t = torus_with_eye_inside_its_bounding_sphere();
+    const Scene& s = t.scene;
+    validate_scene(s);
+    check_scene_geometry(s, t.meshes);  // the depth rule passes: 0.70 is far above its limit
+    const glm::dvec3 eye = orbited_eye(s.camera);
+    const MeshBounds box = mesh_bounds(t.meshes[0]);
+    ASSERT_LT(glm::length(eye - box.centre()), glm::length(box.half_extent())) << "the eye must be inside the bounding sphere";
+    ASSERT_FALSE(inside_mesh(t.meshes[0], eye));
+    const Environment env = Environment::load(s);
+    const RenderAssets assets(env, nullptr, &t.meshes);
+    const Image reference = ReferenceRenderer(s, assets).render().image;
+    const Image raster = render_raster(s, assets);
+    const int rc = reference.channel_index("coverage"), tc = raster.channel_index("coverage"), id = reference.channel_index("object_id");
+    std::size_t mismatched = 0, edges = 0, torus = 0, ball = 0;
+    for (int y = 0; y < s.camera.height; ++y)
+        for (int x = 0; x < s.camera.width; ++x) {
+            const bool covered = reference.at(x, y, rc) > 0.5f;
+            mismatched += covered != (raster.at(x, y, tc) > 0.5f) ? 1 : 0;
+            torus += covered && reference.at(x, y, id) == 0.0f ? 1 : 0;
+            ball += covered && reference.at(x, y, id) == 1.0f ? 1 : 0;
+            if (x + 1 < s.camera.width && y + 1 < s.camera.height)
+                edges += covered != (reference.at(x + 1, y, rc) > 0.5f) || covered != (reference.at(x, y + 1, rc) > 0.5f) ? 1 : 0;
+        }
+    RecordProperty("torus_pixels", std::to_string(torus));
+    RecordProperty("ball_pixels", std::to_string(ball));
+    RecordProperty("silhouette_pixels", std::to_string(edges));
+    RecordProperty("coverage_mismatches", std::to_string(mismatched));
+    EXPECT_GT(torus, 2000u);  // both objects in the frame, the torus's near side included
+    EXPECT_GT(ball, 50u);
+    // Both sample each pixel's centre on the same triangles; they can differ only where a centre
+    // lies within the raster's sub-pixel snapping (llvmpipe: 1/256 pixel) of an edge, a few of
+    // the silhouette's pixels. A clipped near side would miss hundreds.
+    EXPECT_LE(mismatched, edges / 50 + 2) << "of " << edges << " silhouette pixels";
 }

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "glassbench/core/error.h"
+#include "glassbench/scene/camera.h"
 #include "glassbench/scene/mesh_file.h"
 #include "glassbench/scene/scene_file.h"
 #include "glassbench/scene/triangle_mesh.h"
@@ -291,6 +294,55 @@ TEST(SceneGeometry, RefusesOverlapsAnEyeInsideAndAMeshBeyondTheEnvironment) {
     s.camera.eye = glm::dvec3(0.0, 0.0, 0.0);
     s.objects.pop_back();
     EXPECT_NE(geometry_error(s).find("objects[0]: must lie inside the environment's sphere"), std::string::npos) << geometry_error(s);
+}
+
+
+// The eye's gap to a mesh is the distance to its nearest triangle, not its bounding sphere's: from
+// inside the torus's bounding sphere (radius 1.45) the gap is the tube's, sqrt((0.6 - 0.7)^2 + 1^2)
+// - 0.3 = 0.705 from the eye at radius 0.6, height 1. The triangles depart from the true surface by
+// at most their sagitta, 0.3 (1 - cos(pi/64)) + 1.0 (1 - cos(pi/128)) = 6.6e-4 (inside it where it
+// is convex, outside where it is saddle-shaped, as at the tube's top towards the hole): the gap is
+// the true one within that.
+TEST(ObjectBounds, AMeshsEyeGapIsTheDistanceToItsNearestTriangle) {
+    Scene s;
+    s.objects.front().shape = ShapeKind::mesh;
+    const std::vector<TriangleMesh> meshes{torus_mesh(0.7, 0.3, 128, 64)};
+    const glm::dvec3 eye{0.0, 1.0, 0.6};
+    const ObjectBounds b = object_bounds(s, &meshes, eye).front();
+    ASSERT_TRUE(b.known);
+    constexpr double kSagitta = 6.6e-4;
+    EXPECT_NEAR(b.eye_gap, std::sqrt(0.01 + 1.0) - 0.3, kSagitta);
+    EXPECT_NEAR(b.size, std::sqrt(1.0 + 0.09 + 1.0), 1e-9);  // the box's half-diagonal
+    // The farthest point: the far side of the tube, its centre circle's point (0, 0, -0.7) plus the
+    // tube's radius, sqrt(1 + 1.3^2) + 0.3 from the eye; a vertex reaches it within the sagitta.
+    const double farthest = std::sqrt(1.0 + 1.3 * 1.3) + 0.3;
+    EXPECT_LE(b.eye_reach, farthest + 1e-12);
+    EXPECT_GE(b.eye_reach, farthest - kSagitta);
+    const DepthPlanes planes = depth_planes({b}, 40.0, 1.0);
+    EXPECT_DOUBLE_EQ(planes.near_plane, near_plane_factor(40.0, 1.0) * b.eye_gap);
+    EXPECT_DOUBLE_EQ(planes.far_plane, 2.0 * b.eye_reach);
+}
+
+// near_plane_factor's angle is the camera's own: a point at distance g along the ray through an
+// image corner has view depth g cos(theta), and the factor is kNearFraction cos(theta), so the near
+// plane lies at exactly kNearFraction of the nearest depth a visible point at distance g can have;
+// the ray through the image centre has the whole g.
+TEST(DepthPlanes, TheNearPlaneIsAFractionOfTheLeastViewDepthOfAVisiblePointAtTheGap) {
+    for (const auto& [fov, width, height] : {std::tuple{40.0, 64, 64}, std::tuple{90.0, 128, 64}, std::tuple{150.0, 32, 96}}) {
+        CameraSettings settings;
+        settings.fov_y = fov;
+        settings.width = width;
+        settings.height = height;
+        const Camera camera(settings);
+        const double g = 0.37, factor = near_plane_factor(fov, static_cast<double>(width) / height);
+        const auto view_depth = [&](double x, double y) {
+            const Ray r = camera.ray(x, y);
+            return -(camera.view() * glm::dvec4(r.origin + g * r.direction, 1.0)).z;
+        };
+        for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{double(width), 0.0}, std::pair{0.0, double(height)}})
+            EXPECT_NEAR(kNearFraction * view_depth(x, y), factor * g, 1e-12) << fov << " " << x << " " << y;
+        EXPECT_NEAR(view_depth(0.5 * width, 0.5 * height), g, 1e-12);
+    }
 }
 
 }  // namespace

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "glassbench/scene/scene.h"
 #include "glassbench/scene/triangle_mesh.h"
+#include "glassbench/scene/validate.h"
 
 namespace glassbench {
 
@@ -46,6 +49,16 @@ TriangleMesh load_object_mesh(const Scene& scene, std::size_t i);
 // lies outside every mesh; a finite environment's sphere holds every vertex. `meshes[i]` is object
 // i's placed mesh (empty for a sphere). Throws InputError naming the objects.
 void check_scene_geometry(const Scene& scene, const std::vector<TriangleMesh>& meshes);
+
+// The distance from `point` to the nearest point of the mesh's triangles, in double over every
+// triangle (Ericson's closest point on a triangle).
+double distance_to_mesh(const TriangleMesh& mesh, const glm::dvec3& point);
+
+// Every object's bounds seen from `eye` (validate.h's ObjectBounds): a sphere's from its centre
+// and radius, a mesh's from meshes[i] (its box, its farthest vertex and distance_to_mesh); a mesh
+// is unknown when `meshes` is null. What the precision rules check and the raster's depth planes
+// (depth_planes) are made of.
+std::vector<ObjectBounds> object_bounds(const Scene& scene, const std::vector<TriangleMesh>* meshes, const glm::dvec3& eye);
 
 // The parity of the triangles a ray from `point` crosses: true when the point lies inside the
 // closed mesh.

@@ -99,15 +99,46 @@ void check_raster_method(const std::string& method, const std::string& where);
 // consumer that draws `scene` with `method` (the scene's own, or one of a --method list) calls.
 void check_raster_method(const std::string& method, const Scene& scene, const std::string& where);
 
-// One object's bounds as the precision rules see them: its largest coordinate magnitude, its size
-// (a sphere's radius, the radius of the sphere round a mesh's box) and the eye's distance to its
-// surface. known is false for a mesh whose file is not loaded yet.
+// One object's bounds as the precision rules and the raster's depth planes see them: its largest
+// coordinate magnitude, its size (a sphere's radius, the radius of the sphere round a mesh's box),
+// the eye's distance to its surface (the nearest point of a mesh's triangles, mesh_file.h) and to
+// its farthest point. known is false for a mesh whose file is not loaded yet.
 struct ObjectBounds {
     bool known = false;
     double reach = 0.0;
     double size = 0.0;
     double eye_gap = 0.0;
+    double eye_reach = 0.0;
 };
+
+// The raster's depth planes: every surface a camera can see lies between them.
+struct DepthPlanes {
+    double near_plane = 0.0;  // view depth, > 0
+    double far_plane = 0.0;   // view depth, > near_plane
+};
+// The near plane over the least eye-surface distance g of a camera's objects: kNearFraction cos θ,
+// θ the angle between the frustum's axis and its corner rays, tan θ = tan(fov_y / 2) sqrt(1 +
+// aspect^2). A visible point at distance >= g from the eye makes an angle <= θ with the axis, so
+// its view depth is >= g cos θ: no visible surface is clipped. kNearFraction = 1/2 keeps a margin
+// for the float rounding of the vertices (at most 6e-8 E, below g / 1600 under kMaxExtentRatio)
+// and of the projection, at the cost of one bit of depth precision.
+inline constexpr double kNearFraction = 0.5;
+double near_plane_factor(double fov_y_deg, double aspect);
+// near = near_plane_factor x the least eye_gap, far = 2 x the largest eye_reach, over `bounds`
+// (every object's, seen from the camera's eye; all known). What the raster draws with.
+DepthPlanes depth_planes(const std::vector<ObjectBounds>& bounds, double fov_y_deg, double aspect);
+// The depth step the raster's depth test must resolve at the farthest surface, as a fraction of
+// the smallest object's size, wherever two surfaces can cover one pixel (several objects, or a
+// mesh, which may be non-convex; one sphere is convex and culled, so depth decides nothing).
+// With window depth w(z) = F (z - n) / ((F - n) z), a depth step eps is a view-depth step
+// dz = eps (F - n) z^2 / (F n) < eps z^2 / n. The buffer is GL_DEPTH_COMPONENT32F: below w = 1
+// floats are 2^-24 apart, and the projection and gl_FragDepth = 0.5 z_ndc + 0.5 round in float
+// once more, so eps = 2^-23 (a 24-bit fixed-point buffer, 2^-24 everywhere, is within it). At the
+// farthest surface z_f, with n = near_plane_factor g, dz <= tau s asks g >= eps z_f^2 / (tau s
+// near_plane_factor): refused closer, since the renderers could then disagree on which of two
+// surfaces tau s apart is in front.
+inline constexpr double kDepthEpsilon = 1.0 / (1 << 23);
+inline constexpr double kDepthResolution = 1e-3;
 
 // The precision limits over every object (bounds[i] for objects[i]) and the triangle budget over
 // the spheres' tessellation plus mesh_triangles. validate_scene calls it with the spheres alone;
