@@ -33,6 +33,7 @@ void run_live(LiveCommandOptions& o) {
     const Scene scene = load_scene_cli(o.scene);
     CreatedDirectory dir(o.dir);  // removed again if the page cannot be made (a bad --env)
     o.live.progress = progress_bar("references");
+    o.live.environment_progress = environment_bar();
     const LivePageSummary s = write_live_page(scene, o.live, o.dir);
     dir.keep();
     fmt::print("{}\n", (std::filesystem::path(o.dir) / "live.html").string());

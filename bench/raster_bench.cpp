@@ -211,10 +211,13 @@ private:
         exact.raster.method = "fresnel-exact";
         o.level1 = std::make_unique<GlProgram>("bare level 1", kBareSphereVertex, bare_sphere_fragment(exact, i));
         set_sphere_uniforms(*o.level1, exact, i, m_camera, env.world_to_env());
-        std::vector<SphereSettings> others;
+        // The spheres' bounds as the raster's views see them (bounds_seen_from), their depth planes alike.
+        const glm::dvec3 centre = scene.objects[i].sphere.center;
+        const std::vector<ObjectBounds> seen = bounds_seen_from(scene, nullptr, centre);
+        std::vector<ObjectBounds> others;
         for (std::size_t j = 0; j < scene.objects.size(); ++j)
-            if (j != i) others.push_back(scene.objects[j].sphere);
-        o.faces = cube_face_uniforms(scene.objects[i].sphere.center, m_cube_size, others);
+            if (j != i) others.push_back(seen[j]);
+        o.faces = cube_face_uniforms(centre, m_cube_size, others);
         o.cube = empty_cube_map(m_cube_size, kDynamicCubeUnit);
     }
 

@@ -168,7 +168,7 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
 
 Environment live_environment(const Scene& scene, const LiveOptions& o) {
     const Environment env = Environment::load(live_scene(scene, o));
-    return Environment(rgbe_round_trip(env.cube()), env.rotation_deg());
+    return Environment(rgbe_round_trip(env.cube(o.environment_progress)), env.rotation_deg());
 }
 
 namespace {

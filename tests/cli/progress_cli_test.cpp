@@ -82,3 +82,18 @@ TEST(ProgressCli, BudgetAndStabilityOnATerminalShowTheConversionAndTheirPoints) 
     EXPECT_EQ(count(stability.err, finished_bar("stability")), 1u) << stability.err;
     fs::remove_all(dir);
 }
+
+// live converts the scene's environment and each --env image into the page's cube maps, one bar
+// each, before its references.
+TEST(ProgressCli, LiveOnATerminalShowsEachEnvironmentConversion) {
+    const std::string dir = make_temp_dir("progress");
+    write_file(dir + "/scene.json", R"({"environment": {"procedural": "sky"}})");
+    const std::string extra = std::string(GLASSBENCH_SOURCE_DIR) + "/assets/env/courtyard.exr";
+    const RunResult r = run_glassbench_on_terminal({"live", "--scene", dir + "/scene.json", "-o", dir + "/live", "--size", "16",
+                                                    "--face-size", "16", "--ior-grid", "1.3", "--env", extra});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(count(r.err, finished_bar("environment")), 2u) << r.err;
+    EXPECT_EQ(count(r.err, finished_bar("references")), 1u) << r.err;
+    EXPECT_LT(r.err.find("environment ["), r.err.find("references [")) << r.err;
+    fs::remove_all(dir);
+}

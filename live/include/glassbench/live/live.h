@@ -31,6 +31,7 @@ struct LiveOptions {
     std::string shader;                                   // GLSL file of user_shade() the editor starts from; "" = the scene's raster.shader, else the shipped example
     std::vector<std::string> environments;                // extra equirect images (EXR/HDR), named by file stem
     std::function<void(int done, int total)> progress;    // after each reference image; may be empty
+    CubeProgress environment_progress;                    // during each environment's cube conversion; may be empty
 };
 
 // Throws InputError naming the option for values outside the documented ranges.
