@@ -1,5 +1,5 @@
-# The report page's style and script under page/, embedded as text (cmake/embed_text_files.cmake).
-set(_report_files report.css report.js)
+# The report page's style and scripts under page/, embedded as text (cmake/embed_text_files.cmake).
+set(_report_files report.css report.js table_sort.js)
 list(TRANSFORM _report_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/page/ OUTPUT_VARIABLE _report_paths)
 glassbench_embed_text_files(_embedded report_files FILES ${_report_paths}
   HEADER report_files.h NAMESPACE glassbench::report_detail FUNCTION report_file

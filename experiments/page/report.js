@@ -59,29 +59,6 @@
   window.addEventListener('resize', zoomAll);
   $('heatmap').addEventListener('load', zoomAll);
 
-  // Statistics tables sort by a clicked column: numbers by value (data-v), other cells by text.
-  for (const table of document.querySelectorAll('table.sortable')) {
-    table.querySelectorAll('thead th').forEach((th, column) => {
-      th.addEventListener('click', () => {
-        const down = th.dataset.sort !== 'up';
-        for (const other of table.querySelectorAll('thead th')) delete other.dataset.sort;
-        th.dataset.sort = down ? 'up' : 'down';
-        const key = (tr) => {
-          const cell = tr.children[column];
-          const v = cell.dataset.v;
-          return v !== undefined && v !== '' ? Number(v) : cell.textContent;
-        };
-        const rows = Array.from(table.tBodies[0].rows);
-        rows.sort((a, b) => {
-          const x = key(a), y = key(b);
-          const order = typeof x === 'number' && typeof y === 'number' ? x - y : String(x).localeCompare(String(y));
-          return down ? order : -order;
-        });
-        for (const tr of rows) table.tBodies[0].appendChild(tr);
-      });
-    });
-  }
-
   const state = { row: 0, approx: false };
   function drawFlip() {
     const r = data.rows[state.row];

@@ -283,12 +283,15 @@ std::string page_start(const ReportOptions& options) {
            html_escape(options.title) + "</h1>\n";
 }
 
+// The script that sorts every table.sortable by a clicked header, on every kind of page.
+std::string sort_script() { return "<script>" + std::string(report_file("table_sort.js")) + "</script>\n"; }
+
 // The page's data and scripts: the image viewer of report.js over `page`'s rows.
 std::string page_end(const PageData& page) {
     const json data = {{"images", page.images}, {"heatmaps", page.heatmaps}, {"rows", page.rows}};
     return "<script type=\"application/json\" id=\"gb-data\">" + script_json(data) + "</script>\n<script>" +
            std::string(page_script("page_data.js")) + "</script>\n<script>" + std::string(report_file("report.js")) +
-           "</script>\n</body></html>\n";
+           "</script>\n" + sort_script() + "</body></html>\n";
 }
 
 std::string sweep_page(const std::string& dir, const ReportOptions& options) {
@@ -368,11 +371,11 @@ std::string compare_page(const std::string& dir, const ReportOptions& options) {
     return html + page_end(page);
 }
 
-// budget.json's steps or fixes as one table, a column per field of `columns`; numbers carry their
-// full value in data-v.
+// budget.json's steps or fixes as one sortable table, a column per field of `columns`; numbers
+// carry their full value in data-v, which the sort reads.
 std::string budget_table(const json& budget, const char* key, const std::vector<const char*>& columns, const std::string& source) {
     if (!budget.contains(key) || !budget[key].is_array()) throw InputError(fmt::format("{}: {}: must be an array", source, key));
-    std::string html = fmt::format("<table class=\"budget\" id=\"budget-{}\"><thead><tr>", key);
+    std::string html = fmt::format("<table class=\"budget sortable\" id=\"budget-{}\"><thead><tr>", key);
     for (const char* c : columns) html += fmt::format("<th>{}</th>", c);
     html += "</tr></thead><tbody>\n";
     for (std::size_t k = 0; k < budget[key].size(); ++k) {
@@ -410,7 +413,8 @@ std::string orders_section(const json& budget, const std::string& dir, const std
     return html + "</div>\n";
 }
 
-// The page of a budget directory: its tables, charts and images are static, so it has no script.
+// The page of a budget directory: its tables, charts and images are static; its one script sorts
+// the tables.
 std::string budget_page(const std::string& dir, const ReportOptions& options) {
     const std::string source = (fs::path(dir) / "budget.json").string();
     const json budget = read_json_file(source);
@@ -419,14 +423,14 @@ std::string budget_page(const std::string& dir, const ReportOptions& options) {
     for (const char* key : {"scene", "metric", "truth_spp", "total_error"})
         if (budget.contains(key)) summary[key] = budget[key];
     std::string html = page_start(options) + fmt::format("<p>The error budget in {}.</p>\n", html_escape(dir));
-    html += "<h2>Error budget</h2>\n" + json_tables(summary, 3) + "<h3>Steps</h3>\n" +
+    html += "<h2>Error budget</h2>\n" + json_tables(summary, 3) + "<h3>Steps (click a column to sort)</h3>\n" +
             budget_table(budget, "steps", {"step", "method", "error", "removed", "share_percent"}, source);
     if (budget.contains("residual")) html += "<h3>Residual</h3>\n" + json_tables(budget["residual"], 4);
-    html += "<h3>Fixes</h3>\n" +
+    html += "<h3>Fixes (click a column to sort)</h3>\n" +
             budget_table(budget, "fixes", {"step", "method", "based_on", "error", "removed", "share_percent"}, source);
     html += "<h2>Charts</h2>\n" + charts_section(dir) + "<h2>Orders of the reference</h2>\n" +
             orders_section(budget, dir, source, options);
-    return html + "</body></html>\n";
+    return html + sort_script() + "</body></html>\n";
 }
 
 }  // namespace

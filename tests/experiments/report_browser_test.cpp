@@ -131,6 +131,19 @@ window.addEventListener('load', () => {
 });
 </script>)";
 
+// Writes `report_dir`'s page (glassbench report), a copy of it with `probe` before </body> as
+// probe.html, and loads that copy with `fragment` appended to its URL.
+test::RunResult load_probed_report(const std::string& report_dir, const char* probe, const std::string& fragment = "") {
+    const auto built = test::run_glassbench({"report", report_dir});
+    if (built.exit_code != 0) throw std::runtime_error("glassbench report failed: " + built.err);
+    std::string html = test::read_file(report_dir + "/report.html");
+    const auto end = html.rfind("</body>");
+    if (end == std::string::npos) throw std::runtime_error(report_dir + "/report.html: no </body>");
+    html.insert(end, probe);
+    test::write_file(report_dir + "/probe.html", html);
+    return load_page("file://" + report_dir + "/probe.html" + fragment, report_dir + "/shot.png");
+}
+
 // The probe's data-probe-zooms on <body>: every one of the four images at a whole number of
 // screen pixels per image pixel (at least 1), drawn pixelated.
 void expect_integer_zooms(const std::string& body) {
@@ -149,14 +162,7 @@ void expect_integer_zooms(const std::string& body) {
 TEST(ReportBrowser, EverySectionIsThereLegendsAreLegibleAndImagesSitAtIntegerZoom) {
     const std::string dir = test::make_temp_dir("report-browser-probe");
     test::write_report_fixture(dir);
-    const auto built = test::run_glassbench({"report", dir});
-    ASSERT_EQ(built.exit_code, 0) << built.err;
-    std::string html = test::read_file(dir + "/report.html");
-    const auto end = html.rfind("</body>");
-    ASSERT_NE(end, std::string::npos);
-    html.insert(end, kProbe);
-    test::write_file(dir + "/probe.html", html);
-    const auto r = load_page("file://" + dir + "/probe.html#row=3", dir + "/shot.png");
+    const auto r = load_probed_report(dir, kProbe, "#row=3");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(console_lines(r.err).empty()) << console_lines(r.err).front();
     const std::string body = find_tag(r.out, "<body[^>]*>");
@@ -191,12 +197,7 @@ TEST(ReportBrowser, ACompareReportLoadsCleanlyWithItsImagesAtIntegerZoomAndItsLe
     test::write_report_fixture(dir);
     const auto compared = test::run_glassbench({"compare", dir + "/ref/ior1.52.exr", dir + "/points/00003/approx.exr", "-o", dir + "/compare"});
     ASSERT_EQ(compared.exit_code, 0) << compared.err;
-    const auto built = test::run_glassbench({"report", dir + "/compare"});
-    ASSERT_EQ(built.exit_code, 0) << built.err;
-    std::string html = test::read_file(dir + "/compare/report.html");
-    html.insert(html.rfind("</body>"), kProbe);
-    test::write_file(dir + "/compare/probe.html", html);
-    const auto r = load_page("file://" + dir + "/compare/probe.html", dir + "/shot.png");
+    const auto r = load_probed_report(dir + "/compare", kProbe);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(console_lines(r.err).empty()) << console_lines(r.err).front();
     const std::string body = find_tag(r.out, "<body[^>]*>");
@@ -207,5 +208,39 @@ TEST(ReportBrowser, ACompareReportLoadsCleanlyWithItsImagesAtIntegerZoomAndItsLe
     EXPECT_GE(std::stoi(attribute(body, "data-probe-legend-texts")), 5) << body;
     EXPECT_GE(std::stod(attribute(body, "data-probe-legend-min")), 12.0) << body;  // as the sweep page's legend
     expect_integer_zooms(body);
+    fs::remove_all(dir);
+}
+
+// A budget directory's page: a click on a header of its steps table sorts the rows by that column
+// with the script the statistics tables use. The probe records the steps' order before and after
+// clicking "error", then after a second click; it runs after the page's own scripts.
+const char* kSortProbe = R"(<script>
+window.addEventListener('load', () => {
+  const table = document.getElementById('budget-steps');
+  const order = () => Array.from(table.tBodies[0].rows).map((tr) => tr.children[0].textContent).join('|');
+  const header = Array.from(table.querySelectorAll('thead th')).find((th) => th.textContent === 'error');
+  const b = document.body.dataset;
+  b.probeBefore = order();
+  header.click();
+  b.probeAscending = order();
+  header.click();
+  b.probeDescending = order();
+  b.probeSortMark = header.dataset.sort || '';
+});
+</script>)";
+
+TEST(ReportBrowser, ABudgetPagesStepsTableSortsByTheClickedColumn) {
+    const std::string dir = test::make_temp_dir("report-browser-budget");
+    test::write_budget_fixture(dir);
+    const auto r = load_probed_report(dir, kSortProbe);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(console_lines(r.err).empty()) << console_lines(r.err).front();
+    const std::string body = find_tag(r.out, "<body[^>]*>");
+    // The fixture's steps in budget.json's order have errors 0.01, 0.05, 0.03.
+    const std::string floor = "environment resampling (face_size 32)", seed = "seed fresnel (mesh)", exact = "exact Fresnel";
+    EXPECT_EQ(attribute(body, "data-probe-before"), floor + "|" + seed + "|" + exact) << body;
+    EXPECT_EQ(attribute(body, "data-probe-ascending"), floor + "|" + exact + "|" + seed) << body;
+    EXPECT_EQ(attribute(body, "data-probe-descending"), seed + "|" + exact + "|" + floor) << body;
+    EXPECT_EQ(attribute(body, "data-probe-sort-mark"), "down") << body;
     fs::remove_all(dir);
 }

@@ -272,7 +272,8 @@ TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
         text.replace(at, 9, "\"re</script><!--flect\"");
     test::write_file(results, text);
     const std::string html = build_report(fixture.dir);
-    EXPECT_EQ(count(html, "</script>"), 3u);  // the data block's, the shared page_data.js's and the page script's own
+    // The data block's, the shared page_data.js's, the page script's own and the table sort's.
+    EXPECT_EQ(count(html, "</script>"), 4u);
     EXPECT_EQ(html.find("<!--flect"), std::string::npos);
     EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
 }
@@ -384,7 +385,8 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
     const auto r = test::run_glassbench({"report", dir});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string html = test::read_file(dir + "/report.html");
-    for (const char* section : {"<h2>Error budget</h2>", "<h3>Steps</h3>", "<h3>Residual</h3>", "<h3>Fixes</h3>", "<h2>Charts</h2>",
+    for (const char* section : {"<h2>Error budget</h2>", "<h3>Steps (click a column to sort)</h3>", "<h3>Residual</h3>",
+                                "<h3>Fixes (click a column to sort)</h3>", "<h2>Charts</h2>",
                                 "<h2>Orders of the reference</h2>", ">05_error_budget<", ">05_error_budget_fixes<"})
         EXPECT_NE(html.find(section), std::string::npos) << section;
     EXPECT_EQ(count(html, "data:image/svg+xml;base64,"), 2u);
@@ -399,7 +401,9 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
                 if (step[field].is_number()) EXPECT_NE(row.find("data-v=\"" + step[field].dump() + "\""), std::string::npos) << field << " " << step;
             if (step.contains("based_on")) EXPECT_NE(row.find("<td>" + step["based_on"].get<std::string>() + "</td>"), std::string::npos);
         }
-    EXPECT_EQ(count(html, "<script"), 0u);  // a static page
+    // Static but for the one script every report page sorts its tables with.
+    EXPECT_EQ(count(html, "<script"), 1u);
+    EXPECT_EQ(count(html, "<table class=\"budget sortable\""), 2u);
     fs::remove(dir + "/" + budget["orders"]["TT"].get<std::string>());
     const auto missing = test::run_glassbench({"report", dir, "-o", dir + "/page.html"});
     EXPECT_EQ(missing.exit_code, 4);
