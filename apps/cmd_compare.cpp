@@ -92,8 +92,10 @@ void run_compare(CompareArgs a) {
     const bool drawn = !a.heatmap.empty() || !a.sheet.empty();
     const HeatRange range = drawn ? heatmap_range(values, c.valid, a.metric, ho) : HeatRange();
     const Image heat = drawn ? render_heatmap(values, c.maps.width, c.maps.height, c.valid, range, ho) : Image();
-    // Beside a heatmap, its legend as data, so a page (glassbench report DIR) draws it as text.
-    nlohmann::ordered_json document = comparison_json(c);
+    // In a file the inputs' paths are relative to its directory (the report reads them from there);
+    // beside a heatmap, its legend as data, so a page (glassbench report DIR) draws it as text.
+    const std::string json_dir = a.json.empty() || is_standard_output(a.json) ? "" : fs::absolute(a.json).parent_path().string();
+    nlohmann::ordered_json document = comparison_json(c, json_dir);
     if (!a.heatmap.empty()) document["heatmap_legend"] = heatmap_legend_json(range, ho, c.valid, c.maps.width, c.maps.height);
     const double ev = a.sheet.empty() || a.exposure != "auto" ? exposure : automatic_exposure(c.reference_colour);
     std::error_code ec;

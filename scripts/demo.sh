@@ -21,7 +21,7 @@ step "reference (Embree, exact Fresnel, every internal bounce) and the seed's fr
 "$bin" reference --scene "$scene" --spp 16 --sampling grid -o "$out/reference.exr" > /dev/null
 "$bin" raster --scene "$scene" --ssaa 4 -o "$out/raster_fresnel.exr" > /dev/null
 "$bin" compare "$out/reference.exr" "$out/raster_fresnel.exr" -o "$out/compare" > /dev/null
-# compare.json names the inputs relative to this directory, where the report reads them.
+# compare.json names the inputs relative to its own directory, so the report finds them from anywhere.
 "$bin" report "$out/compare" --title "glassbench: reference vs fresnel" > /dev/null
 
 step "sweep: the default glass and a glass beside a chrome sphere x every raster method x 3 IORs, infinitely distant and as a nearby room, against the reference (assets/sweeps/demo.json)"

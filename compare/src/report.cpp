@@ -20,10 +20,22 @@ double shortest(float v) { return std::stod(fmt::format("{}", v)); }
 
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
-nlohmann::ordered_json input_json(const InputInfo& in) {
+// `path` (as the comparison was given it, relative to the working directory) relative to
+// `base_dir`, through both directories' real locations (fs::relative), so a reader joining
+// base_dir and the result reaches the same file even where a directory is a symbolic link; the
+// absolute path where no relative one exists; unchanged for an empty base_dir.
+std::string path_from(const std::string& path, const std::string& base_dir) {
+    if (base_dir.empty()) return path;
+    std::error_code ec;
+    const std::filesystem::path relative = std::filesystem::relative(path, base_dir, ec);
+    if (!ec && !relative.empty()) return relative.generic_string();
+    return std::filesystem::absolute(path).lexically_normal().generic_string();
+}
+
+nlohmann::ordered_json input_json(const InputInfo& in, const std::string& base_dir) {
     nlohmann::ordered_json provenance = nlohmann::ordered_json::object();
     for (const auto& [key, value] : in.provenance) provenance[key] = value;
-    return {{"path", in.path},        {"width", in.width},         {"height", in.height},
+    return {{"path", path_from(in.path, base_dir)}, {"width", in.width}, {"height", in.height},
             {"channels", in.channels}, {"float_file", in.float_file}, {"max_value", shortest(in.max_value)},
             {"nonfinite", in.nonfinite}, {"provenance", provenance}};
 }
@@ -74,7 +86,7 @@ const std::vector<std::string>& summary_quantities() {
 
 }  // namespace
 
-nlohmann::ordered_json comparison_json(const Comparison& c) {
+nlohmann::ordered_json comparison_json(const Comparison& c, const std::string& base_dir) {
     nlohmann::ordered_json regions = nlohmann::ordered_json::object();
     for (const auto& rs : c.stats) {
         nlohmann::ordered_json maps = nlohmann::ordered_json::object(), quantities = nlohmann::ordered_json::object();
@@ -85,8 +97,8 @@ nlohmann::ordered_json comparison_json(const Comparison& c) {
     }
     return {{"tool", "glassbench compare"},
             {"schema_version", 1},
-            {"reference", input_json(c.reference)},
-            {"test", input_json(c.test)},
+            {"reference", input_json(c.reference, base_dir)},
+            {"test", input_json(c.test, base_dir)},
             {"options", options_json(c)},
             {"width", c.maps.width},
             {"height", c.maps.height},

@@ -314,17 +314,19 @@ std::string sweep_page(const std::string& dir, const ReportOptions& options) {
     return html + page_end(page);
 }
 
-// compare.json's reference or test image: its path as compare was given it, which is relative to
-// the directory compare ran in.
-std::string compare_input(const json& compare, const char* role, const std::string& source) {
+// compare.json's reference or test image: its path is relative to compare.json's own directory
+// (compare writes it so, comparison_json's base_dir) or absolute, so the report finds it from any
+// working directory.
+std::string compare_input(const json& compare, const char* role, const std::string& dir, const std::string& source) {
     const std::string at = fmt::format("{}: {}.path", source, role);
-    if (!compare.contains(role) || !compare[role].is_object() || !compare[role].contains("path") || !compare[role]["path"].is_string())
+    if (!compare.contains(role) || !compare[role].is_object() || !compare[role].contains("path") || !compare[role]["path"].is_string() ||
+        compare[role]["path"].get<std::string>().empty())
         throw InputError(at + ": must be a file name");
-    const std::string path = compare[role]["path"].get<std::string>();
+    const fs::path path = fs::path(dir) / compare[role]["path"].get<std::string>();
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
-        throw InputError(fmt::format("{}: {}: image does not exist (relative paths are read from the directory compare ran in)", at, path));
-    return fs::absolute(path).string();
+        throw InputError(fmt::format("{}: {}: image does not exist (a relative path is read from compare.json's directory)", at, path.string()));
+    return fs::absolute(path).lexically_normal().string();
 }
 
 // compare.json as the sweep page's one row: the inputs as reference and approximation, the
@@ -338,7 +340,7 @@ json compare_row(const json& compare, const std::string& dir, const std::string&
             throw InputError(fmt::format("{}: regions.{}.maps: must be an object", source, region));
         stats[region] = r["maps"];
     }
-    json images = {{"reference", compare_input(compare, "reference", source)}, {"approx", compare_input(compare, "test", source)}};
+    json images = {{"reference", compare_input(compare, "reference", dir, source)}, {"approx", compare_input(compare, "test", dir, source)}};
     std::error_code ec;
     if (fs::is_regular_file(fs::path(dir) / "heatmap.png", ec)) images["heatmap"] = "heatmap.png";
     const json provenance = compare["test"].value("provenance", json::object());

@@ -411,3 +411,29 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
     EXPECT_FALSE(fs::exists(dir + "/page.html"));
     fs::remove_all(dir);
 }
+
+// compare.json's input paths are relative to its own directory, so the report finds them from
+// any working directory, and a tree holding the inputs and the comparison can move as a whole.
+TEST_F(ReportTest, ACompareRunInOneDirectoryIsReportedFromAnotherAndAfterTheTreeMoves) {
+    const std::string binary = GLASSBENCH_BINARY;
+    // compare in the fixture's directory, on relative paths (coreutils env -C: no shell involved).
+    const auto compared = test::run_program("/usr/bin/env", {"-C", fixture.dir, binary, "compare", "ref/ior1.33.exr",
+                                                             "points/00000/approx.exr", "-o", "compare"});
+    ASSERT_EQ(compared.exit_code, 0) << compared.err;
+    const nlohmann::json compare = nlohmann::json::parse(test::read_file(fixture.dir + "/compare/compare.json"));
+    EXPECT_EQ(compare["reference"]["path"], "../ref/ior1.33.exr");
+    EXPECT_EQ(compare["test"]["path"], "../points/00000/approx.exr");
+    // report from another directory, on a relative DIR.
+    const std::string elsewhere = fixture.dir + "/elsewhere";
+    fs::create_directories(elsewhere);
+    const auto reported = test::run_program("/usr/bin/env", {"-C", elsewhere, binary, "report", "../compare"});
+    ASSERT_EQ(reported.exit_code, 0) << reported.err;
+    EXPECT_EQ(count(test::read_file(fixture.dir + "/compare/report.html"), "\"rgbe\":"), 2u);
+    // The whole tree moved: the relative paths still lead to the inputs.
+    const std::string moved = fixture.dir + "-moved";
+    fs::rename(fixture.dir, moved);
+    std::string html;
+    EXPECT_NO_THROW(html = build_report(moved + "/compare"));
+    EXPECT_EQ(count(html, "\"rgbe\":"), 2u);
+    fs::rename(moved, fixture.dir);
+}

@@ -15,8 +15,10 @@ namespace glassbench {
 class OutputBatch;
 
 // Every input, option and statistic of the comparison; infinite values (PSNR of identical images)
-// are written as null.
-nlohmann::ordered_json comparison_json(const Comparison& comparison);
+// are written as null. With a base_dir (the directory the document is written to) the inputs'
+// paths are relative to it (absolute where none is), so a reader finds them from the document's
+// own location whatever its working directory; without, as the comparison was given them.
+nlohmann::ordered_json comparison_json(const Comparison& comparison, const std::string& base_dir = "");
 
 // A heatmap's legend as data for pages (the sweep's rows, the report): {"map": [w, h] (the map's
 // pixels at the top left of the PNG), "heading": [...], "ticks": [{"position", "label"}],
