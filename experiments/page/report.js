@@ -82,6 +82,7 @@
     if (r.heatmap) heat.src = data.heatmaps[r.heatmap];
     $('heatmap-legend').innerHTML = r.legend || '';
     $('approx-caption').textContent = 'Approximation: ' + r.method;
+    $('ref-caption').textContent = r.reference_label ? 'Reference: ' + r.reference_label : 'Reference';
     for (const el of document.querySelectorAll('.row-detail')) el.hidden = Number(el.dataset.row) !== row;
     for (const el of document.querySelectorAll('#overview tbody tr')) el.classList.toggle('selected', Number(el.dataset.row) === row);
     body.dataset.row = String(row);

@@ -68,6 +68,17 @@ constexpr const char* kResidualCause = "beyond the cube map (best rung)";
 constexpr const char* kSeedRung = "seed fresnel (mesh)";
 constexpr const char* kExactFresnelRung = "exact Fresnel";
 
+// The directory under out_dir that holds the rungs' sweep.
+constexpr const char* kRungsDir = "budget";
+
+// A rung's reference and approximation, relative to out_dir (its row's images are relative to
+// the rungs' directory), so the budget's page shows them without reading the rungs' results.json.
+ojson rung_images(const ojson& row, const std::string& rungs_dir) {
+    ojson images = ojson::object();
+    for (const char* key : {"reference", "approx"}) images[key] = rungs_dir + "/" + row["images"][key].get<std::string>();
+    return images;
+}
+
 std::string spectral_step(int n) { return fmt::format("three wavelengths -> spectrum ({} wavelengths)", n); }
 
 std::string resampling_step(int face_size) { return fmt::format("environment resampling (face_size {})", face_size); }
@@ -208,7 +219,7 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     settings.raster_frames = options.raster_frames;
     settings.note = options.note;
     // The rungs are a sweep of their own in out_dir/budget, so a sweep in out_dir keeps its points.
-    const std::string work = options.out_dir + "/budget";
+    const std::string work = options.out_dir + "/" + kRungsDir;
     CreatedDirectory work_dir(work);  // a first run that fails leaves no budget/points behind
     const ojson rows = evaluate_points(points, work, settings);
     std::vector<double> errors;
@@ -216,7 +227,8 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
     const BudgetShares shares = budget_shares(errors);
     const auto step_row = [&](std::size_t k, ojson removed, ojson share) {
         return ojson{{"step", rows[k]["params"]["step"]}, {"method", rows[k]["method"]}, {"error", errors[k]},
-                     {"removed", std::move(removed)}, {"share_percent", std::move(share)}};
+                     {"removed", std::move(removed)}, {"share_percent", std::move(share)},
+                     {"truth", rows[k]["truth"]}, {"images", rung_images(rows[k], kRungsDir)}};
     };
     ojson steps = ojson::array({step_row(0, nullptr, shares.resampling), step_row(1, nullptr, nullptr)});
     std::vector<Bar> bars{{rows[0]["params"]["step"].get<std::string>(), shares.resampling}};
@@ -233,7 +245,8 @@ ojson run_budget(const Scene& scene, const BudgetOptions& options) {
         while (rows[base]["params"]["step"] != based_on) ++base;
         const double error = rung_error(rows[k]), removed = errors[base] - error, share = 100.0 * removed / errors[1];
         fixes.push_back(ojson{{"step", rows[k]["params"]["step"]}, {"method", rows[k]["method"]}, {"based_on", based_on},
-                              {"error", error}, {"removed", removed}, {"share_percent", share}});
+                              {"error", error}, {"removed", removed}, {"share_percent", share},
+                              {"truth", rows[k]["truth"]}, {"images", rung_images(rows[k], kRungsDir)}});
         fix_bars.push_back({rows[k]["params"]["step"].get<std::string>() + " vs " + based_on, share});
     }
     ojson budget{{"scene", scene.source},

@@ -16,6 +16,10 @@
 #include "glassbench/core/image.h"
 #include "glassbench/core/json_file.h"
 #include "glassbench/core/page_scripts.h"
+#include "glassbench/compare/heatmap.h"
+#include "glassbench/compare/metrics.h"
+#include "glassbench/scene/provenance.h"
+#include "glassbench/scene/validate.h"
 #include "report_detail.h"
 #include "report_files.h"
 
@@ -55,11 +59,23 @@ std::string embed_hdr(PageData& page, const std::string& path, const ReportOptio
     return page.ids[path] = id;
 }
 
+std::string png_bytes_uri(const std::string& bytes) {
+    return "data:image/png;base64," + base64_encode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+}
+
+// `image` as an 8-bit PNG data URI (write_png with `png`), box-filtered (in linear light) to the
+// page's cap when larger, through a temporary file.
+std::string png_data_uri(const Image& image, const PngOptions& png, const ReportOptions& options) {
+    const TemporaryFile tmp;
+    write_png(tmp.path(), std::max(image.width, image.height) > options.max_image_size ? box_downsample(image, options.max_image_size) : image, png);
+    return png_bytes_uri(read_bytes(tmp.path()));
+}
+
 // The PNG's top left map_w x map_h pixels (the map beside its legend), or the whole PNG when
 // map_w is 0; larger than the cap, box-filtered (in linear light) and re-encoded through a
 // temporary PNG, so the page stays small whatever the sweep's resolution.
 std::string embed_png(PageData& page, const std::string& path, const ReportOptions& options, int map_w = 0, int map_h = 0) {
-    std::string bytes = read_bytes(path);
+    const std::string bytes = read_bytes(path);
     if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) throw InputError(path + ": not a PNG file");
     Image image = read_image(path);
     const bool crop = map_w > 0 && (map_w < image.width || map_h < image.height);
@@ -72,14 +88,9 @@ std::string embed_png(PageData& page, const std::string& path, const ReportOptio
                 for (int c = 0; c < image.num_channels(); ++c) map.at(x, y, c) = image.at(x, y, c);
         image = std::move(map);
     }
-    if (crop || std::max(image.width, image.height) > options.max_image_size) {
-        const TemporaryFile tmp;
-        write_png(tmp.path(), std::max(image.width, image.height) > options.max_image_size ? box_downsample(image, options.max_image_size) : image);
-        bytes = read_bytes(tmp.path());
-    }
     const std::string id = "h" + std::to_string(page.heatmaps.size());
-    page.heatmaps[id] = "data:image/png;base64," +
-                        base64_encode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    page.heatmaps[id] = crop || std::max(image.width, image.height) > options.max_image_size ? png_data_uri(image, {}, options)
+                                                                                            : png_bytes_uri(bytes);
     return id;
 }
 
@@ -109,6 +120,19 @@ std::string row_label(const json& row, std::size_t position) {
     return label.empty() ? "point " + index : "#" + index + ": " + label;
 }
 
+// The wavelengths of the reference of a sweep row or a budget step (its truth.spectral: sweep.h's
+// rows, run_budget's steps), 0 when it says nothing of its truth.
+int truth_wavelengths(const json& step, const std::string& at) {
+    if (!step.is_object() || !step.contains("truth")) return 0;
+    const json& truth = step["truth"];
+    if (!truth.is_object() || (truth.contains("spectral") && !truth["spectral"].is_number_integer()))
+        throw InputError(at + ".truth.spectral: must be an integer, got " + describe_json(truth.value("spectral", truth)));
+    const int n = truth.value("spectral", 0);
+    if (n < kSpectralRange.lo || n > kSpectralRange.hi)
+        throw InputError(fmt::format("{}.truth.spectral: must be in [{}, {}], got {}", at, kSpectralRange.lo, kSpectralRange.hi, n));
+    return n;
+}
+
 // `where` names the row ("results.json: rows[0]", a field path) or its file ("DIR/compare.json:");
 // the name of its field `key` after it.
 std::string field_of(const std::string& where, const std::string& key) {
@@ -132,6 +156,8 @@ void embed_row(PageData& page, const json& row, std::size_t position, const std:
     entry["approx"] = embed_hdr(page, path_of("approx"), options);
     entry["heatmap"] = nullptr;
     entry["legend"] = nullptr;
+    const int wavelengths = truth_wavelengths(row, where);
+    entry["reference_label"] = wavelengths > 0 ? json(reference_kind_label(wavelengths)) : json(nullptr);
     // With its legend as data the page shows the bare map and draws the legend itself, legible at
     // any zoom; without it (older results) the PNG as written.
     if (images.contains("heatmap") && row.contains("heatmap_legend")) {
@@ -185,6 +211,8 @@ std::string row_details(const json& rows, const json& entries) {
         html += fmt::format("<section class=\"row-detail\" data-row=\"{}\" hidden>\n<h3>{}: {}</h3>\n", k,
                             html_escape(rows[k]["method"].get<std::string>()),
                             html_escape(entries[k]["label"].get<std::string>()));
+        if (entries[k]["reference_label"].is_string())
+            html += "<p class=\"reference-kind\">Reference: " + html_escape(entries[k]["reference_label"].get<std::string>()) + "</p>\n";
         for (const auto& [key, title] : {std::pair{"timings", "Timings (ms)"}, {"counts", "Pixel counts"}})
             if (rows[k].contains(key) && !rows[k][key].empty())
                 html += "<h4>" + std::string(title) + "</h4>\n" + json_tables(rows[k][key], 5);
@@ -243,7 +271,7 @@ std::string controls(const json& rows) {
            "<span id=\"exposure-value\"></span></label>\n"
            "<button id=\"flip\" type=\"button\">A/B flip (f)</button>\n</div>\n"
            "<div class=\"images\">\n"
-           "<figure><canvas id=\"ref\"></canvas><figcaption>Reference</figcaption></figure>\n"
+           "<figure><canvas id=\"ref\"></canvas><figcaption id=\"ref-caption\">Reference</figcaption></figure>\n"
            "<figure><canvas id=\"approx\"></canvas><figcaption id=\"approx-caption\">Approximation</figcaption></figure>\n"
            "<figure><canvas id=\"ab\"></canvas><figcaption id=\"ab-label\">A: reference</figcaption></figure>\n"
            "<figure class=\"heat\"><div class=\"heat-row\"><img id=\"heatmap\" alt=\"error heatmap\"><div id=\"heatmap-legend\"></div></div>"
@@ -329,6 +357,15 @@ std::string compare_input(const json& compare, const char* role, const std::stri
     return fs::absolute(path).lexically_normal().string();
 }
 
+// An input's provenance in compare.json ({key: text}) as the attributes it was read from.
+Attributes provenance_attributes(const json& input) {
+    Attributes out;
+    if (input.contains("provenance") && input["provenance"].is_object())
+        for (const auto& [key, v] : input["provenance"].items())
+            if (v.is_string()) out.emplace_back(key, v.get<std::string>());
+    return out;
+}
+
 // compare.json as the sweep page's one row: the inputs as reference and approximation, the
 // heatmap with its legend, the statistics as {region: {map: {stat: value}}}.
 json compare_row(const json& compare, const std::string& dir, const std::string& source) {
@@ -345,7 +382,8 @@ json compare_row(const json& compare, const std::string& dir, const std::string&
     if (fs::is_regular_file(fs::path(dir) / "heatmap.png", ec)) images["heatmap"] = "heatmap.png";
     const json provenance = compare["test"].value("provenance", json::object());
     json row = {{"method", provenance.contains("method") && provenance["method"].is_string() ? provenance["method"] : json("test")},
-                {"stats", stats}, {"images", images}};
+                {"stats", stats}, {"images", images},
+                {"truth", {{"spectral", spectral_wavelengths(provenance_attributes(compare["reference"]))}}}};
     if (compare.contains("heatmap_legend")) row["heatmap_legend"] = compare["heatmap_legend"];
     return row;
 }
@@ -415,6 +453,53 @@ std::string orders_section(const json& budget, const std::string& dir, const std
     return html + "</div>\n";
 }
 
+// A budget step's image `key` (its images.reference or images.approx, relative to DIR), read.
+Image step_image(const json& step, const char* key, const std::string& dir, const std::string& at) {
+    if (!step.contains("images") || !step["images"].is_object() || !step["images"].contains(key) || !step["images"][key].is_string())
+        throw InputError(fmt::format("{}.images.{}: must be a file name", at, key));
+    const std::string path = (fs::path(dir) / step["images"][key].get<std::string>()).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("{}.images.{}: {}: image does not exist", at, key, path));
+    const Image image = read_image(path);
+    if (image.channel_index("R") < 0 || image.channel_index("G") < 0 || image.channel_index("B") < 0)
+        throw InputError(path + ": image has no R, G, B channels");
+    return image.select({"R", "G", "B"});
+}
+
+// The steps whose truth is spectral (the rung "three wavelengths -> spectrum"): the spectral
+// reference beside the three-wavelength reference of the nearest RGB step before it and the
+// rung's approximation, at one exposure (the spectral reference's automatic one) and at an integer
+// zoom, so the smooth fringes the three wavelengths draw as three copies compare by eye.
+std::string spectral_section(const json& budget, const std::string& dir, const std::string& source, const ReportOptions& options) {
+    const json& steps = budget["steps"];  // budget_table has checked it is an array
+    std::string html;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        const std::string at = fmt::format("{}: steps[{}]", source, k);
+        const int wavelengths = truth_wavelengths(steps[k], at);
+        if (wavelengths == 0) continue;
+        std::vector<std::pair<Image, std::string>> figures{{step_image(steps[k], "reference", dir, at), reference_kind_label(wavelengths)}};
+        for (std::size_t j = k; j-- > 0;)
+            if (truth_wavelengths(steps[j], fmt::format("{}: steps[{}]", source, j)) == 0 && steps[j].contains("images")) {
+                figures.push_back({step_image(steps[j], "reference", dir, fmt::format("{}: steps[{}]", source, j)),
+                                   reference_kind_label(0) + " (three wavelengths), the truth of " + steps[j]["step"].get<std::string>()});
+                break;
+            }
+        figures.push_back({step_image(steps[k], "approx", dir, at), "approximation: " + cell_text(steps[k]["method"])});
+        PngOptions png;
+        png.exposure = static_cast<float>(automatic_exposure(colour_planes(figures.front().first, at)));
+        html += "<h3>" + html_escape(cell_text(steps[k]["step"])) + "</h3>\n<div class=\"orders spectral\">\n";
+        for (const auto& [image, caption] : figures) {
+            const Image shown = std::max(image.width, image.height) > options.max_image_size ? box_downsample(image, options.max_image_size) : image;
+            const int zoom = std::max(1, 256 / std::max(shown.width, shown.height));  // about 256 CSS px, whole screen pixels per image pixel
+            html += fmt::format("<figure><img class=\"order\" alt=\"{0}\" width=\"{1}\" src=\"{2}\"><figcaption>{0}</figcaption></figure>\n",
+                                html_escape(caption), zoom * shown.width, png_data_uri(shown, png, options));
+        }
+        html += fmt::format("</div>\n<p>One exposure for all three ({}), the spectral reference's automatic one.</p>\n",
+                            exposure_label(png.exposure));
+    }
+    return html.empty() ? std::string() : "<h2>Spectral reference</h2>\n" + html;
+}
+
 // The page of a budget directory: its tables, charts and images are static; its one script sorts
 // the tables.
 std::string budget_page(const std::string& dir, const ReportOptions& options) {
@@ -430,6 +515,7 @@ std::string budget_page(const std::string& dir, const ReportOptions& options) {
     if (budget.contains("residual")) html += "<h3>Residual</h3>\n" + json_tables(budget["residual"], 4);
     html += "<h3>Fixes (click a column to sort)</h3>\n" +
             budget_table(budget, "fixes", {"step", "method", "based_on", "error", "removed", "share_percent"}, source);
+    html += spectral_section(budget, dir, source, options);
     html += "<h2>Charts</h2>\n" + charts_section(dir) + "<h2>Orders of the reference</h2>\n" +
             orders_section(budget, dir, source, options);
     return html + sort_script() + "</body></html>\n";

@@ -258,6 +258,8 @@ ojson run_point(const EvaluationSettings& settings, const SweepPoint& p, const s
         {"stats", stats_json(cmp, settings.thresholds)},
         {"images", {{"reference", truth_rel}, {"approx", dir_rel + "/approx.exr"}, {"heatmap", dir_rel + "/heatmap.png"},
                     {"sheet", dir_rel + "/sheet.png"}}},
+        // What the reference image is, for the pages that show it (the report's caption).
+        {"truth", {{"spp", p.truth.reference.spp}, {"spectral", p.truth.reference.spectral}}},
         {"device", {{"raster", p.scene.raster.method == reference_method() ? ojson(nullptr) : ojson(raster_device())}}},
         {"heatmap_legend", heatmap_legend_json(range, heat_options, cmp.valid, cmp.maps.width, cmp.maps.height)},
     };

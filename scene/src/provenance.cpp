@@ -51,7 +51,7 @@ Attributes reference_provenance(const Scene& scene, int face_size) {
                        {"environment", environment_name(scene, r.environment, face_size)},
                        {"max_depth", std::to_string(r.max_depth)},
                        {"min_weight", fmt::format("{}", r.min_weight)}});
-    if (r.spectral > 0) a.push_back({"spectral", fmt::format("{} wavelengths, 380-780 nm", r.spectral)});
+    if (r.spectral > 0) a.push_back({"spectral", fmt::format("{} wavelengths, {:g}-{:g} nm", r.spectral, kSpectralRangeNm[0], kSpectralRangeNm[1])});
     return a;
 }
 
@@ -66,6 +66,21 @@ Attributes raster_provenance(const Scene& scene, int face_size) {
                        {"environment", environment_name(scene, EnvironmentLookup::cube, face_size)},
                        {"lookup", parallax_lookup(r) ? "parallax" : "direction"}});
     return a;
+}
+
+std::string reference_kind_label(int wavelengths) {
+    return wavelengths > 0 ? fmt::format("spectral reference, {} wavelengths", wavelengths) : "RGB reference";
+}
+
+int spectral_wavelengths(const Attributes& attributes) {
+    const std::string value = attribute(attributes, "spectral");
+    int n = 0;
+    for (const char c : value) {
+        if (c < '0' || c > '9') break;
+        n = 10 * n + (c - '0');
+        if (n > kSpectralRange.hi) return 0;  // not a count reference_provenance writes
+    }
+    return n;
 }
 
 std::string attribute(const Attributes& attributes, const std::string& key) {

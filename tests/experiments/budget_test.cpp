@@ -7,6 +7,7 @@
 
 #include "experiment_scenes.h"
 #include "glassbench/experiments/budget.h"
+#include "glassbench/experiments/html_report.h"
 #include "glassbench/core/error.h"
 #include "glassbench/scene/glass.h"
 #include "run_binary.h"
@@ -106,10 +107,17 @@ TEST(RunBudget, SpectralRungShowsWhatThreeWavelengthsHide) {
     BudgetOptions options = cheap_budget(dir);
     options.spectral = 16;
     const auto budget = run_budget(scene, options);
-    fs::remove_all(dir);
     ASSERT_EQ(budget["steps"].size(), 8u);
     EXPECT_LT(budget["steps"][7]["removed"].get<double>(), 0.0);
     EXPECT_GT(budget["steps"][7]["error"].get<double>(), budget["steps"][6]["error"].get<double>());
+    // Each step names its truth and its images, and the budget's page shows the spectral one as such.
+    EXPECT_EQ(budget["steps"][7]["truth"]["spectral"], 16);
+    EXPECT_EQ(budget["steps"][6]["truth"]["spectral"], 0);
+    for (const auto& step : budget["steps"])
+        for (const char* key : {"reference", "approx"}) EXPECT_TRUE(fs::is_regular_file(dir + "/" + step["images"][key].get<std::string>())) << step;
+    const std::string html = build_report(dir);
+    EXPECT_NE(html.find("<figcaption>spectral reference, 16 wavelengths</figcaption>"), std::string::npos);
+    fs::remove_all(dir);
 }
 
 // A scene with a mesh keeps the rungs every object can take: no analytic silhouette without a

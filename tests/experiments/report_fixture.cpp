@@ -142,16 +142,48 @@ ReportFixture write_report_fixture(const std::string& dir) {
     return f;
 }
 
-std::string write_budget_fixture(const std::string& dir) {
+namespace {
+
+// The last two rungs of a dispersive glass's ladder as run_budget writes them: per-channel paths
+// against the three-wavelength truth, then the same approximation against a spectral truth of
+// `wavelengths`, each with its truth and its images (EXR, under DIR/budget/).
+json spectral_steps(const std::string& dir, int wavelengths) {
+    fs::create_directories(dir + "/budget/ref");
+    fs::create_directories(dir + "/budget/points/00007");
+    const Image rgb = reference_image(1.52), approx = approx_image(rgb, 1);
+    // The spectral truth: the three-wavelength one with its channels' fringes smoothed (a blur
+    // across the channels stands for what the spectrum does; the report does not look).
+    Image spectral = rgb;
+    for (std::size_t p = 0; p < spectral.pixels.size(); p += 4) {
+        const float mean = (rgb.pixels[p] + rgb.pixels[p + 1] + rgb.pixels[p + 2]) / 3;
+        for (int c = 0; c < 3; ++c) spectral.pixels[p + c] = 0.5f * (rgb.pixels[p + c] + mean);
+    }
+    write_exr(dir + "/budget/ref/rgb.exr", rgb);
+    write_exr(dir + "/budget/ref/spectral.exr", spectral);
+    write_exr(dir + "/budget/points/00007/approx.exr", approx);
+    const json images_rgb = {{"reference", "budget/ref/rgb.exr"}, {"approx", "budget/points/00007/approx.exr"}};
+    const json images_spectral = {{"reference", "budget/ref/spectral.exr"}, {"approx", "budget/points/00007/approx.exr"}};
+    return {{{"step", "per-channel paths"}, {"method", "sphere-exact"}, {"error", 0.012}, {"removed", 0.018},
+             {"share_percent", 36.0}, {"truth", {{"spp", 16}, {"spectral", 0}}}, {"images", images_rgb}},
+            {{"step", fmt::format("three wavelengths -> spectrum ({} wavelengths)", wavelengths)}, {"method", "sphere-exact"},
+             {"error", 0.02}, {"removed", -0.008}, {"share_percent", -16.0}, {"truth", {{"spp", 16}, {"spectral", wavelengths}}},
+             {"images", images_spectral}}};
+}
+
+}  // namespace
+
+std::string write_budget_fixture(const std::string& dir, int spectral) {
     fs::create_directories(dir + "/charts");
     fs::create_directories(dir + "/orders");
     // Errors E0 (floor) = 0.01, E1 (seed) = 0.05, E2 = 0.03: shares 20 %, 40 % and a residual of 40 %.
-    const json steps = {{{"step", "environment resampling (face_size 32)"}, {"method", "reference"}, {"error", 0.01},
-                         {"removed", nullptr}, {"share_percent", 20.0}},
-                        {{"step", "seed fresnel (mesh)"}, {"method", "fresnel"}, {"error", 0.05}, {"removed", nullptr},
-                         {"share_percent", nullptr}},
-                        {{"step", "exact Fresnel"}, {"method", "fresnel-exact"}, {"error", 0.03}, {"removed", 0.02},
-                         {"share_percent", 40.0}}};
+    json steps = {{{"step", "environment resampling (face_size 32)"}, {"method", "reference"}, {"error", 0.01},
+                   {"removed", nullptr}, {"share_percent", 20.0}},
+                  {{"step", "seed fresnel (mesh)"}, {"method", "fresnel"}, {"error", 0.05}, {"removed", nullptr},
+                   {"share_percent", nullptr}},
+                  {{"step", "exact Fresnel"}, {"method", "fresnel-exact"}, {"error", 0.03}, {"removed", 0.02},
+                   {"share_percent", 40.0}}};
+    if (spectral > 0)
+        for (const auto& step : spectral_steps(dir, spectral)) steps.push_back(step);
     const json fixes = {{{"step", "estimated second refraction (two-sided)"}, {"method", "two-sided"},
                          {"based_on", "exact Fresnel"}, {"error", 0.025}, {"removed", 0.005}, {"share_percent", 10.0}}};
     json orders = json::object();

@@ -22,7 +22,9 @@ ReportFixture write_report_fixture(const std::string& dir);
 
 // Writes a budget directory in the layout `glassbench budget -o DIR` writes (budget.json with
 // steps, residual, fixes and orders; charts/05_error_budget*; orders/*.png) into `dir`, from
-// made-up errors, and returns budget.json's text.
-std::string write_budget_fixture(const std::string& dir);
+// made-up errors, and returns budget.json's text. With `spectral` N > 0 the steps end as a
+// dispersive glass's do: "per-channel paths" (an RGB truth) and "three wavelengths -> spectrum (N
+// wavelengths)" (truth.spectral N), each with its images under budget/.
+std::string write_budget_fixture(const std::string& dir, int spectral = 0);
 
 }  // namespace glassbench::test

@@ -404,12 +404,70 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
     // Static but for the one script every report page sorts its tables with.
     EXPECT_EQ(count(html, "<script"), 1u);
     EXPECT_EQ(count(html, "<table class=\"budget sortable\""), 2u);
+    EXPECT_EQ(html.find("<h2>Spectral reference</h2>"), std::string::npos);  // no step has a spectral truth
     fs::remove(dir + "/" + budget["orders"]["TT"].get<std::string>());
     const auto missing = test::run_glassbench({"report", dir, "-o", dir + "/page.html"});
     EXPECT_EQ(missing.exit_code, 4);
     EXPECT_NE(missing.err.find("budget.json: orders.TT: "), std::string::npos) << missing.err;
     EXPECT_FALSE(fs::exists(dir + "/page.html"));
     fs::remove_all(dir);
+}
+
+// The rung "three wavelengths -> spectrum": its spectral reference, named as such, beside the
+// three-wavelength truth of the step before it and the rung's approximation.
+TEST(ReportBudget, ASpectralStepShowsItsReferenceLabelledBesideTheRgbTruthAndTheApproximation) {
+    const std::string dir = test::make_temp_dir("report-budget-spectral");
+    const nlohmann::json budget = nlohmann::json::parse(test::write_budget_fixture(dir, 32));
+    const std::string html = build_report(dir);
+    const auto at = html.find("<h2>Spectral reference</h2>");
+    ASSERT_NE(at, std::string::npos);
+    const std::string section = html.substr(at, html.find("<h2>Charts</h2>") - at);
+    EXPECT_NE(section.find("<h3>three wavelengths -&gt; spectrum (32 wavelengths)</h3>"), std::string::npos) << section.substr(0, 300);
+    for (const char* caption : {"<figcaption>spectral reference, 32 wavelengths</figcaption>",
+                                "<figcaption>RGB reference (three wavelengths), the truth of per-channel paths</figcaption>",
+                                "<figcaption>approximation: sphere-exact</figcaption>"})
+        EXPECT_EQ(count(section, caption), 1u) << caption;
+    // Three images, each at a whole number of screen pixels per image pixel (the fixture's 48²).
+    EXPECT_EQ(count(section, "<img class=\"order\""), 3u);
+    for (auto w = section.find("width=\""); w != std::string::npos; w = section.find("width=\"", w + 1)) {
+        const int width = std::stoi(section.substr(w + 7));
+        EXPECT_EQ(width % 48, 0) << width;
+        EXPECT_GE(width, 48);
+    }
+    EXPECT_EQ(count(section, "data:image/png;base64,"), 3u);
+    // A spectral step's image that is gone is bad input naming the step and the field.
+    fs::remove(dir + "/budget/ref/spectral.exr");
+    try {
+        build_report(dir);
+        FAIL() << "accepted a missing spectral reference";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("budget.json: steps[4].images.reference: "), std::string::npos) << e.what();
+    }
+    fs::remove_all(dir);
+}
+
+TEST_F(ReportTest, ASpectralTruthIsNamedBesideItsPointsReference) {
+    nlohmann::json results = nlohmann::json::parse(test::read_file(fixture.dir + "/results.json"));
+    results["rows"][3]["truth"] = {{"spp", 16}, {"spectral", 16}};
+    for (int k = 0; k < 3; ++k) results["rows"][k]["truth"] = {{"spp", 16}, {"spectral", 0}};
+    test::write_file(fixture.dir + "/results.json", results.dump());
+    const std::string html = build_report(fixture.dir);
+    // In the point's details (static HTML) and as the page data's caption of that row alone.
+    const std::string line = "<p class=\"reference-kind\">Reference: spectral reference, 16 wavelengths</p>";
+    EXPECT_EQ(count(html, line), 1u);
+    const auto detail = html.find("<section class=\"row-detail\" data-row=\"3\"");
+    ASSERT_NE(detail, std::string::npos);
+    EXPECT_LT(detail, html.find(line));
+    EXPECT_EQ(count(html, "\"reference_label\":\"spectral reference, 16 wavelengths\""), 1u);
+    EXPECT_EQ(count(html, "\"reference_label\":null"), 3u);
+    results["rows"][3]["truth"]["spectral"] = "sixteen";
+    test::write_file(fixture.dir + "/results.json", results.dump());
+    try {
+        build_report(fixture.dir);
+        FAIL() << "accepted a truth.spectral that is not a number";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("rows[3].truth.spectral: must be an integer"), std::string::npos) << e.what();
+    }
 }
 
 // compare.json's input paths are relative to its own directory, so the report finds them from

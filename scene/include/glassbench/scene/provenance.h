@@ -22,6 +22,15 @@ Attributes reference_provenance(const Scene& scene, int face_size);
 // coverage is multisampled), environment ("cube 512"), face_size, scene_hash, version.
 Attributes raster_provenance(const Scene& scene, int face_size);
 
+// What pages say beside a reference image traced at `wavelengths` per camera sample
+// (reference.spectral): "spectral reference, N wavelengths", or "RGB reference" for 0 (R, G, B as
+// three channels). The report and the live page both take their captions from here.
+std::string reference_kind_label(int wavelengths);
+
+// The wavelengths of a reference image from its provenance (reference_provenance's "spectral"
+// attribute, "N wavelengths, 380-780 nm"): N, or 0 when it has none (an RGB reference, or no provenance).
+int spectral_wavelengths(const Attributes& attributes);
+
 // The value of `key`, or empty.
 std::string attribute(const Attributes& attributes, const std::string& key);
 
