@@ -481,7 +481,8 @@ void main() {
       display(2, error_target.tex, 1, false);
       stats = error_stats();
       $('ref_caption').textContent = r.material + (r.material === 'mirror' ? '' : ' IOR ' + r.ref.ior) +
-          (finite ? ', distance ' + r.ref.distance + ', offset ' + r.ref.offset : '') + ', ' + state.env;
+          (finite ? ', distance ' + r.ref.distance + ', offset ' + r.ref.offset : '') + ', ' + state.env + ', ' + r.ref.label;
+      $('ref_caption').dataset.spectral = String(r.ref.spectral);
       $('stats').textContent = 'error over the objects (' + stats.pixels + ' pixels): mean ' + stats.mean.toPrecision(4) +
                                ', p95 ' + stats.p95.toPrecision(4);
       $('no_reference').hidden = true;

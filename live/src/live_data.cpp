@@ -15,6 +15,7 @@
 #include "glassbench/raster/raster.h"
 #include "glassbench/raytrace/reference.h"
 #include "glassbench/scene/assets.h"
+#include "glassbench/scene/provenance.h"
 #include "glassbench/scene/validate.h"
 
 namespace glassbench::live_detail {
@@ -178,10 +179,19 @@ std::vector<ReferencePoint> reference_points(const Scene& scene, const LiveOptio
 
 Scene point_scene(const Scene& scene, const ReferencePoint& point) {
     Scene s = reference_scene(live_offset_scene(scene, point.offset), point.material, point.ior, dispersion_offsets(scene));
+    // At the scene's own index the dispersive glass is the scene's, its indices exactly as the file
+    // (or its glass's formula) gave them, so a formula still holds there.
+    if (point.material == "dispersion" && point.ior == scene.material().ior && scene.material().dispersion)
+        s.material().dispersion = scene.material().dispersion;
     s.environment.distance = point.distance;
     // The reference draws no raster program: the user's shader is the page's editor's alone.
     s.raster.method = "fresnel";
     s.raster.shader.clear();
+    // The scene's reference.spectral wherever the spectrum can be traced: every point but a
+    // dispersive glass whose indices are the page's (IOR plus offsets) rather than its formula's.
+    const bool traceable = std::all_of(s.objects.begin(), s.objects.end(),
+                                       [](const ObjectSettings& o) { return spectral_traceable(o.material); });
+    s.reference.spectral = traceable ? scene.reference.spectral : 0;
     return s;
 }
 
@@ -201,6 +211,7 @@ nlohmann::json references_json(const Scene& scene, const LiveOptions& options, c
                 coverage.push_back({{"offset", point.offset}, {"bytes", coverage_bytes(image)}});
             refs.push_back({{"env", env.name}, {"material", point.material}, {"ior", point.material == "mirror" ? 0.0 : point.ior},
                             {"distance", scene.environment.finite() ? point.distance : 0.0}, {"offset", point.offset},
+                            {"spectral", s.reference.spectral}, {"label", reference_kind_label(s.reference.spectral)},
                             {"rgbe", base64(encode_rgbe(image, options.size).bytes)}});
             if (options.progress) options.progress(static_cast<int>(refs.size()), total);
         }

@@ -58,11 +58,15 @@ struct ReferencePoint {
 // options.offset_grid, at the scene's IOR.
 std::vector<ReferencePoint> reference_points(const Scene& scene, const LiveOptions& options);
 
-// The scene at a grid point (object 0's material, the environment's distance, object 0's offset).
+// The scene at a grid point (object 0's material, the environment's distance, object 0's offset),
+// with the scene's reference.spectral wherever every object's glass can be traced spectrally
+// (spectral_traceable): at the scene's own IOR its dispersive glass keeps its formula; elsewhere
+// the page's indices (IOR plus offsets) are three indices, traced as R, G, B (spectral 0).
 Scene point_scene(const Scene& scene, const ReferencePoint& point);
 
 // The reference images for every environment at every point, [{"env", "material", "ior",
-// "distance" (0 for an infinite environment), "offset", "rgbe"}]; coverage receives, for each
+// "distance" (0 for an infinite environment), "offset", "spectral" (its wavelengths, 0 for RGB),
+// "label" (reference_kind_label: the page's caption), "rgbe"}]; coverage receives, for each
 // offset, the objects' pixel coverage (8-bit, base64), the same for every material and distance:
 // [{"offset", "bytes"}].
 nlohmann::json references_json(const Scene& scene, const LiveOptions& options, const std::vector<NamedEnvironment>& envs,

@@ -12,6 +12,8 @@
 
 namespace glassbench {
 
+bool spectral_traceable(const MaterialSettings& m) { return m.kind != MaterialKind::glass || !m.dispersion || m.glass_holds(); }
+
 namespace {
 
 bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -190,10 +192,8 @@ void check_reference(const Checker& c, const ReferenceSettings& r) {
     c.range("reference.spectral", r.spectral, kSpectralRange);
 }
 
-// The spectral reference needs each glass's index at every wavelength: a formula (material.glass,
-// dispersion.glass) or one index for all; three channel indices alone describe three wavelengths.
 void check_spectral_material(const Checker& c, const MaterialSettings& m, const std::string& at) {
-    if (m.kind == MaterialKind::glass && m.dispersion && !m.glass_holds())
+    if (!spectral_traceable(m))
         c.fail(at + ".dispersion", "reference.spectral needs the glass's formula (material.glass or dispersion.glass); "
                                    "three channel indices (dispersion.ior) give no index between them");
 }

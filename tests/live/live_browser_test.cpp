@@ -25,6 +25,7 @@
 #include "glassbench/scene/scene_file.h"
 #include <fmt/format.h>
 #include <cctype>
+#include "page_bytes.h"
 #include "run_binary.h"
 
 using namespace glassbench;
@@ -63,20 +64,6 @@ struct PageLoad {
     std::vector<Capture> captures;
 };
 
-std::vector<std::uint8_t> base64_decode(const std::string& text) {
-    std::vector<std::uint8_t> out;
-    std::uint32_t bits = 0;
-    int count = 0;
-    for (char c : text) {
-        const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-        const char* at = c ? std::strchr(table, c) : nullptr;
-        if (!at) continue;
-        bits = (bits << 6) | static_cast<std::uint32_t>(at - table);
-        if ((count += 6) >= 8) out.push_back(static_cast<std::uint8_t>(bits >> (count -= 8)));
-    }
-    return out;
-}
-
 std::string attribute(const std::string& tag, const std::string& name) {
     std::smatch a;
     return std::regex_search(tag, a, std::regex("\\bdata-" + name + "=\"([^\"]*)\"")) ? a[1].str() : std::string();
@@ -100,7 +87,7 @@ PageLoad load(const std::string& page, const std::string& query) {
         const auto open_end = r.out.find('>', at), close = r.out.find("</pre>", open_end);
         const std::string tag = r.out.substr(at, open_end - at);
         Capture c;
-        c.rgba = base64_decode(r.out.substr(open_end + 1, close - open_end - 1));
+        c.rgba = test::base64_decode(r.out.substr(open_end + 1, close - open_end - 1));
         c.reference = attribute(tag, "reference") == "1";
         c.shader_errors = attribute(tag, "shader-errors");
         if (c.reference) c.mean = std::stod(attribute(tag, "mean")), c.p95 = std::stod(attribute(tag, "p95"));

@@ -45,6 +45,11 @@ inline constexpr IntRange kSpectralRange{0, 64};
 // (CIE 015 integrates colorimetric sums over 380-780 nm; y-bar is 3.9e-5 of its peak at 380 nm and
 // 1.5e-5 at 780 nm), so every wavelength traced carries light the eye sees.
 inline constexpr double kSpectralRangeNm[2] = {380.0, 780.0};
+// Whether the spectral reference can trace `material`: it needs the glass's index at every
+// wavelength, a formula that holds (material.glass, dispersion.glass) or one index for all; three
+// channel indices alone (dispersion.ior, or a tool's own) describe three wavelengths only.
+// validate_scene refuses reference.spectral > 0 on a scene with a material that fails this.
+bool spectral_traceable(const MaterialSettings& material);
 
 // Precision limits (docs/scene-format.md, "Precision limits"). The raster draws in float, Embree
 // traverses in float and the shaders square and multiply lengths, so a scene is refused where float
