@@ -8,6 +8,7 @@
 
 #include "glassbench/core/error.h"
 #include "glassbench/experiments/html_report.h"
+#include "glassbench/scene/provenance.h"
 #include "report_fixture.h"
 #include "run_binary.h"
 
@@ -494,4 +495,21 @@ TEST_F(ReportTest, ACompareRunInOneDirectoryIsReportedFromAnotherAndAfterTheTree
     EXPECT_NO_THROW(html = build_report(moved + "/compare"));
     EXPECT_EQ(count(html, "\"rgbe\":"), 2u);
     fs::rename(moved, fixture.dir);
+}
+
+// A comparison whose reference was traced spectrally (`glassbench reference --spectral N` writes
+// it into the EXR's provenance, which compare.json carries) is captioned as such.
+TEST_F(ReportTest, ACompareOfASpectralReferenceCaptionsItFromItsProvenance) {
+    const std::string dir = write_compare_dir(fixture);
+    Scene scene;
+    scene.reference.spectral = 8;
+    nlohmann::json compare = nlohmann::json::parse(test::read_file(dir + "/compare.json"));
+    for (const auto& [key, value] : reference_provenance(scene, 64)) compare["reference"]["provenance"][key] = value;
+    test::write_file(dir + "/compare.json", compare.dump());
+    EXPECT_EQ(count(build_report(dir), "<p class=\"reference-kind\">Reference: spectral reference, 8 wavelengths</p>"), 1u);
+    scene.reference.spectral = 0;  // an RGB reference's provenance has no "spectral"
+    compare["reference"]["provenance"] = nlohmann::json::object();
+    for (const auto& [key, value] : reference_provenance(scene, 64)) compare["reference"]["provenance"][key] = value;
+    test::write_file(dir + "/compare.json", compare.dump());
+    EXPECT_EQ(build_report(dir).find("reference-kind"), std::string::npos);
 }
