@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -153,14 +154,22 @@ std::string chart_script(const Chart& chart, const std::vector<Block>& blocks, c
     s += "set xlabel " + gp_quote(o.x_label) + "\nset ylabel " + gp_quote(o.y_label) + "\n";
     if (o.log_x) s += "set logscale x 10\n";
     if (o.log_y) s += "set logscale y 10\n";
+    // The data's x extent: a label of a range at either end is anchored inside the plot.
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
+    for (const Block& b : blocks)
+        for (const ChartPoint& p : b.points) x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
     for (std::size_t k = 0; k < o.shaded.size(); ++k) {
         const ShadedRange& r = o.shaded[k];
         const double mid = o.log_x ? std::sqrt(r.x_min * r.x_max) : 0.5 * (r.x_min + r.x_max);
         s += fmt::format("set object {} rect from {}, graph 0 to {}, graph 1 behind fillcolor rgb '#e8a0a0' "
                          "fillstyle transparent solid 0.35 noborder\n", k + 1, number(r.x_min), number(r.x_max));
-        // Neighbouring ranges' labels on staggered rows, so they cannot overlap however close the ranges are.
-        s += fmt::format("set label {} {} at {}, graph {} center front\n", k + 1, gp_quote(r.label), number(mid),
-                         number(0.96 - 0.06 * static_cast<double>(k % 4)));
+        // Neighbouring ranges' labels on staggered rows, so they cannot overlap however close the ranges
+        // are; centred on the range, but one that starts at the data's first x runs rightwards from its
+        // start and one that ends at the last x leftwards from its end, so neither runs off the canvas.
+        const bool at_start = r.x_min <= x_lo, at_end = !at_start && r.x_max >= x_hi;
+        s += fmt::format("set label {} {} at {}, graph {} {} front\n", k + 1, gp_quote(r.label),
+                         number(at_start ? r.x_min : at_end ? r.x_max : mid), number(0.96 - 0.06 * static_cast<double>(k % 4)),
+                         at_start ? "left" : at_end ? "right" : "center");
     }
     std::string plot = "plot ";
     for (std::size_t k = 0; k < blocks.size(); ++k)

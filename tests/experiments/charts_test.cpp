@@ -77,6 +77,20 @@ TEST(Charts, ShadedRangeLabelsSitOnStaggeredRowsSoNeighboursCannotOverlap) {
     fs::remove_all(dir);
 }
 
+// A label centred on a range at the plot's edge would run off the canvas (error-vs-IOR's failing
+// bubble indices at its left end, its high indices at its right): those start at the range's
+// start or end at its end instead.
+TEST(Charts, ShadedRangeLabelsAtTheDataEndsStayInsideThePlot) {
+    const std::string dir = test::make_temp_dir("charts-shaded-ends");
+    Chart chart = error_vs_ior_chart({{"fresnel", {{0.9, 0.1}, {1.2, 0.01}, {1.52, 0.1}, {2.0, 0.1}}, true}},
+                                     {{0.9, 1.05, "fresnel fails"}, {1.36, 2.0, "refract fails"}, {1.1, 1.3, "x"}}, "e");
+    const std::string script = test::read_file(write_chart(chart, dir + "/ior").script);
+    EXPECT_NE(script.find("'fresnel fails' at 0.9, graph 0.96 left"), std::string::npos) << script;
+    EXPECT_NE(script.find("'refract fails' at 2, graph 0.9 right"), std::string::npos) << script;
+    EXPECT_NE(script.find("'x' at 1.2, graph 0.84 center"), std::string::npos) << script;
+    fs::remove_all(dir);
+}
+
 TEST(Charts, GnuplotWritesAnSvgWithEverySeriesTitleAndAPng) {
     const std::string dir = test::make_temp_dir("charts");
     Chart chart = speed_accuracy_chart({{"fresnel_exact", {{2, 0.01}, {4, 0.005}}, false},
