@@ -125,12 +125,13 @@ std::string row_label(const json& row, std::size_t position) {
 int truth_wavelengths(const json& step, const std::string& at) {
     if (!step.is_object() || !step.contains("truth")) return 0;
     const json& truth = step["truth"];
-    if (!truth.is_object() || (truth.contains("spectral") && !truth["spectral"].is_number_integer()))
-        throw InputError(at + ".truth.spectral: must be an integer, got " + describe_json(truth.value("spectral", truth)));
-    const int n = truth.value("spectral", 0);
+    if (!truth.is_object()) throw InputError(at + ".truth: must be an object, got " + describe_json(truth));
+    if (truth.contains("spectral") && !truth["spectral"].is_number_integer())
+        throw InputError(at + ".truth.spectral: must be an integer, got " + describe_json(truth["spectral"]));
+    const long long n = truth.value("spectral", 0LL);
     if (n < kSpectralRange.lo || n > kSpectralRange.hi)
         throw InputError(fmt::format("{}.truth.spectral: must be in [{}, {}], got {}", at, kSpectralRange.lo, kSpectralRange.hi, n));
-    return n;
+    return static_cast<int>(n);
 }
 
 // `where` names the row ("results.json: rows[0]", a field path) or its file ("DIR/compare.json:");
@@ -481,7 +482,7 @@ std::string spectral_section(const json& budget, const std::string& dir, const s
         for (std::size_t j = k; j-- > 0;)
             if (truth_wavelengths(steps[j], fmt::format("{}: steps[{}]", source, j)) == 0 && steps[j].contains("images")) {
                 figures.push_back({step_image(steps[j], "reference", dir, fmt::format("{}: steps[{}]", source, j)),
-                                   reference_kind_label(0) + " (three wavelengths), the truth of " + steps[j]["step"].get<std::string>()});
+                                   reference_kind_label(0) + " (three wavelengths), the truth of " + cell_text(steps[j]["step"])});
                 break;
             }
         figures.push_back({step_image(steps[k], "approx", dir, at), "approximation: " + cell_text(steps[k]["method"])});
