@@ -8,6 +8,7 @@
 
 #include "glassbench/core/error.h"
 #include "glassbench/experiments/html_report.h"
+#include "glassbench/scene/provenance.h"
 #include "report_fixture.h"
 #include "run_binary.h"
 
@@ -272,7 +273,8 @@ TEST_F(ReportTest, NamesThatLookLikeMarkupStayText) {
         text.replace(at, 9, "\"re</script><!--flect\"");
     test::write_file(results, text);
     const std::string html = build_report(fixture.dir);
-    EXPECT_EQ(count(html, "</script>"), 3u);  // the data block's, the shared page_data.js's and the page script's own
+    // The data block's, the shared page_data.js's, the page script's own and the table sort's.
+    EXPECT_EQ(count(html, "</script>"), 4u);
     EXPECT_EQ(html.find("<!--flect"), std::string::npos);
     EXPECT_NE(html.find("<option>re&lt;/script&gt;&lt;!--flect</option>"), std::string::npos);
 }
@@ -384,7 +386,8 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
     const auto r = test::run_glassbench({"report", dir});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string html = test::read_file(dir + "/report.html");
-    for (const char* section : {"<h2>Error budget</h2>", "<h3>Steps</h3>", "<h3>Residual</h3>", "<h3>Fixes</h3>", "<h2>Charts</h2>",
+    for (const char* section : {"<h2>Error budget</h2>", "<h3>Steps (click a column to sort)</h3>", "<h3>Residual</h3>",
+                                "<h3>Fixes (click a column to sort)</h3>", "<h2>Charts</h2>",
                                 "<h2>Orders of the reference</h2>", ">05_error_budget<", ">05_error_budget_fixes<"})
         EXPECT_NE(html.find(section), std::string::npos) << section;
     EXPECT_EQ(count(html, "data:image/svg+xml;base64,"), 2u);
@@ -399,11 +402,114 @@ TEST(ReportBudget, ABudgetDirectoryShowsEveryStepFixChartAndOrderOfBudgetJson) {
                 if (step[field].is_number()) EXPECT_NE(row.find("data-v=\"" + step[field].dump() + "\""), std::string::npos) << field << " " << step;
             if (step.contains("based_on")) EXPECT_NE(row.find("<td>" + step["based_on"].get<std::string>() + "</td>"), std::string::npos);
         }
-    EXPECT_EQ(count(html, "<script"), 0u);  // a static page
+    // Static but for the one script every report page sorts its tables with.
+    EXPECT_EQ(count(html, "<script"), 1u);
+    EXPECT_EQ(count(html, "<table class=\"budget sortable\""), 2u);
+    EXPECT_EQ(html.find("<h2>Spectral reference</h2>"), std::string::npos);  // no step has a spectral truth
     fs::remove(dir + "/" + budget["orders"]["TT"].get<std::string>());
     const auto missing = test::run_glassbench({"report", dir, "-o", dir + "/page.html"});
     EXPECT_EQ(missing.exit_code, 4);
     EXPECT_NE(missing.err.find("budget.json: orders.TT: "), std::string::npos) << missing.err;
     EXPECT_FALSE(fs::exists(dir + "/page.html"));
     fs::remove_all(dir);
+}
+
+// The rung "three wavelengths -> spectrum": its spectral reference, named as such, beside the
+// three-wavelength truth of the step before it and the rung's approximation.
+TEST(ReportBudget, ASpectralStepShowsItsReferenceLabelledBesideTheRgbTruthAndTheApproximation) {
+    const std::string dir = test::make_temp_dir("report-budget-spectral");
+    const nlohmann::json budget = nlohmann::json::parse(test::write_budget_fixture(dir, 32));
+    const std::string html = build_report(dir);
+    const auto at = html.find("<h2>Spectral reference</h2>");
+    ASSERT_NE(at, std::string::npos);
+    const std::string section = html.substr(at, html.find("<h2>Charts</h2>") - at);
+    EXPECT_NE(section.find("<h3>three wavelengths -&gt; spectrum (32 wavelengths)</h3>"), std::string::npos) << section.substr(0, 300);
+    for (const char* caption : {"<figcaption>spectral reference, 32 wavelengths</figcaption>",
+                                "<figcaption>RGB reference (three wavelengths), the truth of per-channel paths</figcaption>",
+                                "<figcaption>approximation: sphere-exact</figcaption>"})
+        EXPECT_EQ(count(section, caption), 1u) << caption;
+    // Three images, each at a whole number of screen pixels per image pixel (the fixture's 48²).
+    EXPECT_EQ(count(section, "<img class=\"order\""), 3u);
+    for (auto w = section.find("width=\""); w != std::string::npos; w = section.find("width=\"", w + 1)) {
+        const int width = std::stoi(section.substr(w + 7));
+        EXPECT_EQ(width % 48, 0) << width;
+        EXPECT_GE(width, 48);
+    }
+    EXPECT_EQ(count(section, "data:image/png;base64,"), 3u);
+    // A spectral step's image that is gone is bad input naming the step and the field.
+    fs::remove(dir + "/budget/ref/spectral.exr");
+    try {
+        build_report(dir);
+        FAIL() << "accepted a missing spectral reference";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("budget.json: steps[4].images.reference: "), std::string::npos) << e.what();
+    }
+    fs::remove_all(dir);
+}
+
+TEST_F(ReportTest, ASpectralTruthIsNamedBesideItsPointsReference) {
+    nlohmann::json results = nlohmann::json::parse(test::read_file(fixture.dir + "/results.json"));
+    results["rows"][3]["truth"] = {{"spp", 16}, {"spectral", 16}};
+    for (int k = 0; k < 3; ++k) results["rows"][k]["truth"] = {{"spp", 16}, {"spectral", 0}};
+    test::write_file(fixture.dir + "/results.json", results.dump());
+    const std::string html = build_report(fixture.dir);
+    // In the point's details (static HTML) and as the page data's caption of that row alone.
+    const std::string line = "<p class=\"reference-kind\">Reference: spectral reference, 16 wavelengths</p>";
+    EXPECT_EQ(count(html, line), 1u);
+    const auto detail = html.find("<section class=\"row-detail\" data-row=\"3\"");
+    ASSERT_NE(detail, std::string::npos);
+    EXPECT_LT(detail, html.find(line));
+    EXPECT_EQ(count(html, "\"reference_label\":\"spectral reference, 16 wavelengths\""), 1u);
+    EXPECT_EQ(count(html, "\"reference_label\":null"), 3u);
+    results["rows"][3]["truth"]["spectral"] = "sixteen";
+    test::write_file(fixture.dir + "/results.json", results.dump());
+    try {
+        build_report(fixture.dir);
+        FAIL() << "accepted a truth.spectral that is not a number";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("rows[3].truth.spectral: must be an integer"), std::string::npos) << e.what();
+    }
+}
+
+// compare.json's input paths are relative to its own directory, so the report finds them from
+// any working directory, and a tree holding the inputs and the comparison can move as a whole.
+TEST_F(ReportTest, ACompareRunInOneDirectoryIsReportedFromAnotherAndAfterTheTreeMoves) {
+    const std::string binary = GLASSBENCH_BINARY;
+    // compare in the fixture's directory, on relative paths (coreutils env -C: no shell involved).
+    const auto compared = test::run_program("/usr/bin/env", {"-C", fixture.dir, binary, "compare", "ref/ior1.33.exr",
+                                                             "points/00000/approx.exr", "-o", "compare"});
+    ASSERT_EQ(compared.exit_code, 0) << compared.err;
+    const nlohmann::json compare = nlohmann::json::parse(test::read_file(fixture.dir + "/compare/compare.json"));
+    EXPECT_EQ(compare["reference"]["path"], "../ref/ior1.33.exr");
+    EXPECT_EQ(compare["test"]["path"], "../points/00000/approx.exr");
+    // report from another directory, on a relative DIR.
+    const std::string elsewhere = fixture.dir + "/elsewhere";
+    fs::create_directories(elsewhere);
+    const auto reported = test::run_program("/usr/bin/env", {"-C", elsewhere, binary, "report", "../compare"});
+    ASSERT_EQ(reported.exit_code, 0) << reported.err;
+    EXPECT_EQ(count(test::read_file(fixture.dir + "/compare/report.html"), "\"rgbe\":"), 2u);
+    // The whole tree moved: the relative paths still lead to the inputs.
+    const std::string moved = fixture.dir + "-moved";
+    fs::rename(fixture.dir, moved);
+    std::string html;
+    EXPECT_NO_THROW(html = build_report(moved + "/compare"));
+    EXPECT_EQ(count(html, "\"rgbe\":"), 2u);
+    fs::rename(moved, fixture.dir);
+}
+
+// A comparison whose reference was traced spectrally (`glassbench reference --spectral N` writes
+// it into the EXR's provenance, which compare.json carries) is captioned as such.
+TEST_F(ReportTest, ACompareOfASpectralReferenceCaptionsItFromItsProvenance) {
+    const std::string dir = write_compare_dir(fixture);
+    Scene scene;
+    scene.reference.spectral = 8;
+    nlohmann::json compare = nlohmann::json::parse(test::read_file(dir + "/compare.json"));
+    for (const auto& [key, value] : reference_provenance(scene, 64)) compare["reference"]["provenance"][key] = value;
+    test::write_file(dir + "/compare.json", compare.dump());
+    EXPECT_EQ(count(build_report(dir), "<p class=\"reference-kind\">Reference: spectral reference, 8 wavelengths</p>"), 1u);
+    scene.reference.spectral = 0;  // an RGB reference's provenance has no "spectral"
+    compare["reference"]["provenance"] = nlohmann::json::object();
+    for (const auto& [key, value] : reference_provenance(scene, 64)) compare["reference"]["provenance"][key] = value;
+    test::write_file(dir + "/compare.json", compare.dump());
+    EXPECT_EQ(build_report(dir).find("reference-kind"), std::string::npos);
 }
