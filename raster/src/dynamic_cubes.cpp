@@ -56,26 +56,42 @@ std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int s
     return faces;
 }
 
+}  // namespace glassbench::raster_detail
+
+namespace glassbench {
+
+std::vector<std::array<CameraUniforms, 6>> raster_cube_face_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
+    const std::vector<SphereSettings> bounds = raster_detail::object_bounds(scene, meshes);
+    std::vector<std::array<CameraUniforms, 6>> faces;
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        std::vector<SphereSettings> others;
+        for (std::size_t j = 0; j < bounds.size(); ++j)
+            if (j != i) others.push_back(bounds[j]);
+        faces.push_back(raster_detail::cube_face_uniforms(bounds[i].center, scene.raster.dynamic_cube.size, others));
+    }
+    return faces;
+}
+
+}  // namespace glassbench
+
+namespace glassbench::raster_detail {
+
 DynamicCubes::DynamicCubes(const Scene& scene, const std::vector<TriangleMesh>* meshes, const std::vector<ObjectPass>& passes,
                            int max_cube_size)
     : m_objects(passes.size()), m_size(scene.raster.dynamic_cube.size), m_depth(scene.raster.dynamic_cube.depth) {
     const int levels = m_depth > 1 ? 2 : 1;
     check_size(scene, levels * static_cast<int>(m_objects), max_cube_size);
     const std::vector<SphereSettings> bounds = object_bounds(scene, meshes);
+    m_faces = raster_cube_face_uniforms(scene, meshes);
     m_views.resize(m_objects * m_objects);
-    for (std::size_t i = 0; i < m_objects; ++i) {
-        std::vector<SphereSettings> others;
+    for (std::size_t i = 0; i < m_objects; ++i)
         for (std::size_t j = 0; j < m_objects; ++j) {
-            if (j == i) continue;
-            others.push_back(bounds[j]);
             // An analytic sphere's proxy faces the eye: each viewer needs its own.
             const ObjectSettings& o = scene.objects[j];
-            if (scene.raster.geometry != GeometryMode::analytic || o.shape != ShapeKind::sphere) continue;
+            if (j == i || scene.raster.geometry != GeometryMode::analytic || o.shape != ShapeKind::sphere) continue;
             View& v = m_views[i * m_objects + j];
             v.indices = upload_corner_mesh(silhouette_proxy(o.sphere, bounds[i].center), v.vao, v.buffers);
         }
-        m_faces.push_back(cube_face_uniforms(bounds[i].center, m_size, others));
-    }
     for (int l = 0; l < levels; ++l)
         for (std::size_t i = 0; i < m_objects; ++i) m_textures[l].push_back(empty_cube_map(m_size, kDynamicCubeUnit));
     glGenFramebuffers(1, &m_fbo);
@@ -105,7 +121,7 @@ void DynamicCubes::build_programs(const Scene& scene) {
     m_background = std::make_unique<GlProgram>("dynamic-cube background", background_vertex(ShaderTarget::gl45),
                                                 background_fragment(ShaderTarget::gl45, BackgroundRays::seed));
     Scene exact = scene;
-    exact.raster.method = "fresnel-exact";
+    exact.raster.method = kDynamicCubeFirstLevelMethod;
     for (std::size_t j = 0; j < m_objects; ++j)
         m_level1.push_back(std::make_unique<GlProgram>("dynamic-cube level 1 (fresnel-exact)", sphere_vertex(ShaderTarget::gl45),
                                                        sphere_fragment(exact, ShaderTarget::gl45, j)));

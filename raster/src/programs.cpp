@@ -21,6 +21,11 @@ ShaderProgramSource raster_program_source_es300(const Scene& scene, const UserSh
     return {assemble(sphere_vertex(ShaderTarget::es300, scene.raster.method)), assemble(sphere_fragment(scene, ShaderTarget::es300, object, user_shader))};
 }
 
+ShaderProgramSource raster_back_face_source_es300(const Scene& scene, std::size_t object) {
+    using namespace raster_detail;
+    return {assemble(sphere_vertex(ShaderTarget::es300)), assemble(back_face_fragment(scene, ShaderTarget::es300, object))};
+}
+
 std::vector<ObjectUniform> raster_object_uniforms(const Scene& scene, std::size_t object) {
     const ObjectSettings& o = scene.objects.at(object);
     const auto& m = o.material;

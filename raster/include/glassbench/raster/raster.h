@@ -5,6 +5,7 @@
 // normal maps, camera, image).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -93,6 +94,20 @@ struct ShaderProgramSource {
 // `object` picks the object whose material sets the switches.
 ShaderProgramSource raster_program_source_es300(const Scene& scene, const UserShader* user_shader = nullptr,
                                                 std::size_t object = 0);
+// Method two-sided's back-face pass of objects[object] (Wyman 2005): the sphere programs' vertex
+// stage without d_N and the fragment stage writing the nearest back face's outward normal and eye
+// distance (back_faces.glsl), the pair the raster compiles for GL 4.5.
+ShaderProgramSource raster_back_face_source_es300(const Scene& scene, std::size_t object);
+
+// Method dynamic-cube: the program the other objects in a cube's first level are drawn with
+// (looking up the environment); from level 2 on they are drawn with dynamic-cube itself.
+inline constexpr const char* kDynamicCubeFirstLevelMethod = "fresnel-exact";
+// The camera uniforms of each object's six cube-map views (raster.dynamic_cube.size texels a side,
+// 90 degrees, from the object's bounding centre; GL's face order +X -X +Y -Y +Z -Z, window (x, y)
+// of each the face's texel (s, t)), their depth range spanning the other objects. [object][face];
+// `meshes` as RenderAssets::meshes. The raster draws its cubes with these; the live page receives them.
+std::vector<std::array<CameraUniforms, 6>> raster_cube_face_uniforms(const Scene& scene,
+                                                                     const std::vector<TriangleMesh>* meshes = nullptr);
 
 class RasterRenderer {
 public:
