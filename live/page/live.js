@@ -23,24 +23,37 @@
   // pixel, so every view the page can take is in the table ----------------------------------------
   const camera_table = new Float32Array(bytes_of(S.camera.table).buffer);
   const kOrbitStep = S.camera.table_step_deg, kOrbitSteps = camera_table.length / 51;
-  function camera_matrices(orbit_deg) {
-    const k = ((Math.round((orbit_deg - S.camera.orbit_deg) / kOrbitStep) % kOrbitSteps) + kOrbitSteps) % kOrbitSteps;
-    const at = (offset, n) => camera_table.subarray(51 * k + offset, 51 * k + offset + n);
+  // Entry k of a table of camera uniforms, 51 floats each (live_page.cpp's push_uniforms).
+  function uniforms_at(table, k) {
+    const at = (offset, n) => table.subarray(51 * k + offset, 51 * k + offset + n);
     return {tex: at(0, 16), view_projection: at(16, 16), fragcoord_to_ray: at(32, 16), eye: at(48, 3)};
+  }
+  function camera_matrices(orbit_deg) {
+    return uniforms_at(camera_table, ((Math.round((orbit_deg - S.camera.orbit_deg) / kOrbitStep) % kOrbitSteps) + kOrbitSteps) % kOrbitSteps);
+  }
+  // Method dynamic-cube's views of each object's cube (raster_cube_face_uniforms() in raster/), computed
+  // by the C++ at every position of the offset slider (object 0 moves in the other objects' cubes).
+  const DC = S.dynamic_cube, cube_table = new Float32Array(bytes_of(DC.faces).buffer);
+  function cube_view(offset, viewer, face) {
+    const k = DC.steps ? Math.round((offset - DC.offsets[0]) / (DC.offsets[1] - DC.offsets[0]) * DC.steps) : 0;
+    return uniforms_at(cube_table, (k * S.objects.length + viewer) * 6 + face);
   }
   // Each object's triangles as the raster uploads them (raster_object_mesh() in raster/: a sphere's
   // UV mesh or a mesh object's placed triangles, in float): 6 floats per vertex (position, normal)
-  // and 3 indices per triangle.
+  // and 3 indices per triangle, and method two-sided's d_N per vertex.
   function object_mesh(m) {
     const v32 = new Float32Array(bytes_of(m.vertices).buffer), idx = new Uint32Array(bytes_of(m.triangles).buffer);
-    // Unindexed, in corner_mesh()'s vertex layout (raster/): each vertex holds its position, then its
-    // triangle's three corner positions and normals (21 floats), read by sphere.vert.
-    const out = new Float32Array(21 * idx.length);
+    const d_n = new Float32Array(bytes_of(m.thickness).buffer);
+    // Unindexed, in corner_mesh()'s vertex layout with thickness (raster/): each vertex holds its
+    // position, then its triangle's three corner positions, normals and d_N (24 floats), read by
+    // sphere.vert (the corners' d_N only by two-sided's, GB_TWO_SIDED).
+    const out = new Float32Array(24 * idx.length);
     for (let t = 0, o = 0; t < idx.length; t += 3)
       for (let k = 0; k < 3; ++k) {
         out.set(v32.subarray(6 * idx[t + k], 6 * idx[t + k] + 3), o); o += 3;
         for (let c = 0; c < 3; ++c) { out.set(v32.subarray(6 * idx[t + c], 6 * idx[t + c] + 3), o); o += 3; }
         for (let c = 0; c < 3; ++c) { out.set(v32.subarray(6 * idx[t + c] + 3, 6 * idx[t + c] + 6), o); o += 3; }
+        for (let c = 0; c < 3; ++c) out[o++] = d_n[idx[t + c]];
       }
     return {vertices: out, count: idx.length};
   }
@@ -76,6 +89,12 @@
   function object_program_source(method, object, with_map, user) {
     const p = P[method], f = P.texts[object === 0 && with_map ? p.normal_map : p.objects[object]];
     return {vertex: P.texts[p.vertex], fragment: method === 'shader' ? with_user(f, user) : f};
+  }
+  // Method two-sided's back-face program of an object (P['two-sided'].back_faces).
+  function back_face_program(object) {
+    const b = P['two-sided'].back_faces, key = 'back_faces:' + b.objects[object];
+    if (!program_cache[key]) program_cache[key] = compile('two-sided back faces', P.texts[b.vertex], P.texts[b.objects[object]]);
+    return program_cache[key];
   }
   function program(method, object, with_map) {
     if (method === 'background') {
@@ -115,8 +134,9 @@
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, w, h, 0, gl.RGBA, gl.FLOAT, rgba);
     return t;
   }
-  // Texture units as raster_renderer.cpp: 0 environment, 1 normal map; then the page's own.
-  const UNIT = {env: 0, normal_map: 1, live: 2, reference: 3, coverage: 4, lut: 5, error: 6};
+  // Texture units as raster_renderer.cpp: 0 environment, 1 normal map, 2 dynamic-cube's cube of the
+  // drawn object, 3 two-sided's back faces of it; then the page's own.
+  const UNIT = {env: 0, normal_map: 1, dynamic_cube: 2, back_faces: 3, live: 4, reference: 5, coverage: 6, lut: 7, error: 8};
 
   const env_textures = {};
   function env_texture(name) {
@@ -168,20 +188,48 @@
     return t;
   })();
 
-  function target(depth) {
-    const tex = float_texture_2d(N, N, null, gl.NEAREST), fb = gl.createFramebuffer();
+  // A framebuffer drawing into `attach` (an RGBA32F texture or cube face: EXT_color_buffer_float),
+  // with a size x size depth buffer of `depth_format` when given.
+  function framebuffer(size, depth_format, attach) {
+    const fb = gl.createFramebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-    if (depth) {
+    attach();
+    if (depth_format) {
       const rb = gl.createRenderbuffer();
       gl.bindRenderbuffer(gl.RENDERBUFFER, rb);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, N, N);
+      gl.renderbufferStorage(gl.RENDERBUFFER, depth_format, size, size);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, rb);
     }
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error('float framebuffer incomplete');
+    return fb;
+  }
+  function target(depth_format, filter) {
+    const tex = float_texture_2d(N, N, null, filter || gl.NEAREST);
+    const fb = framebuffer(N, depth_format, () => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0));
     return {tex: tex, fb: fb};
   }
-  const live_target = target(true), error_target = target(false);
+  // Method two-sided's back-face target, as back_faces.cpp: frame-sized RGBA32F, filtered linearly
+  // (OES_texture_float_linear; the front pass reads the exit normal bilinearly at the projected exit
+  // point), a 32-bit float depth buffer keeping the nearest back face.
+  const live_target = target(gl.DEPTH_COMPONENT24), error_target = target(null);
+  const back_target = target(gl.DEPTH_COMPONENT32F, gl.LINEAR);
+  // Method dynamic-cube's cube maps, as dynamic_cubes.cpp: RGBA32F, raster.dynamic_cube.size a side,
+  // one per object, two from depth 2 on (a level reads the one before); made when first drawn.
+  let cubes = null;
+  function cube_maps() {
+    if (cubes) return cubes;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.dynamic_cube);  // creating a texture binds it to the active unit
+    const cube = () => {
+      const t = texture(gl.TEXTURE_CUBE_MAP, gl.LINEAR);
+      for (let f = 0; f < 6; ++f) gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl.RGBA32F, DC.size, DC.size, 0, gl.RGBA, gl.FLOAT, null);
+      return t;
+    };
+    const slots = [S.objects.map(cube)];
+    if (DC.depth > 1) slots.push(S.objects.map(cube));
+    const fb = framebuffer(DC.size, gl.DEPTH_COMPONENT32F,
+                           () => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X, slots[0][0], 0));
+    return (cubes = {slots: slots, fb: fb, of_level: (level) => slots[(level - 1) % 2]});
+  }
 
   const quad = gl.createVertexArray();
   gl.bindVertexArray(quad);
@@ -194,8 +242,8 @@
     gl.bindVertexArray(vao);
     gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
     gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
-    for (let a = 0; a < 7; ++a) {
-      gl.vertexAttribPointer(a, 3, gl.FLOAT, false, 84, 12 * a);
+    for (let a = 0; a < 8; ++a) {
+      gl.vertexAttribPointer(a, 3, gl.FLOAT, false, 96, 12 * a);
       gl.enableVertexAttribArray(a);
     }
     return {vao: vao, count: mesh.count};
@@ -263,7 +311,7 @@ void main() {
       const el = $(id), span = g[g.length - 1] - g[0];
       el.min = String(g[0]);
       el.max = String(g[g.length - 1]);
-      el.step = span > 0 ? String(span / 400) : '1';
+      el.step = span > 0 ? String(span / S.slider_steps) : '1';
       for (const v of g) $(id + '_grid').appendChild(new Option('', v));
     }
   } else {
@@ -371,49 +419,113 @@ void main() {
     return u;
   }
 
-  function draw_live(m) {
-    const with_map = state.normal_map !== 'none';
-    gl.bindFramebuffer(gl.FRAMEBUFFER, live_target.fb);
+  function bind_unit(unit, tex) {
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+  }
+  // An object's program with its uniforms (object_uniforms) and view `m` (camera uniforms), then its triangles.
+  function draw_object(prog, k, m) {
+    gl.useProgram(prog);
+    const u = Object.assign(object_uniforms(k), {
+      u_view_projection: m.view_projection, u_fragcoord_to_ray: m.fragcoord_to_ray, u_eye: m.eye,
+      u_world_to_env: S.world_to_env, u_env: {int: UNIT.env}, u_normal_map: {int: UNIT.normal_map},
+      u_dynamic_cube: {int: UNIT.dynamic_cube}, u_back_faces: {int: UNIT.back_faces},
+    });
+    for (const name in u) set_uniform(prog, name, u[name]);
+    const mesh = meshes[S.objects[k].mesh];
+    gl.bindVertexArray(mesh.vao);
+    gl.drawArrays(gl.TRIANGLES, 0, mesh.count);
+  }
+  // The seed's background quad through M_tex (`tex`), depth test off.
+  function draw_background(tex) {
+    const bg = program('background', 0, false);
+    gl.useProgram(bg);
+    set_uniform(bg, 'u_tex', tex);
+    set_uniform(bg, 'u_world_to_env', S.world_to_env);
+    set_uniform(bg, 'u_env', {int: UNIT.env});
+    gl.disable(gl.DEPTH_TEST);
+    gl.bindVertexArray(quad);
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  }
+  // Method two-sided, before object k's front pass (back_faces.cpp): its back faces into back_target
+  // (front faces culled, the nearest back face kept), then the texture bound for the front pass.
+  function draw_back_faces(k, m) {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, back_target.fb);
     gl.viewport(0, 0, N, N);
     gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
     gl.clearBufferfv(gl.DEPTH, 0, [1]);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.FRONT);
+    draw_object(back_face_program(k), k, m);
+    gl.cullFace(gl.BACK);
+    bind_unit(UNIT.back_faces, back_target.tex);
+  }
+  // Method dynamic-cube, before the frame (dynamic_cubes.cpp): for each level 1 ... depth, each
+  // object's six faces get the background, then every other object, at level 1 with the first
+  // level's programs (the environment), later with dynamic-cube and its own cube of the level before.
+  function draw_cubes(with_map) {
+    const c = cube_maps();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, c.fb);
+    gl.viewport(0, 0, DC.size, DC.size);
+    for (let level = 1; level <= DC.depth; ++level)
+      for (let i = 0; i < S.objects.length; ++i)
+        for (let face = 0; face < 6; ++face) {
+          gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, c.of_level(level)[i], 0);
+          gl.clearBufferfv(gl.DEPTH, 0, [1]);
+          const view = cube_view(state.offset, i, face);
+          draw_background(view.tex);
+          gl.enable(gl.DEPTH_TEST);
+          gl.enable(gl.CULL_FACE);
+          gl.cullFace(gl.BACK);
+          for (let j = 0; j < S.objects.length; ++j) {
+            if (j === i) continue;
+            gl.activeTexture(gl.TEXTURE0 + UNIT.dynamic_cube);
+            gl.bindTexture(gl.TEXTURE_CUBE_MAP, level === 1 ? null : c.of_level(level - 1)[j]);
+            draw_object(program(level === 1 ? P['dynamic-cube'].first_level : 'dynamic-cube', j, with_map), j, view);
+          }
+          gl.disable(gl.CULL_FACE);
+        }
+  }
+
+  function draw_live(m) {
+    const with_map = state.normal_map !== 'none';
     gl.activeTexture(gl.TEXTURE0 + UNIT.env);
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, env_texture(state.env));
     if (with_map) {
       gl.activeTexture(gl.TEXTURE0 + UNIT.normal_map);
       gl.bindTexture(gl.TEXTURE_2D, normal_texture(state.normal_map));
     }
-    const bg = program('background', 0, false);
-    gl.useProgram(bg);
-    set_uniform(bg, 'u_tex', m.tex);
-    set_uniform(bg, 'u_world_to_env', S.world_to_env);
-    set_uniform(bg, 'u_env', {int: UNIT.env});
-    gl.disable(gl.DEPTH_TEST);
-    gl.bindVertexArray(quad);
-    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    gl.enable(gl.CULL_FACE);
-    gl.cullFace(gl.BACK);
+    if (state.method === 'dynamic-cube') draw_cubes(with_map);
+    const bind_live = () => {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, live_target.fb);
+      gl.viewport(0, 0, N, N);
+    };
+    bind_live();
+    gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, 0]);
+    gl.clearBufferfv(gl.DEPTH, 0, [1]);
+    draw_background(m.tex);
     S.objects.forEach((object, k) => {
-      const sp = program(state.method, k, with_map);
-      gl.useProgram(sp);
-      const u = Object.assign(object_uniforms(k), {
-        u_view_projection: m.view_projection, u_fragcoord_to_ray: m.fragcoord_to_ray, u_eye: m.eye,
-        u_world_to_env: S.world_to_env, u_env: {int: UNIT.env}, u_normal_map: {int: UNIT.normal_map},
-      });
-      for (const name in u) set_uniform(sp, name, u[name]);
-      gl.bindVertexArray(meshes[object.mesh].vao);
-      gl.drawArrays(gl.TRIANGLES, 0, meshes[object.mesh].count);
+      // A mirror reflects only: its front pass reads no back faces (raster_renderer.cpp).
+      if (state.method === 'two-sided' && object_uniforms(k).u_mirror.int === 0) {
+        draw_back_faces(k, m);
+        bind_live();
+      }
+      if (state.method === 'dynamic-cube') {
+        gl.activeTexture(gl.TEXTURE0 + UNIT.dynamic_cube);
+        gl.bindTexture(gl.TEXTURE_CUBE_MAP, cubes.of_level(DC.depth)[k]);
+      }
+      gl.enable(gl.DEPTH_TEST);
+      gl.depthFunc(gl.LESS);
+      gl.enable(gl.CULL_FACE);
+      gl.cullFace(gl.BACK);
+      draw_object(program(state.method, k, with_map), k, m);
     });
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.DEPTH_TEST);
   }
 
-  function bind_unit(unit, tex) {
-    gl.activeTexture(gl.TEXTURE0 + unit);
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-  }
   function draw_error(ref, ref_tex) {
     gl.bindFramebuffer(gl.FRAMEBUFFER, error_target.fb);
     gl.viewport(0, 0, N, N);
@@ -632,12 +744,13 @@ void main() {
     const first = update();
     if (params.get('capture') === '1') {
       capture(0, first);
-      // then=NAME:VALUE, repeatable, each captured: a slider gets a real input event; the editor
-      // (shader_text) its text, compiled at once instead of after the edit's delay.
+      // then=NAME:VALUE, repeatable, each captured: a slider gets a real input event, a menu (the
+      // program, say) a change event; the editor (shader_text) its text, compiled at once instead
+      // of after the edit's delay.
       params.getAll('then').forEach((then, i) => {
         const at = then.indexOf(':'), name = then.slice(0, at), value = then.slice(at + 1);
         $(name).value = value;
-        $(name).dispatchEvent(new Event('input'));
+        $(name).dispatchEvent(new Event($(name).tagName === 'SELECT' ? 'change' : 'input'));
         if (name === 'shader_text') capture(i + 1, apply_edit() || last_stats);
         else capture(i + 1, render());
       });

@@ -68,20 +68,11 @@ std::vector<NamedEnvironment> page_environments(const Scene& scene, const LiveOp
     return envs;
 }
 
-std::string method_unavailable(const Scene& scene, const std::string& method) {
-    // dynamic-cube draws six passes per object into each object's cube map before the frame; the page
-    // draws one pass of each object a frame.
-    if (method == kDynamicCubeMethod) return "it renders no cube maps per frame";
-    // two-sided draws each object's back faces into a texture before its front pass.
-    if (method == kTwoSidedMethod) return "it draws no back-face pass";
-    return method_cannot_draw(scene, method);
-}
-
 nlohmann::json page_methods(const Scene& scene) {
     nlohmann::json methods = nlohmann::json::array();
     for (const auto& method : raster_method_names()) {
         if (method == "background") continue;
-        const std::string why = method_unavailable(scene, method);
+        const std::string why = method_cannot_draw(scene, method);
         methods.push_back({{"name", method}, {"available", why.empty()}, {"why", why}});
     }
     return methods;
@@ -114,7 +105,7 @@ nlohmann::json page_programs(const Scene& scene) {
     const ShaderProgramSource bg = raster_program_source_es300(s);
     programs["background"] = {{"vertex", bg.vertex}, {"fragment", bg.fragment}};
     for (const auto& method : raster_method_names()) {
-        if (method == "background" || !method_unavailable(scene, method).empty()) continue;
+        if (method == "background" || !method_cannot_draw(scene, method).empty()) continue;
         s.raster.method = method;
         nlohmann::json& p = programs[method];
         for (std::size_t k = 0; k < s.objects.size(); ++k) {
@@ -122,6 +113,13 @@ nlohmann::json page_programs(const Scene& scene) {
             p["vertex"] = text_index(texts, src.vertex);
             p["objects"].push_back(text_index(texts, src.fragment));
         }
+        if (method == kTwoSidedMethod)  // the pass before each glass object's front pass
+            for (std::size_t k = 0; k < s.objects.size(); ++k) {
+                const ShaderProgramSource src = raster_back_face_source_es300(s, k);
+                p["back_faces"]["vertex"] = text_index(texts, src.vertex);
+                p["back_faces"]["objects"].push_back(text_index(texts, src.fragment));
+            }
+        if (method == kDynamicCubeMethod) p["first_level"] = kDynamicCubeFirstLevelMethod;  // the cubes' level-1 programs
         if (s.objects.front().shape != ShapeKind::sphere) continue;  // a normal map needs a sphere's UVs
         Scene mapped = s;
         mapped.material().normal_map.builtin = NormalMap::builtin_names().front();

@@ -24,13 +24,13 @@ std::vector<NamedEnvironment> page_environments(const Scene& scene, const LiveOp
 // for the user's shader, "background": {vertex, fragment}, "<method>": {"vertex": i, "objects": [i
 // per object], "normal_map": i (object 0 with a built-in map, when it is a sphere)}} for every
 // method the page can draw (page_methods), i indexing "texts"; raster_program_source_es300() with
-// each object's switches, and for method shader with the placeholder as the user's text.
+// each object's switches, and for method shader with the placeholder as the user's text. Method
+// two-sided adds "back_faces": {"vertex": i, "objects": [i per object]} (raster_back_face_source_es300),
+// dynamic-cube "first_level": the method whose programs draw its cubes' first level.
 nlohmann::json page_programs(const Scene& scene);
 
-// Why the page cannot draw `method` on `scene`, or "" when it can.
-std::string method_unavailable(const Scene& scene, const std::string& method);
-
-// [{"name", "available", "why"}] for every raster method but background, in raster_method_names() order.
+// [{"name", "available", "why"}] for every raster method but background, in raster_method_names() order:
+// the page draws every method the raster can draw on the scene (method_cannot_draw says why not).
 nlohmann::json page_methods(const Scene& scene);
 
 // {"name", "size", "rgbe": base64 of the six faces' RGBE bytes, +X..-Z}.

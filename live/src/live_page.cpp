@@ -56,29 +56,69 @@ constexpr int kOrbitSteps = 720;
 // The direction of the offset slider: object 0 moves along world +x, across the usual view.
 const glm::dvec3 kOffsetAxis{1.0, 0.0, 0.0};
 
-// The raster's camera uniforms (raster_camera_uniforms) at every step of the table, 51 float32 per
-// step: u_tex, u_view_projection, u_fragcoord_to_ray (16 each, column-major), u_eye (3).
+// Positions each of the page's distance and offset sliders takes between its grid's ends.
+constexpr int kSliderSteps = 400;
+
+// One set of camera uniforms as 51 float32: u_tex, u_view_projection, u_fragcoord_to_ray (16 each,
+// column-major), u_eye (3).
+void push_uniforms(std::vector<float>& table, const CameraUniforms& c) {
+    for (const glm::mat4* m : {&c.tex, &c.view_projection, &c.fragcoord_to_ray})
+        for (int col = 0; col < 4; ++col)
+            for (int row = 0; row < 4; ++row) table.push_back((*m)[col][row]);
+    for (int i = 0; i < 3; ++i) table.push_back(c.eye[i]);
+}
+
+// The raster's camera uniforms (raster_camera_uniforms) at every step of the table.
 std::string camera_table(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     std::vector<float> table;
     table.reserve(51 * kOrbitSteps);
     for (int k = 0; k < kOrbitSteps; ++k) {
         Scene s = scene;
         s.camera.orbit_deg = scene.camera.orbit_deg + kOrbitStepDeg * k;
-        const CameraUniforms c = raster_camera_uniforms(s, meshes);
-        for (const glm::mat4* m : {&c.tex, &c.view_projection, &c.fragcoord_to_ray})
-            for (int col = 0; col < 4; ++col)
-                for (int row = 0; row < 4; ++row) table.push_back((*m)[col][row]);
-        for (int i = 0; i < 3; ++i) table.push_back(c.eye[i]);
+        push_uniforms(table, raster_camera_uniforms(s, meshes));
     }
     return base64_of(table);
 }
 
 // Object k's triangles as the raster uploads them (raster_object_mesh), so the page draws the
 // raster's own triangles without a generator of its own: "vertices" holds 6 little-endian float32
-// per vertex (position, normal), "triangles" 3 uint32 indices per triangle.
+// per vertex (position, normal), "triangles" 3 uint32 indices per triangle, "thickness" method
+// two-sided's d_N per vertex (float32; the same triangles as every other method's).
 nlohmann::json mesh_json(const Scene& scene, std::size_t k, const std::vector<TriangleMesh>* meshes) {
     const RasterMesh mesh = raster_object_mesh(scene, k, meshes);
-    return {{"vertices", base64_of(mesh.vertices)}, {"triangles", base64_of(mesh.indices)}};
+    Scene two_sided = scene;
+    two_sided.raster.method = kTwoSidedMethod;
+    const RasterMesh with_thickness = raster_object_mesh(two_sided, k, meshes);
+    if (with_thickness.vertices != mesh.vertices || with_thickness.indices != mesh.indices)
+        throw Error(fmt::format("live: objects[{}]: method two-sided's triangles differ from the other methods'", k));
+    return {{"vertices", base64_of(mesh.vertices)}, {"triangles", base64_of(mesh.indices)},
+            {"thickness", base64_of(with_thickness.thickness)}};
+}
+
+// Method dynamic-cube's cube views (raster_cube_face_uniforms) at every position of the offset
+// slider, which moves object 0 and so every cube's view of it: {"size", "depth", "offsets": [lo,
+// hi], "steps", "faces": base64 of 51 float32 per [position][object][face]}, position k at offset
+// lo + (hi - lo) k / steps. One position (offset 0) without an offset slider (an infinitely
+// distant environment).
+nlohmann::json dynamic_cube_json(const Scene& scene, const std::vector<TriangleMesh>* meshes, const std::vector<double>& offset_grid) {
+    double lo = 0.0, hi = 0.0;
+    if (scene.environment.finite())
+        for (double x : offset_grid) lo = std::min(lo, x), hi = std::max(hi, x);
+    const int steps = hi > lo ? kSliderSteps : 0;
+    std::vector<float> table;
+    for (int k = 0; k <= steps; ++k) {
+        const double offset = steps ? lo + (hi - lo) * k / steps : 0.0;
+        std::optional<std::vector<TriangleMesh>> moved;
+        if (meshes && scene.objects.front().shape == ShapeKind::mesh) {
+            // The placed triangles of live_offset_scene's object 0: its transform's translation added.
+            moved = *meshes;
+            for (glm::dvec3& p : moved->front().positions) p += offset * kOffsetAxis;
+        }
+        for (const auto& view : raster_cube_face_uniforms(live_offset_scene(scene, offset), moved ? &*moved : meshes))
+            for (const CameraUniforms& face : view) push_uniforms(table, face);
+    }
+    return {{"size", scene.raster.dynamic_cube.size}, {"depth", scene.raster.dynamic_cube.depth},
+            {"offsets", {lo, hi}}, {"steps", steps}, {"faces", base64_of(table)}};
 }
 
 // Object k's uniforms (raster_object_uniforms): {"name": number, [x, y, z] or {"int": n}}.
@@ -92,7 +132,8 @@ nlohmann::json uniforms_json(const Scene& scene, std::size_t k) {
     return u;
 }
 
-nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env, const std::vector<TriangleMesh>* meshes) {
+nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env, const std::vector<TriangleMesh>* meshes,
+                          const std::vector<double>& offset_grid) {
     const auto& m = s.material();
     nlohmann::json rotation;  // column-major, as glUniformMatrix3fv takes it
     for (int c = 0; c < 3; ++c)
@@ -108,6 +149,7 @@ nlohmann::json scene_json(const Scene& s, const glm::mat3& world_to_env, const s
                         {"fov_y", s.camera.fov_y}, {"orbit_deg", s.camera.orbit_deg},
                         {"table", camera_table(s, meshes)}, {"table_step_deg", kOrbitStepDeg}}},
             {"objects", objects}, {"meshes", mesh_data}, {"offset_axis", vec_json(kOffsetAxis)},
+            {"slider_steps", kSliderSteps}, {"dynamic_cube", dynamic_cube_json(s, meshes, offset_grid)},
             {"environment_distance", s.environment.finite() ? s.environment.distance : 0.0},
             {"method", s.raster.method == "background" ? "fresnel" : s.raster.method},
             {"ior", m.ior}, {"ior_outside", m.ior_outside}, {"dispersion_offsets", vec_json(dispersion_offsets(s))},
@@ -161,7 +203,7 @@ Scene live_scene(const Scene& scene, const LiveOptions& o) {
     s.reference.sampling = PixelSampling::grid;  // at spp 1: the pixel centres the page draws
     if (!s.material().normal_map.image.empty())
         throw InputError(scene.source + ": material.normal_map.image: the live page offers the built-in maps only");
-    const std::string why = method_unavailable(s, s.raster.method);
+    const std::string why = method_cannot_draw(s, s.raster.method);
     if (!why.empty()) throw InputError(fmt::format("{}: raster.method: the live page cannot draw {} ({})", scene.source, s.raster.method, why));
     return s;
 }
@@ -226,7 +268,7 @@ LivePageSummary write_live_page(const Scene& scene, const LiveOptions& options, 
     const auto envs = page_environments(s, o);
     const bool sphere_subject = s.objects.front().shape == ShapeKind::sphere;  // a normal map needs a sphere's UVs
     nlohmann::json data{{"size", o.size},
-                        {"scene", scene_json(s, envs.front().environment.world_to_env(), meshes.empty() ? nullptr : &meshes)},
+                        {"scene", scene_json(s, envs.front().environment.world_to_env(), meshes.empty() ? nullptr : &meshes, o.offset_grid)},
                         {"programs", page_programs(s)}, {"methods", page_methods(s)}, {"editor", editor},
                         {"normal_maps", sphere_subject ? normal_maps_json() : nlohmann::json::array()},
                         {"colormap", {{"name", "magma"}, {"lut", colormap_lut("magma")}}}};

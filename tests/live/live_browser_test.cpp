@@ -420,7 +420,99 @@ TEST(LiveObjects, AMeshRendersAsTheRasterDoes) {
     EXPECT_TRUE(p.captures[0].reference);
     expect_agreement(p.captures[0], page_raster(kTorus, "fresnel-exact"), "torus mesh, fresnel-exact");
     EXPECT_NE(p.dom.find("sphere-exact (sphere-exact traces a sphere in closed form and cannot draw objects[0], a mesh)"), std::string::npos);
-    EXPECT_NE(p.dom.find("dynamic-cube (it renders no cube maps per frame)"), std::string::npos);
+    // The methods with passes before the frame are on the page too: only sphere-exact is refused.
+    const auto note = p.dom.find("<p id=\"method_note\">");
+    ASSERT_NE(note, std::string::npos);
+    EXPECT_EQ(p.dom.substr(note, p.dom.find("</p>", note) - note),
+              "<p id=\"method_note\">Not on this page: sphere-exact (sphere-exact traces a sphere in closed form and cannot draw objects[0], a mesh).");
+}
+
+namespace {
+
+// The raster of `scene` (a page's scene: live_scene) with `method`, with its meshes and the page's
+// environment.
+Image scene_raster(Scene s, const std::string& method) {
+    s.raster.method = method;
+    const std::vector<TriangleMesh> meshes = SceneAssets::load_meshes(s);
+    const Environment env = live_environment(s, test_options());
+    return render_raster(s, RenderAssets(env, nullptr, meshes.empty() ? nullptr : &meshes));
+}
+
+// Loads `page` at `method`, switches to `extra` and back (menu change events), and checks each
+// switch: no console message or exception, the frame back at `method` is the first one bit for
+// bit (no pass leaves state behind), and the frame at `extra` is not the first one. Returns the
+// frame at `extra`.
+Capture switch_methods(const std::string& page, const std::string& method, const std::string& extra) {
+    const PageLoad p = load(page, "capture=1&method=" + method + "&then=method:" + extra + "&then=method:" + method);
+    EXPECT_TRUE(page_ran_cleanly(p)) << method << " -> " << extra;
+    if (p.captures.size() != 3u) {
+        ADD_FAILURE() << p.dom.substr(0, 3000);
+        return {};
+    }
+    EXPECT_EQ(p.captures[2].rgba, p.captures[0].rgba) << method << " -> " << extra << " -> " << method;
+    EXPECT_NE(p.captures[1].rgba, p.captures[0].rgba) << extra;
+    return p.captures[1];
+}
+
+}  // namespace
+
+// Method two-sided on the page (docs/live.md): before each glass object's front pass, its back
+// faces go into a frame-sized RGBA32F texture (normal, eye distance) with the raster's own ES 3.00
+// back-face program, and the front pass (the raster's two-sided program, d_N per vertex from the
+// C++) reads it. On the torus the exit point often lands on another part of the ring, and on the
+// default sphere every refracted pixel reads the texture; both frames match the raster under the
+// single-pass programs' bounds (issue 8's, kWithinOneLevel and kInteriorWithinOneLevel): the back
+// faces are found from the pixel's own ray (surface.glsl) in both renderers and the projected exit
+// normal is a bilinear read of RGBA32F texels both filter alike, so only the silhouettes differ.
+// Measured: torus 99.96% within one level (99.87% exactly), interior 99.98%; sphere 99.93%
+// (99.86%), interior 100%.
+TEST(LiveObjects, TwoSidedDrawsTheBackFacePassAsTheRasterDoes) {
+    const std::string torus = write_test_page(kTorus, false), sphere = write_test_page(kScene, false);
+    const Capture on_torus = switch_methods(torus + "/live.html", "fresnel-exact", "two-sided");
+    const Capture on_sphere = switch_methods(sphere + "/live.html", "fresnel", "two-sided");
+    fs::remove_all(torus);
+    fs::remove_all(sphere);
+    ASSERT_FALSE(on_torus.rgba.empty() || on_sphere.rgba.empty());
+    expect_agreement(on_torus, page_raster(kTorus, "two-sided"), "torus mesh, two-sided");
+    expect_agreement(on_sphere, page_raster(kScene, "two-sided"), "sphere, two-sided");
+    // The second refraction moves most refracted pixels: the frames are not fresnel-exact's.
+    const double torus_single = agreement(on_torus, to_srgb8(page_raster(kTorus, "fresnel-exact")));
+    const double sphere_single = agreement(on_sphere, to_srgb8(page_raster(kScene, "fresnel-exact")));
+    std::printf("agreement with the raster's fresnel-exact: torus %.4f, sphere %.4f\n", torus_single, sphere_single);
+    EXPECT_LT(torus_single, kWithinOneLevel);
+    EXPECT_LT(sphere_single, kWithinOneLevel);
+}
+
+// Method dynamic-cube on the page: before the frame each object's cube of the rest of the scene
+// (background, then the other objects with fresnel-exact at level 1, with dynamic-cube from level
+// 2 on), six views whose uniforms come from the C++ (raster_cube_face_uniforms), then the frame
+// sampling it. On glass_beside_chrome the glass shows the chrome sphere and the chrome the glass,
+// which fresnel-exact (the environment alone) does not: the frame matches the raster's
+// dynamic-cube, at depth 1 and 2, and not its fresnel-exact, under the same bounds as the
+// single-pass programs: the cube views' texels come from the same programs and uniforms, and the
+// cubes are sampled linearly and seamlessly in both (ES 3.00 cube maps are always seamless, the
+// raster enables it). Measured at 32 texels: 99.90% within one level (99.79-99.81% exactly),
+// interior 100%, at both depths.
+TEST(LiveObjects, DynamicCubeDrawsEachObjectsCubeAsTheRasterDoes) {
+    for (const int depth : {1, 2}) {
+        Scene scene = load_scene(kTwoObjects);
+        scene.raster.dynamic_cube.size = 32;  // small: 12 faces of 32 x 32 per level
+        scene.raster.dynamic_cube.depth = depth;
+        LiveOptions o = test_options();
+        o.environments.clear();
+        const std::string dir = test::make_temp_dir("live-dynamic-cube");
+        write_live_page(scene, o, dir);
+        const Capture frame = switch_methods(dir + "/live.html", "fresnel-exact", "dynamic-cube");
+        fs::remove_all(dir);
+        ASSERT_FALSE(frame.rgba.empty());
+        Scene s = live_scene(scene, o);
+        expect_agreement(frame, scene_raster(s, "dynamic-cube"), fmt::format("two objects, dynamic-cube depth {}", depth));
+        EXPECT_LT(agreement(frame, to_srgb8(scene_raster(s, "fresnel-exact"))), kWithinOneLevel);
+        s.raster.dynamic_cube.depth = 3 - depth;  // the other depth
+        const double other = agreement(frame, to_srgb8(scene_raster(s, "dynamic-cube")));
+        std::printf("agreement with the raster at depth %d: %.4f\n", 3 - depth, other);
+        EXPECT_LT(other, kWithinOneLevel);  // measured 98.69% both ways: the page draws the scene's depth
+    }
 }
 
 namespace {
