@@ -73,7 +73,7 @@ TEST_F(CompareCli, IdenticalImagesPrintInfinitePsnrAndJsonNull) {
     EXPECT_TRUE(j["regions"]["image"]["quantities"]["psnr"].is_null());
     EXPECT_EQ(j["regions"]["image"]["maps"]["flip"]["max"].get<double>(), 0.0);
     EXPECT_EQ(j["options"]["flip"]["used"], "ldr");  // 8-bit PNG in [0, 1]
-    EXPECT_EQ(j["reference"]["path"], a);
+    EXPECT_EQ(j["reference"]["path"], "a.png");  // relative to the JSON's own directory (docs/compare.md)
 }
 
 // A constant pair r = 0.2, t = 0.3 gives rel = 0.1 / (0.2 + eps) exactly; the JSON records eps.

@@ -119,6 +119,7 @@ TEST(DynamicCube, TwoMirrorSpheresApproachTheReferenceAsTheCubeGrows) {
     RecordProperty("fresnel_exact", std::to_string(exact));
     const Image limit = raster(s, env, kDynamicCubeMethod, 2048);
     double previous = 1.0, floor = 0.0;
+    std::vector<double> log_size, log_to_limit;
     for (const int size : {16, 32, 64, 128, 256, 512}) {
         const Image frame = raster(s, env, kDynamicCubeMethod, size);
         const double e = object_error(s, ref, frame), to_limit = object_error(s, limit, frame);
@@ -130,7 +131,20 @@ TEST(DynamicCube, TwoMirrorSpheresApproachTheReferenceAsTheCubeGrows) {
         // Measured within 0.5% of the 32-texel error from 32 on: 2% is the run-to-run room.
         if (size > 32) EXPECT_NEAR(e, floor, 0.02 * floor) << "size " << size;
         previous = to_limit;
+        log_size.push_back(std::log(double(size)));
+        log_to_limit.push_back(std::log(to_limit));
     }
+    // The rate: the least-squares slope of log(error to the limit) against log(size). A face texel
+    // is 1/size wide, so a first-order (bilinear) lookup errs in proportion to it where the image
+    // has edges (slope -1) and to its square where it is smooth (-2).
+    const double n = double(log_size.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t k = 0; k < log_size.size(); ++k)
+        sx += log_size[k], sy += log_to_limit[k], sxx += log_size[k] * log_size[k], sxy += log_size[k] * log_to_limit[k];
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    RecordProperty("to_2048_slope", std::to_string(slope));
+    EXPECT_LT(slope, -0.7);
+    EXPECT_GT(slope, -2.3);
 }
 
 // Two unit spheres 0.2 apart reflect each other's reflection: a second level shows it, a third
