@@ -7,8 +7,7 @@ set(GLASSBENCH_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glassbench)
 install(EXPORT glassbench-targets NAMESPACE glassbench:: DESTINATION ${GLASSBENCH_CMAKE_INSTALL_DIR}
         COMPONENT development)
 configure_package_config_file(cmake/glassbench-config.cmake.in ${PROJECT_BINARY_DIR}/glassbench-config.cmake
-  INSTALL_DESTINATION ${GLASSBENCH_CMAKE_INSTALL_DIR}
-  PATH_VARS GLASSBENCH_MODULE_INSTALL_DIR)
+  INSTALL_DESTINATION ${GLASSBENCH_CMAKE_INSTALL_DIR})
 # 0.x: a minor release may break the API, so only the same major.minor is compatible.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/glassbench-config-version.cmake
   COMPATIBILITY SameMinorVersion)
@@ -18,7 +17,7 @@ install(FILES ${PROJECT_BINARY_DIR}/glassbench-config.cmake ${PROJECT_BINARY_DIR
 # pkg-config: the prefix is found from the file's own place, so the tree can be moved.
 file(RELATIVE_PATH GLASSBENCH_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 get_property(_modules GLOBAL PROPERTY GLASSBENCH_EXPORTED_LIBRARIES)
-list(REVERSE _modules)  # a library before the ones it uses, as static linking needs
+list(REVERSE _modules)  # a library before the ones it uses
 list(TRANSFORM _modules PREPEND -lglassbench_ OUTPUT_VARIABLE _libs)
 list(JOIN _libs " " GLASSBENCH_PC_LIBS)
 configure_file(cmake/glassbench.pc.in ${PROJECT_BINARY_DIR}/glassbench.pc @ONLY)

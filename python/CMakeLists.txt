@@ -1,7 +1,7 @@
 # The `glassbench` Python module (docs/python.md): compare, check, scenes and both renderers on NumPy
-# arrays, built with Debian's pybind11 for Debian's /usr/bin/python3. It links the static libraries
-# (position-independent, cmake/GlassbenchLibrary.cmake) into one extension; the image module is
-# found through its run-time path. Not built in sanitizer or fuzzing trees: an instrumented
+# arrays, built with Debian's pybind11 for Debian's /usr/bin/python3. It links the shared libraries,
+# found through its run-time path (installed: from lib/python3/dist-packages to lib/<multiarch>),
+# and they find the image module through theirs. Not built in sanitizer or fuzzing trees: an instrumented
 # extension cannot load into the uninstrumented interpreter.
 if(GLASSBENCH_SANITIZE OR GLASSBENCH_FUZZ)
   return()
@@ -22,5 +22,5 @@ target_link_libraries(glassbench_python PRIVATE glassbench::compare glassbench::
                       glassbench::scene nlohmann_json::nlohmann_json glassbench_warnings)
 set(GLASSBENCH_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where the Python module is installed, under the prefix")
 file(RELATIVE_PATH _py_to_lib /${GLASSBENCH_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(glassbench_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_py_to_lib};$ORIGIN/${_py_to_lib}/glassbench")
+set_target_properties(glassbench_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_py_to_lib}")
 install(TARGETS glassbench_python LIBRARY DESTINATION ${GLASSBENCH_PYTHON_INSTALL_DIR} COMPONENT runtime)

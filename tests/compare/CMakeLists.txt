@@ -12,4 +12,4 @@ glassbench_add_test(compare_tests
   statistics_test.cpp
   test_images.cpp
 )
-target_link_libraries(compare_tests PRIVATE glassbench::compare)
+target_link_libraries(compare_tests PRIVATE glassbench::compare fmt::fmt)

@@ -10,8 +10,8 @@ glassbench_add_test(experiments_tests
   report_fixture.cpp
   tessellation_sweep_test.cpp
 )
-target_link_libraries(experiments_tests PRIVATE glassbench::experiments glassbench::raster glassbench::compare)
+target_link_libraries(experiments_tests PRIVATE glassbench::experiments glassbench::raster glassbench::compare fmt::fmt)
 
 # The report in headless Chromium (scripts/install-deps.sh installs it; the test fails without it).
 glassbench_add_test(report_browser_tests report_browser_test.cpp report_fixture.cpp)
-target_link_libraries(report_browser_tests PRIVATE glassbench::experiments glassbench::compare)
+target_link_libraries(report_browser_tests PRIVATE glassbench::experiments glassbench::compare fmt::fmt)

@@ -14,7 +14,7 @@ glassbench_add_test(raytrace_tests
   objects_test.cpp
   spectral_test.cpp
 )
-target_link_libraries(raytrace_tests PRIVATE glassbench::raytrace glassbench::scene TBB::tbb)
+target_link_libraries(raytrace_tests PRIVATE glassbench::raytrace glassbench::scene TBB::tbb fmt::fmt)
 # bypass_test.cpp reaches RayCaster's forced Embree path through an internal header.
 target_include_directories(raytrace_tests PRIVATE ${PROJECT_SOURCE_DIR}/raytrace/src)
 # interface_test.cpp and recursive_oracle_test.cpp compare the transport's bits with scalar code
