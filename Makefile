@@ -27,11 +27,11 @@ test: build
 bench: build
 	@scripts/bench.sh $(BUILD_DIR) $(OUT)
 
-# The Debian package of the build (docs/library.md, "Debian package") into $(BUILD_DIR)/, then the
-# test that unpacks and runs it.
+# The Debian packages of the build (docs/library.md, "Debian package") into $(BUILD_DIR)/, then the
+# test that unpacks and runs them.
 package: build
 	@cd $(BUILD_DIR) && cpack -G DEB > ../$(BUILD_DIR).package.log 2>&1 || (cat ../$(BUILD_DIR).package.log; exit 1)
-	@tests/package/deb_test.sh $(BUILD_DIR)/glassbench_*_amd64.deb
+	@tests/package/deb_test.sh $(BUILD_DIR) $(BUILD_DIR)
 
 # Rewrites the error-bound suite's bounds from fresh renders and shows the diff (docs/testing.md).
 .PHONY: bounds

@@ -30,17 +30,37 @@ install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glassbench COMPON
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
-# `make package` (docs/library.md, "Debian package"): one .deb of the whole install, its run-time
-# dependencies computed by dpkg-shlibdeps from the programs, the libraries and the modules.
+# `make package` (docs/library.md, "Debian package"): two .debs from the install's components.
+#   glassbench      (runtime):     the programs, the shared libraries, the image module, the Python
+#                                  module, the assets and the docs;
+#   glassbench-dev  (development): the headers, the libraries' development links, the CMake
+#                                  package and the pkg-config file; Depends: glassbench (= version)
+#                                  and the packages of the two libraries the public headers include.
+# The runtime package's Depends come from dpkg-shlibdeps over its ELF files; our own libraries are
+# found in the package's library directory (private dirs) and its shlibs file lets packages built
+# against glassbench-dev depend on glassbench (>= this version) in turn.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME glassbench)
 set(CPACK_PACKAGE_VENDOR glassbench)
 set(CPACK_PACKAGE_CONTACT "glassbench maintainers <glassbench@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "How wrong real-time environment mapping is against an Embree ground truth")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL runtime development)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME glassbench)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS usr/${CMAKE_INSTALL_LIBDIR})
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)  # only the runtime package holds shared objects
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME glassbench-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+set(CPACK_COMPONENT_DEVELOPMENT_DEPENDS runtime)
+set(CPACK_DEBIAN_ENABLE_COMPONENT_DEPENDS ON)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "nlohmann-json3-dev, libglm-dev")
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}: the CLI, libraries, Python module, assets and docs")
+set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}: C++ headers, CMake package and pkg-config file")
 # Installing (and so packaging) never builds the whole tree first: `make package` builds it, and the
 # deb_package test packages what `make test` built without rebuilding the suite under CPack.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
