@@ -98,7 +98,7 @@ JSON
     rmse=$(jq '.regions.image.quantities.rmse' same.json)
     [ "$rmse" = 0 ] || fail "library reference differs from the CLI's: rmse $rmse"
     # The consumers' statistics are the CLI's, digit for digit (both print the same doubles).
-    "$bin" compare cli_ref.exr raster.exr --json cli.json
+    "$bin" compare cli_ref.exr raster.exr --json cli.json > /dev/null
     consumer/compare_two cli_ref.exr raster.exr | tail -1 > lib.json
     ./compare_two_pc cli_ref.exr raster.exr | tail -1 > pc.json
     diff <(jq '.regions' cli.json) <(jq '.regions' lib.json) > /dev/null || fail "consumer's statistics differ from compare --json"
