@@ -537,6 +537,28 @@ TEST(LiveDistance, AGridDistanceHasAReferenceAndOffTheGridSaysWhy) {
     fs::remove_all(dir);
 }
 
+// The offset slider moves object 0 along +x in the world the page draws: its frame at offset 0.5
+// is the raster of the scene with the glass moved 0.5, under the first frame's bounds (the same
+// programs, uniforms and triangles; the rasterisers differ on silhouettes only), and not the
+// unmoved one's (the sphere, about a third of the frame, moved by a tenth of the frame).
+TEST(LiveDistance, TheOffsetSliderDrawsTheMovedObjectAsTheRasterDoes) {
+    const std::string dir = write_room_page();
+    for (const std::string method : {"fresnel", "parallax"}) {
+        const PageLoad p = load(dir + "/live.html", "capture=1&offset=0.5&method=" + method);
+        ASSERT_EQ(p.captures.size(), 1u) << p.dom.substr(0, 2000);
+        EXPECT_TRUE(page_ran_cleanly(p)) << method;
+        EXPECT_TRUE(p.captures[0].reference) << method;  // 0.5 is on the offset grid
+        Scene s = live_scene(load_scene(kNearbyRoom), test_options());
+        s.raster.method = method;
+        const Environment env = live_environment(s, test_options());
+        const Image unmoved = render_raster(s, env);
+        s.sphere().center.x += 0.5;
+        expect_agreement(p.captures[0], render_raster(s, env), "offset 0.5, " + method);
+        EXPECT_LT(agreement(p.captures[0], to_srgb8(unmoved)), 0.9) << method;
+    }
+    fs::remove_all(dir);
+}
+
 // The parallax program looks the nearby room up where the ray meets its sphere, as the reference
 // does, so at each grid distance its error over the object is below that of fresnel-exact, the same
 // program looking up by direction alone. On the forest: under the courtyard's sun the glass's error
