@@ -59,9 +59,10 @@ Scene with_mesh(const Scene& base, const std::string& file, const glm::dvec3& ro
     return s;
 }
 
-double number_in(const nlohmann::json& value, double lo, bool lo_open, double hi, const std::string& what) {
+// A number of sphere radii in [lo, kMaxFailureRadii] ((lo, ...] when lo_open); `what` names the range.
+double number_in(const nlohmann::json& value, double lo, bool lo_open, const std::string& what) {
     if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < lo ||
-        (lo_open && value.get<double>() == lo) || value.get<double>() > hi)
+        (lo_open && value.get<double>() == lo) || value.get<double>() > kMaxFailureRadii)
         throw InputError(fmt::format("expected {}, got {}", what, value.dump()));
     return value.get<double>();
 }
@@ -79,7 +80,11 @@ Scene shaped(const Scene& base, const nlohmann::json& value, const FailureAxisSe
         if (value.contains("rotate_deg")) {
             const auto& r = value["rotate_deg"];
             if (!r.is_array() || r.size() != 3) throw InputError("rotate_deg: expected [x, y, z] in degrees");
-            for (int k = 0; k < 3; ++k) rotate[k] = number_in(r[k], -360.0, false, 360.0, "rotate_deg in [-360, 360] degrees");
+            for (int k = 0; k < 3; ++k) {
+                if (!r[k].is_number() || !(std::abs(r[k].get<double>()) <= 360.0))
+                    throw InputError(fmt::format("expected rotate_deg in [-360, 360] degrees, got {}", r[k].dump()));
+                rotate[k] = r[k].get<double>();
+            }
         }
     }
     if (file.empty()) throw InputError("expected \"sphere\", a mesh file or {\"file\", \"rotate_deg\"}, got " + value.dump());
@@ -95,15 +100,16 @@ Scene varied(const Scene& base, const std::string& axis, const nlohmann::json& v
             s.environment.center = glm::dvec3(0.0);
             return s;
         }
-        return nearby_environment_placement(base, number_in(value, 1.0, true, 1e6, "\"infinite\" or sphere radii in (1, 1e6]"));
+        return nearby_environment_placement(base, number_in(value, 1.0, true, "\"infinite\" or sphere radii in (1, 1e6]"));
     }
     if (axis == "offset") {
-        number_in(settings.offset_distance, 1.0, true, 1e6, "an offset_distance in (1, 1e6] sphere radii");
-        return moved_object(base, settings.offset_distance, number_in(value, 0.0, false, 1e6, "sphere radii in [0, 1e6]"));
+        if (!environment_radii_ok(settings.offset_distance))
+            throw InputError(fmt::format("expected an offset_distance in (1, 1e6] sphere radii, got {}", settings.offset_distance));
+        return moved_object(base, settings.offset_distance, number_in(value, 0.0, false, "sphere radii in [0, 1e6]"));
     }
     if (axis == "neighbour") {
         if (value == "none") return base;
-        return with_neighbour(base, number_in(value, 0.0, true, 1e6, "\"none\" or a gap in (0, 1e6] sphere radii"));
+        return with_neighbour(base, number_in(value, 0.0, true, "\"none\" or a gap in (0, 1e6] sphere radii"));
     }
     return shaped(base, value, settings);
 }

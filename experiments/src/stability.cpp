@@ -76,14 +76,14 @@ void check_options(const Scene& scene, const StabilityOptions& o) {
     for (int s : o.segments)
         if (s < 4 || s > 4096) throw InputError(fmt::format("stability: --segments: {} must be in [4, 4096]", s));
     for (double k : o.distances) {
-        if (!(k > 1.0 && k <= 1e6)) throw InputError(fmt::format("stability: --distance: {} must be in (1, 1e6] sphere radii", k));
+        if (!environment_radii_ok(k)) throw InputError(fmt::format("stability: --distance: {} must be in (1, 1e6] sphere radii", k));
         try {
             failure_scene(scene, "distance", k);  // throws if the eye and the sphere cannot both fit
         } catch (const InputError& e) {
             throw InputError(fmt::format("{}: stability: --distance: {}", scene.source, e.what()));
         }
     }
-    if (!o.offsets.empty() && !(o.offset_distance > 1.0 && o.offset_distance <= 1e6))
+    if (!o.offsets.empty() && !environment_radii_ok(o.offset_distance))
         throw InputError(fmt::format("stability: --offset-distance: {} must be in (1, 1e6] sphere radii", o.offset_distance));
     for (double k : o.offsets) {
         if (!(k > 0.0 && std::isfinite(k))) throw InputError(fmt::format("stability: --offset: {} must be > 0 sphere radii", k));

@@ -83,7 +83,7 @@ void parse_axes(const JsonReader& top, const std::string& spec_dir, SweepSpec& s
             axis.builtin = a.choice("builtin", "", names);
             if (axis.builtin == "offset")
                 axis.failure.offset_distance = a.number("offset_distance", axis.failure.offset_distance,
-                                                        [](double v) { return v > 1.0 && v <= 1e6; }, "must be in (1, 1e6] sphere radii");
+                                                        environment_radii_ok, "must be in (1, 1e6] sphere radii");
             axis.failure.base_dir = spec_dir;
         } else if (!axis.variants) {
             axis.path = a.string("path", "");

@@ -49,10 +49,7 @@ void Lanes::reserve(std::size_t needed) {
         ws[k].resize(n);
         wp[k].resize(n);
     }
-    for (auto* c : {&leaving, &root, &group, &order, &depth}) c->resize(n);
-    inside.resize(n);
-    from.resize(n);
-    met.resize(n);
+    for (auto* c : {&leaving, &root, &group, &order, &depth, &inside, &from, &met}) c->resize(n);
     rng.resize(n);
 }
 

@@ -29,6 +29,12 @@ const std::vector<FailureAxis>& failure_axes();
 // The axis named `name`, or null.
 const FailureAxis* find_failure_axis(const std::string& name);
 
+// The failure axes' largest value, sphere radii: an environment's radius (distance, offset_distance)
+// lies in (1, kMaxFailureRadii], an offset in [0, it], a gap in (0, it].
+inline constexpr double kMaxFailureRadii = 1e6;
+// Whether an environment of `radii` sphere radii can hold the sphere: (1, kMaxFailureRadii].
+inline bool environment_radii_ok(double radii) { return radii > 1.0 && radii <= kMaxFailureRadii; }
+
 // What the offset and shape axes need besides their values.
 struct FailureAxisSettings {
     double offset_distance = 8.0;  // "offset": the environment's radius, in sphere radii, (1, 1e6]
