@@ -124,15 +124,15 @@ struct BareObject {
     GLsizei indices = 0;
     std::unique_ptr<GlProgram> program, level1, back;
     unsigned cube = 0;
-    std::array<CameraUniforms, 6> faces;  // the views from its centre
+    std::array<CubeFaceView, 6> faces;  // the views from its centre and the objects each draws
 };
 
 // A plain GL program drawing the raster's frame for `scene`: one RGBA32F colour attachment (alpha =
 // coverage) and a depth buffer, multisampled as the scene asks and resolved by one blit, cleared,
 // background quad, each object's indexed mesh (none for the background method), one glReadPixels as
 // float. For dynamic-cube (depth 1) first each object's cube: per face, a depth clear, the
-// background quad and the other objects with fresnel-exact. Set-up uses glassbench's helpers;
-// frame() is GL calls only.
+// background quad and the other objects reaching into it (raster_cube_faces) with fresnel-exact.
+// Set-up uses glassbench's helpers; frame() is GL calls only.
 class BareFrame {
 public:
     // `triangles`: what a one-object scene's pass draws (the scene's UV spheres when null); `user`:
@@ -211,7 +211,7 @@ private:
         exact.raster.method = "fresnel-exact";
         o.level1 = std::make_unique<GlProgram>("bare level 1", kBareSphereVertex, bare_sphere_fragment(exact, i));
         set_sphere_uniforms(*o.level1, exact, i, m_camera, env.world_to_env());
-        o.faces = raster_cube_face_uniforms(scene, nullptr)[i];  // the raster's own views
+        o.faces = raster_cube_faces(scene, nullptr)[i];  // the raster's own views
         o.cube = empty_cube_map(m_cube_size, kDynamicCubeUnit);
     }
 
@@ -256,17 +256,18 @@ private:
         glViewport(0, 0, m_cube_size, m_cube_size);
         for (const BareObject& viewer : m_objects)
             for (int f = 0; f < 6; ++f) {
+                const CubeFaceView& face = viewer.faces[f];
                 glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, viewer.cube, 0);
                 glClear(GL_DEPTH_BUFFER_BIT);
                 glDisable(GL_DEPTH_TEST);
-                m_background->set("u_tex", viewer.faces[f].tex);
+                m_background->set("u_tex", face.camera.tex);
                 m_background->use();
                 glBindVertexArray(m_bg_vao);
                 glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
                 glEnable(GL_DEPTH_TEST);
-                for (const BareObject& o : m_objects) {
-                    if (&o == &viewer) continue;
-                    set_camera_uniforms(*o.level1, viewer.faces[f]);
+                for (const std::size_t j : face.objects) {
+                    const BareObject& o = m_objects[j];
+                    set_camera_uniforms(*o.level1, face.camera);
                     o.level1->use();
                     glBindVertexArray(o.vao);
                     glDrawElements(GL_TRIANGLES, o.indices, GL_UNSIGNED_INT, nullptr);

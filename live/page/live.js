@@ -31,12 +31,16 @@
   function camera_matrices(orbit_deg) {
     return uniforms_at(camera_table, ((Math.round((orbit_deg - S.camera.orbit_deg) / kOrbitStep) % kOrbitSteps) + kOrbitSteps) % kOrbitSteps);
   }
-  // Method dynamic-cube's views of each object's cube (raster_cube_face_uniforms() in raster/), computed
-  // by the C++ at every position of the offset slider (object 0 moves in the other objects' cubes).
-  const DC = S.dynamic_cube, cube_table = new Float32Array(bytes_of(DC.faces).buffer);
+  // Method dynamic-cube's views of each object's cube (raster_cube_faces() in raster/), computed by
+  // the C++ at every position of the offset slider (object 0 moves in the other objects' cubes): each
+  // face's camera and the objects it draws, those reaching into its frustum (one bit per object).
+  const DC = S.dynamic_cube, cube_table = new Float32Array(bytes_of(DC.faces).buffer), cube_draws = bytes_of(DC.draws);
   function cube_view(offset, viewer, face) {
     const k = DC.steps ? Math.round((offset - DC.offsets[0]) / (DC.offsets[1] - DC.offsets[0]) * DC.steps) : 0;
-    return uniforms_at(cube_table, (k * S.objects.length + viewer) * 6 + face);
+    const at = (k * S.objects.length + viewer) * 6 + face, mask = at * ((S.objects.length + 7) >> 3);
+    const view = uniforms_at(cube_table, at);
+    view.draws = (j) => ((cube_draws[mask + (j >> 3)] >> (j & 7)) & 1) === 1;
+    return view;
   }
   // Each object's triangles as the raster uploads them (raster_object_mesh() in raster/: a sphere's
   // UV mesh or a mesh object's placed triangles, in float): 6 floats per vertex (position, normal)
@@ -463,8 +467,9 @@ void main() {
     bind_unit(UNIT.back_faces, back_target.tex);
   }
   // Method dynamic-cube, before the frame (dynamic_cubes.cpp): for each level 1 ... depth, each
-  // object's six faces get the background, then every other object, at level 1 with the first
-  // level's programs (the environment), later with dynamic-cube and its own cube of the level before.
+  // object's six faces get the background, then the other objects reaching into the face, at level 1
+  // with the first level's programs (the environment), later with dynamic-cube and its own cube of
+  // the level before.
   function draw_cubes(with_map) {
     const c = cube_maps();
     gl.bindFramebuffer(gl.FRAMEBUFFER, c.fb);
@@ -480,7 +485,7 @@ void main() {
           gl.enable(gl.CULL_FACE);
           gl.cullFace(gl.BACK);
           for (let j = 0; j < S.objects.length; ++j) {
-            if (j === i) continue;
+            if (!view.draws(j)) continue;
             gl.activeTexture(gl.TEXTURE0 + UNIT.dynamic_cube);
             gl.bindTexture(gl.TEXTURE_CUBE_MAP, level === 1 ? null : c.of_level(level - 1)[j]);
             draw_object(program(level === 1 ? P['dynamic-cube'].first_level : 'dynamic-cube', j, with_map), j, view);

@@ -95,17 +95,20 @@ nlohmann::json mesh_json(const Scene& scene, std::size_t k, const std::vector<Tr
             {"thickness", base64_of(with_thickness.thickness)}};
 }
 
-// Method dynamic-cube's cube views (raster_cube_face_uniforms) at every position of the offset
-// slider, which moves object 0 and so every cube's view of it: {"size", "depth", "offsets": [lo,
-// hi], "steps", "faces": base64 of 51 float32 per [position][object][face]}, position k at offset
-// lo + (hi - lo) k / steps. One position (offset 0) without an offset slider (an infinitely
-// distant environment).
+// Method dynamic-cube's cube views (raster_cube_faces) at every position of the offset slider,
+// which moves object 0 and so every cube's view of it: {"size", "depth", "offsets": [lo, hi],
+// "steps", "faces": base64 of 51 float32 per [position][object][face], "draws": base64 of
+// ceil(objects / 8) bytes per [position][object][face], bit j % 8 of byte j / 8 set when the face
+// draws object j}, position k at offset lo + (hi - lo) k / steps. One position (offset 0) without
+// an offset slider (an infinitely distant environment).
 nlohmann::json dynamic_cube_json(const Scene& scene, const std::vector<TriangleMesh>* meshes, const std::vector<double>& offset_grid) {
     double lo = 0.0, hi = 0.0;
     if (scene.environment.finite())
         for (double x : offset_grid) lo = std::min(lo, x), hi = std::max(hi, x);
     const int steps = hi > lo ? kSliderSteps : 0;
     std::vector<float> table;
+    std::vector<std::uint8_t> draws;
+    const std::size_t mask_bytes = (scene.objects.size() + 7) / 8;
     for (int k = 0; k <= steps; ++k) {
         const double offset = steps ? lo + (hi - lo) * k / steps : 0.0;
         std::optional<std::vector<TriangleMesh>> moved;
@@ -114,11 +117,16 @@ nlohmann::json dynamic_cube_json(const Scene& scene, const std::vector<TriangleM
             moved = *meshes;
             for (glm::dvec3& p : moved->front().positions) p += offset * kOffsetAxis;
         }
-        for (const auto& view : raster_cube_face_uniforms(live_offset_scene(scene, offset), moved ? &*moved : meshes))
-            for (const CameraUniforms& face : view) push_uniforms(table, face);
+        for (const auto& view : raster_cube_faces(live_offset_scene(scene, offset), moved ? &*moved : meshes))
+            for (const CubeFaceView& face : view) {
+                push_uniforms(table, face.camera);
+                const std::size_t at = draws.size();
+                draws.resize(at + mask_bytes, 0);
+                for (const std::size_t j : face.objects) draws[at + j / 8] |= static_cast<std::uint8_t>(1u << (j % 8));
+            }
     }
     return {{"size", scene.raster.dynamic_cube.size}, {"depth", scene.raster.dynamic_cube.depth},
-            {"offsets", {lo, hi}}, {"steps", steps}, {"faces", base64_of(table)}};
+            {"offsets", {lo, hi}}, {"steps", steps}, {"faces", base64_of(table)}, {"draws", base64_of(draws)}};
 }
 
 // Object k's uniforms (raster_object_uniforms): {"name": number, [x, y, z] or {"int": n}}.

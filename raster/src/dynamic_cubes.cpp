@@ -1,8 +1,11 @@
 #include "dynamic_cubes.h"
 
+#include <cmath>
+
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 
 #include "gl_context.h"
 #include "gl_resources.h"
@@ -56,13 +59,25 @@ std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int s
     return faces;
 }
 
+bool sphere_reaches_face(const SphereSettings& sphere, const glm::dvec3& centre, int face) {
+    // The face's frustum is |d . s| <= d . m and |d . t| <= d . m: four planes through its centre
+    // with unit inward normals (m +- s) / sqrt 2 and (m +- t) / sqrt 2. A sphere lies wholly outside
+    // when its centre is more than its radius behind one of them, or behind the face itself.
+    const glm::dvec3 d = sphere.center - centre, m = kFaceAxes[face].major, t = kFaceAxes[face].t, s = glm::cross(m, t);
+    const double r = sphere.radius, reach = std::sqrt(2.0) * r;
+    if (glm::dot(d, m) < -r) return false;
+    for (const glm::dvec3& side : {s, -s, t, -t})
+        if (glm::dot(d, m + side) < -reach) return false;
+    return true;
+}
+
 }  // namespace glassbench::raster_detail
 
 namespace glassbench {
 
-std::vector<std::array<CameraUniforms, 6>> raster_cube_face_uniforms(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
+std::vector<std::array<CubeFaceView, 6>> raster_cube_faces(const Scene& scene, const std::vector<TriangleMesh>* meshes) {
     const std::vector<SphereSettings> bounds = raster_detail::bounding_spheres(scene, meshes);
-    std::vector<std::array<CameraUniforms, 6>> faces;
+    std::vector<std::array<CubeFaceView, 6>> views(bounds.size());
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         const std::vector<ObjectBounds> seen = raster_detail::bounds_seen_from(scene, meshes, bounds[i].center);
         std::vector<ObjectBounds> others;
@@ -70,9 +85,14 @@ std::vector<std::array<CameraUniforms, 6>> raster_cube_face_uniforms(const Scene
             // An object round the centre (a sphere in a torus's hole, seen from the torus's centre)
             // shows the cube only its back faces, which are culled: it sets no depth plane.
             if (j != i && seen[j].eye_gap > 0.0) others.push_back(seen[j]);
-        faces.push_back(raster_detail::cube_face_uniforms(bounds[i].center, scene.raster.dynamic_cube.size, others));
+        const auto cameras = raster_detail::cube_face_uniforms(bounds[i].center, scene.raster.dynamic_cube.size, others);
+        for (int f = 0; f < 6; ++f) {
+            views[i][f].camera = cameras[f];
+            for (std::size_t j = 0; j < bounds.size(); ++j)
+                if (j != i && raster_detail::sphere_reaches_face(bounds[j], bounds[i].center, f)) views[i][f].objects.push_back(j);
+        }
     }
-    return faces;
+    return views;
 }
 
 }  // namespace glassbench
@@ -85,7 +105,7 @@ DynamicCubes::DynamicCubes(const Scene& scene, const std::vector<TriangleMesh>* 
     const int levels = m_depth > 1 ? 2 : 1;
     check_size(scene, levels * static_cast<int>(m_objects), max_cube_size);
     const std::vector<SphereSettings> bounds = bounding_spheres(scene, meshes);
-    m_faces = raster_cube_face_uniforms(scene, meshes);
+    m_faces = raster_cube_faces(scene, meshes);
     m_views.resize(m_objects * m_objects);
     for (std::size_t i = 0; i < m_objects; ++i)
         for (std::size_t j = 0; j < m_objects; ++j) {
@@ -132,8 +152,8 @@ void DynamicCubes::build_programs(const Scene& scene) {
 
 void DynamicCubes::set_uniforms(const Scene& scene, const glm::mat3& world_to_env) const {
     // Any view will do: draw_face sets each face's.
-    set_background_uniforms(*m_background, m_faces[0][0], world_to_env);
-    for (std::size_t j = 0; j < m_objects; ++j) set_sphere_uniforms(*m_level1[j], scene, j, m_faces[0][0], world_to_env);
+    set_background_uniforms(*m_background, m_faces[0][0].camera, world_to_env);
+    for (std::size_t j = 0; j < m_objects; ++j) set_sphere_uniforms(*m_level1[j], scene, j, m_faces[0][0].camera, world_to_env);
 }
 
 void DynamicCubes::draw_face(std::size_t viewer, int face, int level, const std::vector<ObjectPass>& passes,
@@ -143,7 +163,7 @@ void DynamicCubes::draw_face(std::size_t viewer, int face, int level, const std:
                            m_textures[slot(level)][viewer], 0);
     const float far_depth = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &far_depth);
-    const CameraUniforms& view = m_faces[viewer][face];
+    const CameraUniforms& view = m_faces[viewer][face].camera;
     glDisable(GL_DEPTH_TEST);
     background.set("u_tex", view.tex);
     background.use();
@@ -151,8 +171,7 @@ void DynamicCubes::draw_face(std::size_t viewer, int face, int level, const std:
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glEnable(GL_DEPTH_TEST);
     glActiveTexture(GL_TEXTURE0 + kDynamicCubeUnit);
-    for (std::size_t j = 0; j < m_objects; ++j) {
-        if (j == viewer) continue;
+    for (const std::size_t j : m_faces[viewer][face].objects) {
         // Level 1 shades with the environment; later levels with object j's cube of the level before
         // (the other of the two sets, so no cube is read while drawn into).
         const GlProgram& program = level == 1 ? *m_level1[j] : *passes[j].program;

@@ -29,6 +29,9 @@ struct ObjectPass {
 // face order (+X -X +Y -Y +Z -Z), window (x, y) of each the face's texel (s, t); their depth planes
 // (depth_planes) span `others`, the bounds seen from `centre` of the objects the cube holds.
 std::array<CameraUniforms, 6> cube_face_uniforms(const glm::dvec3& centre, int size, const std::vector<ObjectBounds>& others);
+// Whether any of `sphere` lies inside the frustum of face `face` of a cube map centred on `centre`:
+// false only when all of it is outside one of the frustum's side planes or behind the face.
+bool sphere_reaches_face(const SphereSettings& sphere, const glm::dvec3& centre, int face);
 
 class DynamicCubes {
 public:
@@ -71,7 +74,7 @@ private:
     std::size_t m_objects = 0;
     int m_size = 0, m_depth = 0;
     std::vector<unsigned> m_textures[2];              // [slot(level)][object]
-    std::vector<std::array<CameraUniforms, 6>> m_faces;  // [viewer][face]
+    std::vector<std::array<CubeFaceView, 6>> m_faces;  // [viewer][face]
     std::vector<View> m_views;                        // [viewer * objects + object]
     std::vector<std::unique_ptr<GlProgram>> m_level1;  // [object]
     std::unique_ptr<GlProgram> m_background;           // the faces' background: the seed's quad

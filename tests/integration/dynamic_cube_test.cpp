@@ -217,6 +217,61 @@ TEST(DynamicCube, SelfReflectionStaysMissing) {
     EXPECT_NEAR(dynamic, exact, 1e-3 * exact);
 }
 
+// Each face of a cube draws only the objects whose bounding spheres reach into its frustum
+// (raster_cube_faces). Leaving one out must change no texel, so every point of every drawn triangle
+// (the raster's own, raster_object_mesh, sampled on a barycentric grid) that lies inside a face's
+// clip volume, by that face's own view-projection, belongs to an object the face draws. Scene: a
+// torus with a small sphere in its hole and spheres near the cubes' face edges and corners; and
+// the culling must leave faces out.
+TEST(DynamicCube, EachFaceDrawsEveryObjectReachingIntoItAndLeavesTheRestOut) {
+    Scene s = mirror_pair(1.0);
+    s.raster.geometry = GeometryMode::mesh;
+    ObjectSettings torus;
+    torus.shape = ShapeKind::mesh;
+    torus.mesh.file = "torus (generated)";
+    torus.mesh.transform.translate = glm::dvec3(0.0, 0.0, -6.0);
+    torus.mesh.transform.scale = glm::dvec3(2.0);
+    torus.material.kind = MaterialKind::mirror;
+    s.objects = {mirror_sphere(glm::dvec3(0.0), 1.0), mirror_sphere(glm::dvec3(3.0, 3.1, 0.0), 0.8),
+                 mirror_sphere(glm::dvec3(-2.5, 0.3, 2.6), 0.5), mirror_sphere(glm::dvec3(0.2, -4.0, 4.1), 1.2),
+                 mirror_sphere(glm::dvec3(0.0, 0.0, -6.0), 0.3), torus};
+    std::vector<TriangleMesh> meshes(s.objects.size());
+    meshes.back() = place_mesh(torus_mesh(0.7, 0.3, 64, 32), torus.mesh);
+    check_scene_geometry(s, meshes);
+    const auto views = raster_cube_faces(s, &meshes);
+    ASSERT_EQ(views.size(), s.objects.size());
+    std::size_t drawn = 0, left_out = 0;
+    for (std::size_t i = 0; i < views.size(); ++i)
+        for (int f = 0; f < 6; ++f) {
+            const CubeFaceView& view = views[i][f];
+            EXPECT_TRUE(std::is_sorted(view.objects.begin(), view.objects.end()));
+            for (std::size_t j = 0; j < s.objects.size(); ++j) {
+                if (j == i) continue;
+                const bool listed = std::find(view.objects.begin(), view.objects.end(), j) != view.objects.end();
+                (listed ? drawn : left_out) += 1;
+                if (listed) continue;
+                const RasterMesh mesh = raster_object_mesh(s, j, &meshes);
+                const auto corner = [&](unsigned v) { return glm::vec3(mesh.vertices[6 * v], mesh.vertices[6 * v + 1], mesh.vertices[6 * v + 2]); };
+                long inside = 0;
+                for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+                    for (int a = 0; a <= 8; ++a)
+                        for (int b = 0; a + b <= 8; ++b) {
+                            const glm::vec3 p = (corner(mesh.indices[t]) * float(8 - a - b) + corner(mesh.indices[t + 1]) * float(a) +
+                                                 corner(mesh.indices[t + 2]) * float(b)) / 8.0f;
+                            const glm::vec4 c = view.camera.view_projection * glm::vec4(p, 1.0f);
+                            inside += c.w > 0.0f && std::abs(c.x) < c.w && std::abs(c.y) < c.w && std::abs(c.z) < c.w;
+                        }
+                EXPECT_EQ(inside, 0) << "objects[" << j << "] in face " << f << " of objects[" << i << "]'s cube";
+            }
+        }
+    RecordProperty("faces_objects_drawn", std::to_string(drawn));
+    RecordProperty("faces_objects_left_out", std::to_string(left_out));
+    // 6 viewers x 6 faces x 5 others = 180 pairs; most objects lie in one or two faces of each cube.
+    EXPECT_GT(left_out, drawn);
+    // The small sphere's centre lies inside the torus's bounding sphere: each of its faces draws it.
+    for (int f = 0; f < 6; ++f) EXPECT_EQ(std::count(views[4][f].objects.begin(), views[4][f].objects.end(), 5u), 1) << f;
+}
+
 // objects[0]'s region error of dynamic-cube (512 texels, 3 levels) and of fresnel-exact, recorded
 // as <name>_dynamic_cube_<x> and <name>_fresnel_exact_<x>.
 std::pair<double, double> errors_of(const Scene& s, const std::string& name, double x) {

@@ -472,7 +472,7 @@ TEST(LiveObjects, TwoSidedDrawsTheBackFacePassAsTheRasterDoes) {
 
 // Method dynamic-cube on the page: before the frame each object's cube of the rest of the scene
 // (background, then the other objects with fresnel-exact at level 1, with dynamic-cube from level
-// 2 on), six views whose uniforms come from the C++ (raster_cube_face_uniforms), then the frame
+// 2 on), six views whose uniforms and objects come from the C++ (raster_cube_faces), then the frame
 // sampling it. On glass_beside_chrome the glass shows the chrome sphere and the chrome the glass,
 // which fresnel-exact (the environment alone) does not: the frame matches the raster's
 // dynamic-cube, at depth 1 and 2, and not its fresnel-exact, under the same bounds as the

@@ -102,12 +102,19 @@ ShaderProgramSource raster_back_face_source_es300(const Scene& scene, std::size_
 // Method dynamic-cube: the program the other objects in a cube's first level are drawn with
 // (looking up the environment); from level 2 on they are drawn with dynamic-cube itself.
 inline constexpr const char* kDynamicCubeFirstLevelMethod = "fresnel-exact";
-// The camera uniforms of each object's six cube-map views (raster.dynamic_cube.size texels a side,
-// 90 degrees, from the object's bounding centre; GL's face order +X -X +Y -Y +Z -Z, window (x, y)
-// of each the face's texel (s, t)), their depth range spanning the other objects. [object][face];
-// `meshes` as RenderAssets::meshes. The raster draws its cubes with these; the live page receives them.
-std::vector<std::array<CameraUniforms, 6>> raster_cube_face_uniforms(const Scene& scene,
-                                                                     const std::vector<TriangleMesh>* meshes = nullptr);
+// One of the six views of an object's cube map: its camera uniforms (raster.dynamic_cube.size
+// texels a side, 90 degrees, from the object's bounding centre; window (x, y) the face's texel (s, t);
+// the depth range spanning the other objects) and the other objects it draws, in ascending order:
+// those whose bounding spheres reach into its frustum. An object wholly outside gives the face no
+// fragment, so leaving it out changes no texel.
+struct CubeFaceView {
+    CameraUniforms camera;
+    std::vector<std::size_t> objects;
+};
+// Every object's six views in GL's face order +X -X +Y -Y +Z -Z, [object][face]; `meshes` as
+// RenderAssets::meshes. The raster draws its cubes with these; the bench's bare program and the live
+// page receive them.
+std::vector<std::array<CubeFaceView, 6>> raster_cube_faces(const Scene& scene, const std::vector<TriangleMesh>* meshes = nullptr);
 
 class RasterRenderer {
 public:
