@@ -27,14 +27,14 @@ flat out vec3 v_thickness;
 // det = e1 . (d x e2) = d . (e2 x e1), b1 det = s . (d x e2) = d . (e2 x s), b2 det = d . q,
 // t det = e2 . q. The fragment's d is R f, f = (gl_FragCoord.xy, 1) and R the first three rows of
 // u_fragcoord_to_ray with its last two columns summed (window z = w = 1), so each d . v is
-// f . (R^T v), and t d = (t det) R f / det.
-flat out vec3 v_det_axis;  // R^T (e2 x e1)
-flat out vec3 v_b1_axis;   // R^T (e2 x s)
-flat out vec3 v_b2_axis;   // R^T q
-flat out mat3 v_hit;       // (t det) R: hit - eye = v_hit f / det
-flat out vec3 v_n0;
+// f . (R^T v), and t d = (t det) R f / det. R is every triangle's, so only t det is passed on and
+// the fragment forms (t det) R as this stage would. The 19 floats are packed into five four-float
+// slots (seven unpacked): llvmpipe's cost per triangle grows with them (docs/raster.md, Geometry).
+flat out vec4 v_det_axis;  // xyz: R^T (e2 x e1); w: t det = e2 . q
+flat out vec4 v_b1_axis;   // xyz: R^T (e2 x s); w: n2.x
+flat out vec4 v_b2_axis;   // xyz: R^T q; w: n2.y
+flat out vec4 v_n0;        // xyz: n0; w: n2.z
 flat out vec3 v_n1;
-flat out vec3 v_n2;
 
 void main() {
     mat4 m = u_fragcoord_to_ray;
@@ -45,13 +45,11 @@ void main() {
     vec3 e2 = a_p2 - a_p0;
     vec3 s = u_eye - p0;
     vec3 q = cross(s, e1);
-    v_det_axis = to_ray_t * cross(e2, e1);
-    v_b1_axis = to_ray_t * cross(e2, s);
-    v_b2_axis = to_ray_t * q;
-    v_hit = dot(e2, q) * to_ray;
-    v_n0 = a_n0;
+    v_det_axis = vec4(to_ray_t * cross(e2, e1), dot(e2, q));
+    v_b1_axis = vec4(to_ray_t * cross(e2, s), a_n2.x);
+    v_b2_axis = vec4(to_ray_t * q, a_n2.y);
+    v_n0 = vec4(a_n0, a_n2.z);
     v_n1 = a_n1;
-    v_n2 = a_n2;
 #ifdef GB_TWO_SIDED
     v_thickness = a_thickness;
 #endif

@@ -62,24 +62,25 @@ void sphere_surface(out vec3 position, out vec3 normal) {
 // Moller and Trumbore (1997) with the triangle's part precomputed in sphere.vert: the barycentrics
 // (b1, b2) of the ray's hit with the triangle's plane, and the hit, straight from the fragment's
 // window position f (its ray direction is linear in f).
-flat in vec3 v_det_axis;
-flat in vec3 v_b1_axis;
-flat in vec3 v_b2_axis;
-flat in mat3 v_hit;
-flat in vec3 v_n0;
+flat in vec4 v_det_axis;  // w: t det
+flat in vec4 v_b1_axis;   // w: n2.x
+flat in vec4 v_b2_axis;   // w: n2.y
+flat in vec4 v_n0;        // w: n2.z
 flat in vec3 v_n1;
-flat in vec3 v_n2;
 #ifdef GB_TWO_SIDED
 flat in vec3 v_thickness;  // d_N at the triangle's three corners (method two-sided)
 #endif
 
 void sphere_surface(out vec3 position, out vec3 normal) {
     vec3 f = vec3(gl_FragCoord.xy, 1.0);
-    float inv_det = 1.0 / dot(f, v_det_axis);
-    float b1 = dot(f, v_b1_axis) * inv_det;
-    float b2 = dot(f, v_b2_axis) * inv_det;
-    position = u_eye + (v_hit * f) * inv_det;
-    normal = normalize((1.0 - b1 - b2) * v_n0 + b1 * v_n1 + b2 * v_n2);
+    mat4 m = u_fragcoord_to_ray;
+    mat3 hit = v_det_axis.w * mat3(m[0].xyz, m[1].xyz, m[2].xyz + m[3].xyz);  // (t det) R
+    float inv_det = 1.0 / dot(f, v_det_axis.xyz);
+    float b1 = dot(f, v_b1_axis.xyz) * inv_det;
+    float b2 = dot(f, v_b2_axis.xyz) * inv_det;
+    position = u_eye + (hit * f) * inv_det;
+    vec3 n2 = vec3(v_b1_axis.w, v_b2_axis.w, v_n0.w);
+    normal = normalize((1.0 - b1 - b2) * v_n0.xyz + b1 * v_n1 + b2 * n2);
 #ifdef GB_TWO_SIDED
     g_normal_thickness = dot(vec3(1.0 - b1 - b2, b1, b2), v_thickness);
 #endif
