@@ -672,7 +672,9 @@ void main() {
     }
     return out;
   }
+  let compiles = 0;  // texts the editor has compiled (the test hook reports it)
   function try_compile(text) {
+    ++compiles;
     const with_map = state.normal_map !== 'none', built = [];
     try {
       S.objects.forEach((o, k) => {
@@ -711,7 +713,16 @@ void main() {
     $('method').value = 'shader';
     return update();
   }
-  editor.addEventListener('input', () => { clearTimeout(edit_timer); edit_timer = setTimeout(apply_edit, 300); });
+  // After a compile from the editor's own delay, with the frame's figures (the test hook's capture).
+  let after_edit = null;
+  const kEditDelayMs = 300;
+  editor.addEventListener('input', () => {
+    clearTimeout(edit_timer);
+    edit_timer = setTimeout(() => {
+      const stats = apply_edit();
+      if (after_edit) after_edit(stats || last_stats);
+    }, kEditDelayMs);
+  });
 
   // Orbit by drag on the live image, as the seed's spinning camera (about the up axis).
   let drag = null, pending = false;
@@ -726,7 +737,9 @@ void main() {
 
   // ---- test hook: ?capture=1 writes the first frame's 8-bit pixels (base64 RGBA, rows from the top)
   // and its error figures into the DOM for --dump-dom; &then=NAME:VALUE then moves that slider with
-  // a real input event and captures again.
+  // a real input event and captures again; &typed=TEXT then types TEXT into the editor as four input
+  // events in one task, captures at once and again when the editor's delay has run out (the browser
+  // runs with a virtual time budget).
   function capture(index, stats) {
     const px = new Uint8Array(N * N * 4), rows = new Uint8Array(N * N * 4);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -742,6 +755,7 @@ void main() {
     pre.dataset.p95 = stats ? String(stats.p95) : '';
     pre.dataset.ior = String(state.ior);
     pre.dataset.shaderErrors = $('shader_errors').textContent;
+    pre.dataset.compiles = String(compiles);
     pre.textContent = btoa(bin);
     document.body.appendChild(pre);
   }
@@ -760,6 +774,15 @@ void main() {
         if (name === 'shader_text') capture(i + 1, apply_edit() || last_stats);
         else capture(i + 1, render());
       });
+      const typed = params.get('typed'), next = 1 + params.getAll('then').length;
+      if (typed !== null) {
+        for (const part of [0.25, 0.5, 0.75, 1]) {
+          editor.value = typed.slice(0, Math.round(part * typed.length));
+          editor.dispatchEvent(new Event('input'));
+        }
+        capture(next, last_stats);
+        after_edit = (stats) => capture(next + 1, stats);
+      }
     }
     document.body.dataset.ready = '1';
   } finally {

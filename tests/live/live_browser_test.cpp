@@ -56,6 +56,7 @@ struct Capture {
     double mean = 0.0;
     double p95 = 0.0;
     std::string shader_errors;  // the editor's error list when the frame was captured
+    int compiles = 0;           // texts the editor had compiled by then
 };
 
 struct PageLoad {
@@ -69,13 +70,16 @@ std::string attribute(const std::string& tag, const std::string& name) {
     return std::regex_search(tag, a, std::regex("\\bdata-" + name + "=\"([^\"]*)\"")) ? a[1].str() : std::string();
 }
 
-// Loads the page once with --dump-dom and parses the <pre id="gb-capture-N"> elements.
-PageLoad load(const std::string& page, const std::string& query) {
+// Loads the page once with --dump-dom and parses the <pre id="gb-capture-N"> elements. With
+// `virtual_ms`, Chromium runs the page's timers in virtual time up to that budget before the dump.
+PageLoad load(const std::string& page, const std::string& query, int virtual_ms = 0) {
     const std::string profile = test::make_temp_dir("live-chromium");
-    const auto r = test::run_program("/usr/bin/timeout",
-        {"120", "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    std::vector<std::string> args = {"120", "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync", "--enable-unsafe-swiftshader",
-         "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0", "--dump-dom", "file://" + page + "?" + query});
+         "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0", "--dump-dom"};
+    if (virtual_ms > 0) args.push_back("--virtual-time-budget=" + std::to_string(virtual_ms));
+    args.push_back("file://" + page + "?" + query);
+    const auto r = test::run_program("/usr/bin/timeout", args);
     fs::remove_all(profile);
     if (r.exit_code != 0) throw std::runtime_error("chromium failed (run scripts/install-deps.sh?): " + r.err);
     PageLoad p{r.out, {}, {}};
@@ -90,6 +94,7 @@ PageLoad load(const std::string& page, const std::string& query) {
         c.rgba = test::base64_decode(r.out.substr(open_end + 1, close - open_end - 1));
         c.reference = attribute(tag, "reference") == "1";
         c.shader_errors = attribute(tag, "shader-errors");
+        c.compiles = std::stoi(attribute(tag, "compiles"));
         if (c.reference) c.mean = std::stod(attribute(tag, "mean")), c.p95 = std::stod(attribute(tag, "p95"));
         p.captures.push_back(c);
     }
@@ -583,6 +588,17 @@ TEST(LiveDistance, ParallaxErrsLessThanTheDirectionLookupAtAGridDistance) {
     EXPECT_GT(near, far);
 }
 
+// Expects `frame` to be what the raster draws with the user shader `text` (method shader, the
+// page's scene); returns the page's environment.
+Environment expect_the_raster_of_user_shader(const Capture& frame, const std::string& text, const std::string& what) {
+    Scene s = page_scene("shader", 0.1);
+    s.raster.shader = "editor.glsl";  // named for validation; the text is handed over as the asset
+    const UserShader user{"editor.glsl", text};
+    Environment env = live_environment(s, test_options());
+    expect_agreement(frame, render_raster(s, RenderAssets(env, nullptr, nullptr, &user)), what);
+    return env;
+}
+
 // The editor: a syntax error on the text's third line is shown inline as line 3 while the frame on
 // screen stays the last good one (identical pixels); a text that compiles again is drawn, and
 // matches the raster drawing the same user shader.
@@ -596,10 +612,24 @@ TEST(LiveEditor, ASyntaxErrorIsShownAtItsLineAndFixingItRendersAgain) {
     EXPECT_EQ(p.captures[1].rgba, p.captures[0].rgba);  // the last good frame is kept
     EXPECT_EQ(p.captures[1].shader_errors.rfind("line 3: ", 0), 0u) << p.captures[1].shader_errors;
     EXPECT_EQ(p.captures[2].shader_errors, "");
-    Scene s = page_scene("shader", 0.1);
-    s.raster.shader = "fixed.glsl";  // named for validation; the text is handed over as the asset
-    const UserShader user{"fixed.glsl", fixed};
-    const Environment env = live_environment(s, test_options());
-    expect_agreement(p.captures[2], render_raster(s, RenderAssets(env, nullptr, nullptr, &user)), "editor's user shader");
+    const Environment env = expect_the_raster_of_user_shader(p.captures[2], fixed, "editor's user shader");
     EXPECT_LT(agreement(p.captures[2], to_srgb8(render_raster(page_scene("fresnel", 0.1), env))), 0.9);  // it changed
+}
+
+// The editor compiles when the typing stops: four input events in one task (a fast typist's burst,
+// the text unfinished in the first three) change neither the frame nor the compile count, since no
+// timer runs inside a task; once the editor's delay has run out (in virtual time) one compile draws
+// the whole text, as the raster draws that user shader.
+TEST(LiveEditor, ABurstOfEditsCompilesOnceWhenTheTypingStops) {
+    const std::string dir = write_test_page(kScene, false);
+    const std::string text = "vec3 user_shade(Surface s) {\n    return env(reflect(s.incident, s.normal)) * 0.5;\n}\n";
+    const PageLoad p = load(dir + "/live.html", "capture=1&typed=" + url_encode(text), 10000);
+    fs::remove_all(dir);
+    ASSERT_EQ(p.captures.size(), 3u) << p.dom.substr(0, 3000);
+    EXPECT_EQ(p.captures[0].compiles, 0);
+    EXPECT_EQ(p.captures[1].compiles, 0);  // typing: nothing compiled yet
+    EXPECT_TRUE(p.captures[1].rgba == p.captures[0].rgba) << "the frame changed while typing";
+    EXPECT_EQ(p.captures[2].compiles, 1);  // the burst: one compile, of the whole text
+    EXPECT_EQ(p.captures[2].shader_errors, "");
+    expect_the_raster_of_user_shader(p.captures[2], text, "typed user shader");
 }
