@@ -389,6 +389,23 @@ void BM_RasterPair(benchmark::State& state, const std::string& method) {
     time_pairs(state, renderer, bare);
 }
 
+// assets/scenes/nearby_room.json (the glass 5 radii inside a finite environment sphere) with
+// `method`, every lookup parallax-corrected when `corrected` (raster.parallax; method parallax
+// always is), against a bare program running the same shade() (issue #19's floor).
+void BM_RasterNearby(benchmark::State& state, const std::string& method, bool corrected) {
+    static const Scene room = load_scene(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes/nearby_room.json");
+    static const Environment env = Environment::load(room);
+    Scene s = room;
+    s.camera.width = s.camera.height = static_cast<int>(state.range(0));
+    s.raster.msaa = static_cast<int>(state.range(1));
+    s.raster.method = method;
+    s.raster.parallax = corrected;
+    s.raster.bounces = 8;
+    RasterRenderer renderer(s, env);
+    BareFrame bare(s, env);
+    time_pairs(state, renderer, bare);
+}
+
 void time_pairs(benchmark::State& state, RasterRenderer& renderer, BareFrame& bare) {
     Image image;
     const auto raster_frame = [&] { renderer.render_into(image); benchmark::DoNotOptimize(image.pixels.data()); };
@@ -433,6 +450,8 @@ GLASSBENCH_RASTER_FRAME(dispersion, "dispersion");
 GLASSBENCH_RASTER_FRAME(fresnel_exact, "fresnel-exact");
 GLASSBENCH_RASTER_FRAME(sphere_exact, "sphere-exact");
 GLASSBENCH_RASTER_FRAME(two_sided, "two-sided");
+BENCHMARK_CAPTURE(BM_RasterNearby, parallax, std::string("parallax"), false)->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
+BENCHMARK_CAPTURE(BM_RasterNearby, sphere_exact_parallax, std::string("sphere-exact"), true)->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
 BENCHMARK(BM_RasterShader)->Apply([](auto* b) { frame_args(b, 512, kPairs512); });
 BENCHMARK(BM_RasterShader)->Apply([](auto* b) { frame_args(b, 1024, kPairs1024); });
 void pair_args(benchmark::internal::Benchmark* b, const std::vector<int>& cubes) {
