@@ -343,6 +343,13 @@ void main() {
     const lo = Number($(k).min), hi = Number($(k).max), c = Math.min(hi, Math.max(lo, x));
     if (c !== x) url_notes.push(k + '=' + v + ' clamped to ' + c + ' (the slider runs from ' + lo + ' to ' + hi + ')');
     state[k] = c;
+    if (k === 'offset') {
+      // Method dynamic-cube's views (and the objects each face draws) exist at the slider's steps
+      // only, as the slider moves: an offset between two steps goes to the nearer.
+      const step = Number($(k).step), at = Number((lo + Math.round((c - lo) / step) * step).toPrecision(12));
+      if (Math.abs(at - c) > 1e-9) url_notes.push(k + '=' + v + ' moved to ' + at + ', the slider\'s nearest step (steps of ' + step + ')');
+      state[k] = at;
+    }
   }
   if (url_notes.length) {
     $('url_notes').textContent = 'URL parameters: ' + url_notes.join('; ') + '.';

@@ -536,6 +536,12 @@ TEST(LiveDistance, AGridDistanceHasAReferenceAndOffTheGridSaysWhy) {
     EXPECT_NE(off.dom.find("environment distance 7 is not on the grid (5, 10)"), std::string::npos) << off.dom.substr(0, 3000);
     const PageLoad moved = load(page, "capture=1&offset=0.5");
     EXPECT_TRUE(moved.captures.at(0).reference);
+    EXPECT_NE(moved.dom.find("<p id=\"url_notes\" hidden"), std::string::npos);  // 0.5 is one of the slider's steps
+    // Between the slider's steps (400 over [-0.5, 0.5]) an offset goes to the nearer, where the
+    // dynamic cubes' views are: 0.1234 to -0.5 + 249 x 0.0025.
+    const PageLoad between = load(page, "capture=1&offset=0.1234");
+    EXPECT_NE(between.dom.find("offset=0.1234 moved to 0.1225, the slider's nearest step (steps of 0.0025)"), std::string::npos)
+        << between.dom.substr(0, 3000);
     const PageLoad both = load(page, "capture=1&offset=0.5&distance=10");  // not on one axis from the scene's point
     EXPECT_FALSE(both.captures.at(0).reference);
     EXPECT_NE(both.dom.find("the references vary one axis at a time"), std::string::npos);
