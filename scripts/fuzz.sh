@@ -12,6 +12,9 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:intercept_tls
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # The third-party leaks `make test-asan` suppresses (tests/sanitizers/lsan.supp) are not findings here either.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/tests/sanitizers/lsan.supp:print_suppressions=0}
+# libFuzzer stops a run at 2 GB (-rss_limit_mb below): the project's memory guard (memory_budget.h)
+# must refuse what would pass it, so it runs at half that.
+export GLASSBENCH_MEMORY_BUDGET=${GLASSBENCH_MEMORY_BUDGET:-1G}
 status=0
 for exe in "$build_dir"/tests/fuzz/fuzz_*; do
   [ -x "$exe" ] || continue

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -13,9 +14,11 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStdIO.h>
+#include <OpenEXR/ImfTileDescription.h>
 #include <OpenEXR/ImfThreading.h>
 
 #include "glassbench/core/error.h"
+#include "glassbench/core/memory_budget.h"
 #include "image_files.h"
 
 namespace glassbench::image_files {
@@ -89,6 +92,9 @@ std::unique_ptr<Imf::InputFile> open_exr(const std::string& path, int threads) {
         throw InputError(path + ": OpenEXR exception: " + one_line(e.what()));
     }
 }
+
+// Files of this many pixels or more decompress their chunks on every core.
+constexpr long long kThreadedPixels = 1LL << 18;
 
 // Sizes OpenEXR's global thread pool to the cores, once; returns its size.
 int pool_threads() {
@@ -195,10 +201,25 @@ void check_header_sizes(const std::string& path, std::ifstream& in, std::uint64_
     }
 }
 
-// The first part's data window from the header alone, after check_header_sizes. OpenEXR's
-// InputFile allocates the chunk offset table of the declared window as it opens, so the caller
-// checks this window first.
-Imath::Box2i declared_window(const std::string& path) {
+// What the first part's header declares, read from the header alone after check_header_sizes:
+// its data window, and the bytes OpenEXR holds per chunk buffer as it decodes (Imf::InputFile
+// allocates its buffers as it opens, sized by the header, whatever the file holds).
+struct DeclaredLayout {
+    Imath::Box2i window;
+    int channels = 0;
+    std::uint64_t chunk_bytes = 0;  // one chunk, uncompressed: its rows (or tile) times the pixel's bytes
+    std::string chunk;              // what a chunk is, for messages ("16-row chunk 4096 pixels wide", "64x64 tile")
+};
+
+// Scan lines per chunk by compression (OpenEXR file layout, "Scan Line Based Images": NONE, RLE,
+// ZIPS 1; ZIP, PXR24 16; PIZ, B44, B44A, DWAA 32; DWAB 256). A value outside the enum counts as
+// the largest.
+int rows_per_chunk(int compression) {
+    static const int rows[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+    return compression >= 0 && compression < 10 ? rows[compression] : 256;
+}
+
+DeclaredLayout declared_layout(const std::string& path) {
     std::ifstream raw(path, std::ios::binary);
     unsigned char head[8] = {};
     if (!raw.read(reinterpret_cast<char*>(head), 8)) throw InputError(path + ": OpenEXR header: shorter than its magic number and version");
@@ -209,7 +230,37 @@ Imath::Box2i declared_window(const std::string& path) {
     Imf::StdIFStream in(raw, path.c_str());
     Imf::Header header;
     header.readFrom(in, version);
-    return header.dataWindow();
+    DeclaredLayout layout;
+    layout.window = header.dataWindow();
+    std::uint64_t pixel = 0;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it, ++layout.channels)
+        pixel += it.channel().type == Imf::HALF ? 2 : 4;
+    const std::uint64_t width = static_cast<std::uint64_t>(std::max<long long>(0, static_cast<long long>(layout.window.max.x) - layout.window.min.x + 1));
+    if (header.hasTileDescription()) {
+        const Imf::TileDescription& tile = header.tileDescription();
+        layout.chunk_bytes = std::uint64_t{tile.xSize} * tile.ySize * pixel;
+        layout.chunk = std::to_string(tile.xSize) + "x" + std::to_string(tile.ySize) + " tile";
+    } else {
+        const int rows = rows_per_chunk(static_cast<int>(header.compression()));
+        layout.chunk_bytes = width * static_cast<std::uint64_t>(rows) * pixel;
+        layout.chunk = std::to_string(rows) + "-row chunk " + std::to_string(width) + " pixels wide";
+    }
+    return layout;
+}
+
+// Refuses, before Imf::InputFile allocates anything, an image whose decoding would not fit the
+// memory budget: the decoded floats (check_decoded_size), then those together with OpenEXR's
+// 2 x threads chunk buffers (one when opened single-threaded), each beside its decompressor's
+// output. A 660-byte file declaring 4 rows 11M pixels wide in ZIP asks 2.1 GB a buffer (found by
+// fuzz_normal_map).
+void check_footprint(const std::string& path, const DeclaredLayout& declared, long long width, long long height) {
+    check_decoded_size(path, width, height, declared.channels);
+    const std::uint64_t buffers = width * height >= kThreadedPixels ? 2 * static_cast<std::uint64_t>(pool_threads()) : 1;
+    const std::uint64_t decoded = static_cast<std::uint64_t>(width * height) * static_cast<std::uint64_t>(declared.channels) * sizeof(float);
+    const std::uint64_t most = std::numeric_limits<std::uint64_t>::max() - decoded;
+    const std::uint64_t held = declared.chunk_bytes > most / (2 * buffers) ? most : 2 * buffers * declared.chunk_bytes;
+    check_memory_budget(decoded + held, 1,
+                        path + ": the decoded image with OpenEXR's " + std::to_string(buffers) + " chunk buffer(s), each a " + declared.chunk);
 }
 
 // Decodes the window's last rows (about 2^16 pixels of them, at least one row) into a scratch
@@ -234,12 +285,13 @@ void decode_last_rows(Imf::InputFile& file, const std::vector<Channel>& channels
 bool read_exr(const std::string& path, long long max_pixels, oiio_module::DecodedImage& out) {
     if (!has_exr_magic(path)) return false;
     try {
-        const Imath::Box2i declared = declared_window(path);
-        const long long w = static_cast<long long>(declared.max.x) - declared.min.x + 1;
-        const long long h = static_cast<long long>(declared.max.y) - declared.min.y + 1;
+        const DeclaredLayout declared = declared_layout(path);
+        const long long w = static_cast<long long>(declared.window.max.x) - declared.window.min.x + 1;
+        const long long h = static_cast<long long>(declared.window.max.y) - declared.window.min.y + 1;
         if (w > 0 && h > 0 && w * h > max_pixels)
             throw InputError(path + ": image of " + std::to_string(w) + "x" + std::to_string(h) +
                              " pixels exceeds the limit of " + std::to_string(max_pixels) + " pixels");
+        if (w > 0 && h > 0) check_footprint(path, declared, w, h);
     } catch (const Error&) {
         throw;
     } catch (const std::exception& e) {
@@ -267,9 +319,8 @@ bool read_exr(const std::string& path, long long max_pixels, oiio_module::Decode
             const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
             if (text && name.rfind(prefix, 0) == 0) out.attributes.emplace_back(name.substr(prefix.size()), text->value());
         }
-        check_decoded_size(path, width, height, static_cast<int>(channels.size()));
         decode_last_rows(*file, channels, window);
-        if (width * height >= (1 << 18)) file = open_exr(path, pool_threads());
+        if (width * height >= kThreadedPixels) file = open_exr(path, pool_threads());
         const std::size_t nc = channels.size();
         out.width = static_cast<int>(width);
         out.height = static_cast<int>(height);
