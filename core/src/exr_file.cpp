@@ -250,12 +250,13 @@ DeclaredLayout declared_layout(const std::string& path) {
 
 // Refuses, before Imf::InputFile allocates anything, an image whose decoding would not fit the
 // memory budget: the decoded floats (check_decoded_size), then those together with OpenEXR's
-// 2 x threads chunk buffers (one when opened single-threaded), each beside its decompressor's
-// output. A 660-byte file declaring 4 rows 11M pixels wide in ZIP asks 2.1 GB a buffer (found by
+// chunk buffers, each beside its decompressor's output: one while read_exr's single-threaded file
+// is open, and 2 x threads more for a large image, whose threaded file opens before that one
+// closes. A 660-byte file declaring 4 rows 11M pixels wide in ZIP asks 2.1 GB a buffer (found by
 // fuzz_normal_map).
 void check_footprint(const std::string& path, const DeclaredLayout& declared, long long width, long long height) {
     check_decoded_size(path, width, height, declared.channels);
-    const std::uint64_t buffers = width * height >= kThreadedPixels ? 2 * static_cast<std::uint64_t>(pool_threads()) : 1;
+    const std::uint64_t buffers = 1 + (width * height >= kThreadedPixels ? 2 * static_cast<std::uint64_t>(pool_threads()) : 0);
     const std::uint64_t decoded = static_cast<std::uint64_t>(width * height) * static_cast<std::uint64_t>(declared.channels) * sizeof(float);
     const std::uint64_t most = std::numeric_limits<std::uint64_t>::max() - decoded;
     const std::uint64_t held = declared.chunk_bytes > most / (2 * buffers) ? most : 2 * buffers * declared.chunk_bytes;
