@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -374,16 +375,37 @@ void BM_RasterTorus100k(benchmark::State& state, const std::string& method) {
     time_pairs(state, renderer, bare);
 }
 
-// glass_beside_chrome (a glass and a mirror sphere side by side) with fresnel-exact or
-// dynamic-cube at cube size `cube` (depth 1), against a bare program doing the same passes.
-void BM_RasterPair(benchmark::State& state, const std::string& method) {
-    static const Scene pair = load_scene(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes/glass_beside_chrome.json");
-    static const Environment env = Environment::load(pair);
-    Scene s = pair;
+// A shipped scene (assets/scenes/NAME) and its environment, loaded once per name.
+struct AssetScene {
+    Scene scene;
+    Environment env;
+};
+const AssetScene& asset_scene(const std::string& name) {
+    static std::map<std::string, std::unique_ptr<AssetScene>> loaded;
+    std::unique_ptr<AssetScene>& a = loaded[name];
+    if (!a) {
+        Scene s = load_scene(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes/" + name);
+        Environment env = Environment::load(s);
+        a = std::make_unique<AssetScene>(AssetScene{std::move(s), std::move(env)});
+    }
+    return *a;
+}
+
+// asset_scene(name) at the benchmark's size (range 0, square) and MSAA (range 1) with `method`.
+Scene asset_scene_for(const std::string& name, const benchmark::State& state, const std::string& method) {
+    Scene s = asset_scene(name).scene;
     s.camera.width = s.camera.height = static_cast<int>(state.range(0));
     s.raster.msaa = static_cast<int>(state.range(1));
     s.raster.method = method;
+    return s;
+}
+
+// glass_beside_chrome (a glass and a mirror sphere side by side) with fresnel-exact or
+// dynamic-cube at cube size `cube` (depth 1), against a bare program doing the same passes.
+void BM_RasterPair(benchmark::State& state, const std::string& method) {
+    Scene s = asset_scene_for("glass_beside_chrome.json", state, method);
     s.raster.dynamic_cube.size = static_cast<int>(state.range(2));
+    const Environment& env = asset_scene("glass_beside_chrome.json").env;
     RasterRenderer renderer(s, env);
     BareFrame bare(s, env);
     time_pairs(state, renderer, bare);
@@ -393,14 +415,10 @@ void BM_RasterPair(benchmark::State& state, const std::string& method) {
 // `method`, every lookup parallax-corrected when `corrected` (raster.parallax; method parallax
 // always is), against a bare program running the same shade() (issue #19's floor).
 void BM_RasterNearby(benchmark::State& state, const std::string& method, bool corrected) {
-    static const Scene room = load_scene(std::string(GLASSBENCH_SOURCE_DIR) + "/assets/scenes/nearby_room.json");
-    static const Environment env = Environment::load(room);
-    Scene s = room;
-    s.camera.width = s.camera.height = static_cast<int>(state.range(0));
-    s.raster.msaa = static_cast<int>(state.range(1));
-    s.raster.method = method;
+    Scene s = asset_scene_for("nearby_room.json", state, method);
     s.raster.parallax = corrected;
     s.raster.bounces = 8;
+    const Environment& env = asset_scene("nearby_room.json").env;
     RasterRenderer renderer(s, env);
     BareFrame bare(s, env);
     time_pairs(state, renderer, bare);
