@@ -54,21 +54,30 @@ unsigned push_corner_vertex(CornerMesh& out, const GpuMesh& mesh, unsigned point
 
 CornerMesh corner_mesh(const GpuMesh& mesh) {
     constexpr unsigned kNone = ~0u;
-    const std::size_t points = mesh.vertices.size() / 6;
     CornerMesh out;
     out.floats = mesh.thickness.empty() ? kCornerVertexFloats : kCornerThicknessFloats;
-    out.indices.resize(mesh.indices.size());
-    std::vector<unsigned> copy(points, kNone);  // a vertex of `out` at each mesh point
+    out.indices.reserve(mesh.indices.size());
+    std::vector<unsigned> latest(mesh.vertices.size() / 6, kNone);  // the newest vertex of `out` at each mesh point
+    const auto age = [&](unsigned point) {
+        const auto count = static_cast<unsigned>(out.vertices.size() / static_cast<std::size_t>(out.floats));
+        return latest[point] == kNone ? kNone : count - latest[point];
+    };
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const unsigned last = mesh.indices[t + 2];
-        out.indices[t + 2] = push_corner_vertex(out, mesh, last, &mesh.indices[t]);
-        if (copy[last] == kNone) copy[last] = out.indices[t + 2];
+        const unsigned* triangle = &mesh.indices[t];
+        // The triangle's own vertex goes at the corner copied longest ago, so that it is also the
+        // copy the next triangles at that point index; the corners are rotated to put it last,
+        // which keeps their winding.
+        int own = 2;
+        for (int c = 0; c < 2; ++c)
+            if (age(triangle[c]) > age(triangle[own])) own = c;
+        for (int k = 1; k <= 2; ++k) {
+            const unsigned point = triangle[(own + k) % 3];
+            if (age(point) >= kCornerReuse) latest[point] = push_corner_vertex(out, mesh, point, nullptr);
+            out.indices.push_back(latest[point]);
+        }
+        latest[triangle[own]] = push_corner_vertex(out, mesh, triangle[own], triangle);
+        out.indices.push_back(latest[triangle[own]]);
     }
-    // Points that end no triangle (the north pole row, the u = 1 seam) are never provoking.
-    for (unsigned p = 0; p < points; ++p)
-        if (copy[p] == kNone) copy[p] = push_corner_vertex(out, mesh, p, nullptr);
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-        for (int k = 0; k < 2; ++k) out.indices[t + k] = copy[mesh.indices[t + k]];
     return out;
 }
 

@@ -29,11 +29,15 @@ GpuMesh silhouette_proxy(const SphereSettings& sphere, const glm::dvec3& eye);
 
 // The mesh as sphere.vert takes it, indexed: vertices of 21 floats, the vertex's position, then a
 // triangle's three corner positions and their three normals, which sphere.vert passes on flat.
-// Flat varyings come from a triangle's last (provoking) vertex, so each triangle gets its own copy
-// of its last corner holding its corners; its first two corners index any copy of those points.
-// The triangles and their corner order are mesh.indices', so the frame is the same as drawing
-// every triangle's three vertices unindexed, with about a third of the vertices.
-// With mesh.thickness, each vertex also carries the triangle's three corners' d_N (24 floats).
+// Flat varyings come from a triangle's last (provoking) vertex, so each triangle gets its own
+// vertex, holding its corners in mesh.indices' order, at the corner whose point was copied longest
+// ago; the corners are rotated (winding kept) to put it last. The other two corners index their
+// point's newest copy if it is fewer than kCornerReuse vertices old, else a new copy. Vertices
+// then come in the order triangles use them, as a rasteriser's post-transform cache of recent
+// vertices needs: llvmpipe shades about one vertex per triangle (docs/raster.md, Geometry).
+// The triangles are mesh.indices', so the frame is the same as drawing every triangle's three
+// vertices unindexed. With mesh.thickness, each vertex also carries the triangle's three corners'
+// d_N (24 floats).
 struct CornerMesh {
     std::vector<float> vertices;
     std::vector<unsigned> indices;
@@ -42,6 +46,9 @@ struct CornerMesh {
 CornerMesh corner_mesh(const GpuMesh& mesh);
 constexpr int kCornerVertexFloats = 21;
 constexpr int kCornerThicknessFloats = 24;
+// How many vertices old a copy of a point may be and still be indexed: within the 32 entries of a
+// typical post-transform cache (llvmpipe's holds more; 16 to 256 all give the same counts).
+constexpr unsigned kCornerReuse = 32;
 
 // A sphere around each object: a sphere object itself, a mesh's box centre and half-diagonal.
 // `meshes` as RenderAssets::meshes (null when the scene has no mesh object).

@@ -169,7 +169,9 @@ TEST(TwoSided, TheDistanceEstimateFallsShortAsEtaEtaMinusOneThetaSquared) {
         const ExitError e = exit_model(ray, hit_sphere(ray, scene.sphere()), scene.sphere(), n_out, n_in);
         EXPECT_NEAR(e.impact, b, 1e-9);
         const double theta = std::asin(b);
-        if (b <= 0.25) EXPECT_NEAR(e.distance, eta * (eta - 1.0) * theta * theta, 0.05 * std::abs(eta * (eta - 1.0)) * theta * theta) << b;
+        if (b <= 0.25) {
+            EXPECT_NEAR(e.distance, eta * (eta - 1.0) * theta * theta, 0.05 * std::abs(eta * (eta - 1.0)) * theta * theta) << b;
+        }
         RecordProperty(fmt::format("b_{:g}_distance_error", b), std::to_string(e.distance));
         RecordProperty(fmt::format("b_{:g}_direction_error", b), std::to_string(e.direction));
         RecordProperty(fmt::format("b_{:g}_weight_error", b), std::to_string(e.weight));
@@ -226,8 +228,12 @@ TEST(TwoSided, ItsErrorGrowsTowardTheSilhouette) {
         RecordProperty(fmt::format("ring_{}_fresnel_exact", r), std::to_string(one[r] / n));
         RecordProperty(fmt::format("ring_{}_model", r), std::to_string(model[r] / n));
         RecordProperty(fmt::format("ring_{}_tir", r), std::to_string(tir_fraction[r] / n));
-        if (r > 0) EXPECT_GT(two[r] / n, two[r - 1] / pixels[r - 1]) << r;
-        if (r < 5) EXPECT_EQ(tir_fraction[r], 0.0) << r;  // the model's exit angle stays far below critical
+        if (r > 0) {
+            EXPECT_GT(two[r] / n, two[r - 1] / pixels[r - 1]) << r;
+        }
+        if (r < 5) {  // the model's exit angle stays far below critical
+            EXPECT_EQ(tir_fraction[r], 0.0) << r;
+        }
     }
 }
 
