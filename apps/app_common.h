@@ -1,10 +1,12 @@
 // Helpers shared by the glassbench subcommands: loading a scene with a note on stderr about what
-// environment loading did, and printing diagnostics. Depends on the scene library and CLI11.
+// environment loading did, printing diagnostics, and running an experiment into its output
+// directory. Depends on the scene library and CLI11.
 #pragma once
 
 #include <functional>
 #include <string>
 
+#include "glassbench/core/atomic_file.h"
 #include "glassbench/core/image.h"
 #include "glassbench/experiments/sweep.h"
 #include "glassbench/scene/assets.h"
@@ -12,6 +14,7 @@
 #include "glassbench/scene/scene.h"
 #include "diagnostics.h"
 #include "progress.h"
+#include "scene_options.h"
 
 namespace glassbench::app {
 
@@ -33,5 +36,21 @@ void build_cube_shown(const Environment& env);
 // What an experiment shows on a terminal as it runs: environment_bar() for each cube map it
 // converts, and a bar named `label` over its points.
 EvaluationProgress evaluation_progress(const std::string& label);
+
+// Runs an experiment that writes into options.out_dir, as every such command does: the directory is
+// checked before the scene loads (a bad --out fails at once), created, and removed again if `run`
+// throws; `options` gets the CLI's environment notes and progress bars (evaluation_progress(label)).
+// Returns what run(scene, options) returns, the experiment's document.
+template <class Options, class Run>
+auto run_in_out_dir(const SceneCli& cli, Options options, const std::string& label, Run&& run) {
+    check_output_directory(options.out_dir);
+    const Scene scene = load_scene_cli(cli);
+    CreatedDirectory dir(options.out_dir);
+    options.note = note_once;
+    options.progress = evaluation_progress(label);
+    auto doc = run(scene, options);
+    dir.keep();
+    return doc;
+}
 
 }  // namespace glassbench::app

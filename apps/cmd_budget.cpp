@@ -12,7 +12,6 @@
 #include "diagnostics.h"
 #include "scene_options.h"
 #include "glassbench/experiments/budget.h"
-#include "glassbench/core/atomic_file.h"
 
 namespace glassbench::app {
 
@@ -24,14 +23,7 @@ struct BudgetCliOptions {
 };
 
 void run_budget_command(const BudgetCliOptions& o) {
-    check_output_directory(o.budget.out_dir);
-    const Scene scene = load_scene_cli(o.scene);
-    CreatedDirectory dir(o.budget.out_dir);  // removed again if the budget fails
-    BudgetOptions options = o.budget;
-    options.note = note_once;
-    options.progress = evaluation_progress("budget");
-    const auto budget = run_budget(scene, options);
-    dir.keep();
+    const auto budget = run_in_out_dir(o.scene, o.budget, "budget", [](const Scene& s, const BudgetOptions& b) { return run_budget(s, b); });
     fmt::print("{:<40} {:>12} {:>10}\n", "step", "error", "share %");
     for (const auto& step : budget["steps"])
         fmt::print("{:<40} {:>12.5g} {:>10}\n", step["step"].get<std::string>(), step["error"].get<double>(),

@@ -12,7 +12,6 @@
 #include "diagnostics.h"
 #include "scene_options.h"
 #include "glassbench/experiments/fit.h"
-#include "glassbench/core/atomic_file.h"
 
 namespace glassbench::app {
 
@@ -24,14 +23,7 @@ struct FitCliOptions {
 };
 
 void run_fit_command(const FitCliOptions& o) {
-    check_output_directory(o.fit.out_dir);
-    const Scene scene = load_scene_cli(o.scene);
-    CreatedDirectory dir(o.fit.out_dir);  // removed again if the fit fails
-    FitOptions options = o.fit;
-    options.note = note_once;
-    options.progress = evaluation_progress("fit");
-    const auto fit = run_fit(scene, options);
-    dir.keep();
+    const auto fit = run_in_out_dir(o.scene, o.fit, "fit", [](const Scene& s, const FitOptions& f) { return run_fit(s, f); });
     fmt::print("| IOR | seed error | Schlick error | fitted error | bias | scale | power |\n|---|---|---|---|---|---|---|\n");
     for (const auto& row : fit["fits"]) {
         const auto& p = row["fit"]["params"];

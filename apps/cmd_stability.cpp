@@ -13,7 +13,6 @@
 #include "diagnostics.h"
 #include "scene_options.h"
 #include "compare_options.h"
-#include "glassbench/core/atomic_file.h"
 #include "glassbench/experiments/stability.h"
 
 namespace glassbench::app {
@@ -26,16 +25,10 @@ struct StabilityCliOptions {
 };
 
 void run_stability_command(StabilityCliOptions o) {
-    check_output_directory(o.stability.out_dir);
-    const Scene scene = load_scene_cli(o.scene);
     // --size sets the scene's camera like every command's; without it the sweep's default size stays.
     if (!o.scene.size.empty()) o.stability.size = 0;
-    CreatedDirectory dir(o.stability.out_dir);  // removed again if the run fails
-    StabilityOptions options = o.stability;
-    options.note = note_once;
-    options.progress = evaluation_progress("stability");
-    const auto doc = run_stability(scene, options);
-    dir.keep();
+    const auto doc = run_in_out_dir(o.scene, o.stability, "stability",
+                                    [](const Scene& s, const StabilityOptions& st) { return run_stability(s, st); });
     fmt::print("{}", stability_table(doc));
     fmt::print("{}/stability.json\n", o.stability.out_dir);
 }
